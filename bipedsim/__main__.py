@@ -1,0 +1,5 @@
+import sys
+
+from bipedsim.cli import main
+
+sys.exit(main())

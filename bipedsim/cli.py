@@ -1,0 +1,70 @@
+"""The ``bipedsim`` command: one subcommand per module in :mod:`bipedsim.commands`.
+
+Exit status: 0 success, 1 a run or plan that did not succeed, 2 bad input (one clear line, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import sys
+from collections.abc import Sequence
+
+from bipedsim.errors import BipedsimError, InputError
+
+#: Subcommand modules, in the order ``--help`` lists them. Each defines ``NAME``, ``HELP``,
+#: ``add_arguments(parser)`` and ``main(args) -> int``.
+COMMANDS = ["sense"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="bipedsim", description="Simulate a three-tiered biped navigation planner in PyBullet.")
+    parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMANDS:
+        mod = importlib.import_module(f"bipedsim.commands.{name}")
+        p = sub.add_parser(mod.NAME, help=mod.HELP, description=mod.HELP,
+                           formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        mod.add_arguments(p)
+        p.set_defaults(_main=mod.main)
+    return parser
+
+
+def _version() -> str:
+    from bipedsim import __version__
+
+    return f"bipedsim {__version__}"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.WARNING - 10 * min(args.verbose, 2),
+                        format="%(levelname)s %(name)s: %(message)s")
+    if not getattr(args, "command", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args._main(args))
+    except InputError as exc:
+        print(f"bipedsim: error: {exc}", file=sys.stderr)
+        return 2
+    except BipedsimError as exc:
+        print(f"bipedsim: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("bipedsim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

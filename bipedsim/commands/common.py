@@ -1,0 +1,52 @@
+"""Argument helpers shared by subcommands."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from bipedsim.errors import OptionsError
+
+
+def parse_pose(text: str) -> tuple[float, float, float]:
+    """``"X,Y,YAW"`` (yaw in radians; ``X,Y`` alone means yaw 0) -> (x, y, yaw)."""
+    try:
+        parts = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y,YAW numbers, got {text!r}") from None
+    if len(parts) == 2:
+        parts.append(0.0)
+    if len(parts) != 3 or not all(math.isfinite(v) for v in parts):
+        raise argparse.ArgumentTypeError(f"expected X,Y,YAW, got {text!r}")
+    return parts[0], parts[1], parts[2]
+
+
+def positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text!r}")
+    return v
+
+
+def nonneg_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (v >= 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be a non-negative number, got {text!r}")
+    return v
+
+
+def out_dir(path: str | None, default: str) -> Path:
+    """Create and return the output folder."""
+    d = Path(path or default)
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OptionsError(f"--out {d}: cannot create folder ({exc.strerror})") from None
+    return d

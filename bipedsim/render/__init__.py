@@ -1,0 +1,1 @@
+"""Rendering: top-down figures (matplotlib) and offscreen video."""

@@ -1,0 +1,1 @@
+"""bipedsim.robot."""

@@ -1,0 +1,140 @@
+"""The 2.5D height map: a grid of heights with a per-cell observation state.
+
+Cell ``[iy, ix]`` covers ``x in [x0 + ix*c, x0 + (ix+1)*c)`` and ``y in [y0 + iy*c, y0 + (iy+1)*c)`` with
+``(x0, y0) = origin_xy`` and ``c = cell_size_m``.
+
+States:
+    UNKNOWN: never hit. Never stand on it.
+    SURFACE: the top of whatever is there was hit from above; ``heights_m`` is its height.
+    SIDE: only a near-vertical face was hit (a wall or tall box seen from the side); ``heights_m`` is a lower
+        bound of the true height.
+
+Fusion rule (documented in the README): a scan touches the cells its hits fall in. In each touched cell
+the new height is the maximum of that scan's hits in the cell, and the state is SURFACE when the highest hit
+came from an upward-facing surface, SIDE otherwise. The latest scan wins: cells it does not touch keep
+what they had, and cells it touches are overwritten, so an obstacle that has gone is cleared once its
+cells are seen again.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+UNKNOWN = np.uint8(0)
+SURFACE = np.uint8(1)
+SIDE = np.uint8(2)
+
+
+@dataclass
+class HeightMap:
+    """A height grid over a rectangle of the world.
+
+    Attributes:
+        origin_xy: (2,) world position of the outer corner of cell [0, 0] [m].
+        cell_size_m: edge length of a cell [m].
+        heights_m: (ny, nx) float32 heights above the floor [m]; 0 where unknown.
+        state: (ny, nx) uint8, one of UNKNOWN, SURFACE, SIDE.
+        version: incremented by every change, so consumers can cache per version.
+        changed_box: (ix0, iy0, ix1, iy1) half-open cell box the last change touched, or None.
+    """
+
+    origin_xy: tuple[float, float]
+    cell_size_m: float
+    heights_m: np.ndarray
+    state: np.ndarray
+    version: int = 0
+    changed_box: tuple[int, int, int, int] | None = None
+
+    @classmethod
+    def empty(cls, size_xy: tuple[float, float], cell_size_m: float,
+              origin_xy: tuple[float, float] = (0.0, 0.0)) -> HeightMap:
+        """An all-unknown map covering ``origin..origin+size``."""
+        nx = int(np.ceil(size_xy[0] / cell_size_m - 1e-9))
+        ny = int(np.ceil(size_xy[1] / cell_size_m - 1e-9))
+        return cls(origin_xy=(float(origin_xy[0]), float(origin_xy[1])), cell_size_m=float(cell_size_m),
+                   heights_m=np.zeros((ny, nx), np.float32), state=np.zeros((ny, nx), np.uint8))
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(ny, nx)."""
+        return (int(self.heights_m.shape[0]), int(self.heights_m.shape[1]))
+
+    @property
+    def size_xy(self) -> tuple[float, float]:
+        ny, nx = self.shape
+        return (nx * self.cell_size_m, ny * self.cell_size_m)
+
+    @property
+    def known(self) -> np.ndarray:
+        """(ny, nx) bool: cells whose top surface has been observed."""
+        return self.state == SURFACE
+
+    @property
+    def seen(self) -> np.ndarray:
+        """(ny, nx) bool: cells hit at all (SURFACE or SIDE)."""
+        return self.state != UNKNOWN
+
+    def copy(self) -> HeightMap:
+        return HeightMap(self.origin_xy, self.cell_size_m, self.heights_m.copy(), self.state.copy(),
+                         self.version, self.changed_box)
+
+    def cell_index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2); may be out of range."""
+        pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        ix = np.floor((pts[:, 0] - self.origin_xy[0]) / self.cell_size_m).astype(np.int64)
+        iy = np.floor((pts[:, 1] - self.origin_xy[1]) / self.cell_size_m).astype(np.int64)
+        return ix, iy
+
+    def cell_centers(self) -> tuple[np.ndarray, np.ndarray]:
+        """World x (nx,) and y (ny,) of cell centres."""
+        ny, nx = self.shape
+        c = self.cell_size_m
+        return (self.origin_xy[0] + (np.arange(nx) + 0.5) * c, self.origin_xy[1] + (np.arange(ny) + 0.5) * c)
+
+    def in_bounds(self, ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
+        ny, nx = self.shape
+        return (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
+
+    def height_at(self, xy: np.ndarray) -> np.ndarray:
+        """Heights (n,) at world points; NaN where unknown or outside the map."""
+        ix, iy = self.cell_index(xy)
+        ok = self.in_bounds(ix, iy)
+        out = np.full(len(ix), np.nan)
+        out[ok] = np.where(self.state[iy[ok], ix[ok]] == SURFACE, self.heights_m[iy[ok], ix[ok]], np.nan)
+        return out
+
+    def fuse(self, points_xyz: np.ndarray, from_above: np.ndarray) -> int:
+        """Fuse one scan's hits into the map (rule in the module docstring).
+
+        Args:
+            points_xyz: (n, 3) float hit points in the world frame; for side hits, already moved half a cell
+                into the surface so they fall in the cell behind the face.
+            from_above: (n,) bool, True where the hit surface faces up.
+
+        Returns:
+            number of cells the scan touched.
+        """
+        pts = np.asarray(points_xyz, dtype=np.float64).reshape(-1, 3)
+        if len(pts) == 0:
+            return 0
+        ix, iy = self.cell_index(pts[:, :2])
+        ok = self.in_bounds(ix, iy)
+        ix, iy, z, up = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok]
+        if len(ix) == 0:
+            return 0
+        ny, nx = self.shape
+        flat = iy * nx + ix
+        cells, inverse = np.unique(flat, return_inverse=True)
+        zmax = np.full(len(cells), -np.inf)
+        np.maximum.at(zmax, inverse, z)
+        top = np.full(len(cells), -np.inf)
+        np.maximum.at(top, inverse, np.where(up, z, -np.inf))
+        state = np.where(top >= zmax - 1e-6, SURFACE, SIDE).astype(np.uint8)
+        self.heights_m.ravel()[cells] = np.maximum(zmax, 0.0).astype(np.float32)
+        self.state.ravel()[cells] = state
+        cy, cx = np.divmod(cells, nx)
+        self.version += 1
+        self.changed_box = (int(cx.min()), int(cy.min()), int(cx.max()) + 1, int(cy.max()) + 1)
+        return int(len(cells))

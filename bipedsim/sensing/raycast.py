@@ -1,0 +1,149 @@
+"""The robot's raycast sensor: a fan of rays from the head, fused into a sensed height map."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.rays import cast_rays
+
+#: Hits whose surface normal has at least this z component count as seen from above.
+UP_NORMAL_Z = 0.7
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """Raycast sensor settings (frames: the sensor sits above the robot's stance midpoint, facing its yaw).
+
+    Attributes:
+        height_m: sensor height above the floor under the robot [m].
+        forward_m: offset of the sensor ahead of the stance midpoint [m].
+        pitch_rad: downward tilt of the fan's centre line [rad] (positive looks down).
+        hfov_rad: horizontal field of view [rad].
+        vfov_rad: vertical field of view [rad].
+        resolution_rad: angle between neighbouring rays [rad].
+        range_m: maximum ray length [m].
+        noise_std_m: standard deviation of Gaussian range noise [m] (0 = exact).
+        dropout: probability that a ray returns nothing.
+        num_threads: PyBullet raycast threads (0 = all cores).
+    """
+
+    height_m: float = 1.2
+    forward_m: float = 0.05
+    pitch_rad: float = math.radians(40.0)
+    hfov_rad: float = math.radians(120.0)
+    vfov_rad: float = math.radians(90.0)
+    resolution_rad: float = math.radians(1.0)
+    range_m: float = 4.0
+    noise_std_m: float = 0.0
+    dropout: float = 0.0
+    num_threads: int = 0
+
+    def __post_init__(self) -> None:
+        from bipedsim.errors import OptionsError
+
+        for name in ("height_m", "hfov_rad", "vfov_rad", "resolution_rad", "range_m"):
+            if not getattr(self, name) > 0:
+                raise OptionsError(f"sensor.{name} must be positive, got {getattr(self, name)}")
+        if self.noise_std_m < 0:
+            raise OptionsError(f"sensor.noise_std_m must not be negative, got {self.noise_std_m}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise OptionsError(f"sensor.dropout must be in [0, 1), got {self.dropout}")
+
+    def directions_in_sensor(self) -> np.ndarray:
+        """Unit ray directions (n, 3) float in the sensor frame (x ahead, z up)."""
+        naz = max(1, int(round(self.hfov_rad / self.resolution_rad)) + 1)
+        nel = max(1, int(round(self.vfov_rad / self.resolution_rad)) + 1)
+        az = np.linspace(-self.hfov_rad / 2, self.hfov_rad / 2, naz)
+        el = -self.pitch_rad + np.linspace(-self.vfov_rad / 2, self.vfov_rad / 2, nel)
+        el = el[el > -math.pi / 2 + 1e-6]
+        a, e = np.meshgrid(az, el)
+        return np.stack([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)], axis=-1).reshape(-1, 3)
+
+
+@dataclass(frozen=True)
+class Scan:
+    """One sensor scan.
+
+    Attributes:
+        origin_xyz: (3,) sensor position in the world frame [m].
+        points_xyz: (m, 3) float hit points of the rays that returned [m].
+        from_above: (m,) bool, True where the hit surface faces up.
+        rays_cast: number of rays cast (hits or not).
+    """
+
+    origin_xyz: np.ndarray
+    points_xyz: np.ndarray
+    from_above: np.ndarray
+    rays_cast: int
+
+
+class RaycastSensor:
+    """A raycast sensor in a PyBullet client.
+
+    Args:
+        client: the PyBullet client holding the building.
+        config: sensor settings.
+    """
+
+    def __init__(self, client: int, config: SensorConfig | None = None) -> None:
+        self.client = client
+        self.config = config or SensorConfig()
+        self._dirs = self.config.directions_in_sensor()
+
+    @property
+    def rays_per_scan(self) -> int:
+        return len(self._dirs)
+
+    def origin(self, x_m: float, y_m: float, yaw_rad: float, ground_z_m: float = 0.0) -> np.ndarray:
+        c = self.config
+        return np.array([x_m + c.forward_m * math.cos(yaw_rad), y_m + c.forward_m * math.sin(yaw_rad),
+                         ground_z_m + c.height_m])
+
+    def scan(self, x_m: float, y_m: float, yaw_rad: float, ground_z_m: float = 0.0,
+             rng: np.random.Generator | None = None) -> Scan:
+        """Cast the fan from a robot at ``(x, y, yaw)`` standing at ``ground_z_m``.
+
+        Noise and dropout draw from ``rng`` (required when either is enabled).
+        """
+        c = self.config
+        cy, sy = math.cos(yaw_rad), math.sin(yaw_rad)
+        rot = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        dirs = self._dirs @ rot.T
+        origin = self.origin(x_m, y_m, yaw_rad, ground_z_m)
+        ends = origin + dirs * c.range_m
+        hits = cast_rays(self.client, np.broadcast_to(origin, ends.shape), ends, c.num_threads)
+        keep = hits.hit
+        dist = hits.fraction * c.range_m
+        if c.noise_std_m > 0 or c.dropout > 0:
+            if rng is None:
+                raise ValueError("sensor noise or dropout needs a numpy Generator (rng)")
+            if c.noise_std_m > 0:
+                dist = dist + rng.normal(0.0, c.noise_std_m, size=len(dist))
+            if c.dropout > 0:
+                keep = keep & (rng.random(len(dist)) >= c.dropout)
+        pts = origin + dirs[keep] * dist[keep, None]
+        normal = hits.normal[keep]
+        up = normal[:, 2] >= UP_NORMAL_Z
+        return Scan(origin_xyz=origin, points_xyz=pts, from_above=up, rays_cast=len(dirs))
+
+    def sense_into(self, heightmap: HeightMap, x_m: float, y_m: float, yaw_rad: float,
+                   ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> Scan:
+        """Scan and fuse the hits into ``heightmap``; side hits are pushed half a cell into the face."""
+        scan = self.scan(x_m, y_m, yaw_rad, ground_z_m, rng)
+        fuse_scan(heightmap, scan, self.client)
+        return scan
+
+
+def fuse_scan(heightmap: HeightMap, scan: Scan, client: int | None = None) -> int:
+    """Fuse ``scan`` into ``heightmap``: side hits move half a cell away from the sensor, into the face."""
+    pts = scan.points_xyz.copy()
+    side = ~scan.from_above
+    if side.any():
+        d = pts[side, :2] - scan.origin_xyz[:2]
+        norm = np.linalg.norm(d, axis=1, keepdims=True)
+        pts[side, :2] += d / np.maximum(norm, 1e-9) * (0.5 * heightmap.cell_size_m)
+    return heightmap.fuse(pts, scan.from_above)

@@ -1,0 +1,1 @@
+"""Worlds: the YAML world format, building geometry (trimesh) and the PyBullet scene."""

@@ -1,0 +1,123 @@
+"""Building geometry as trimesh meshes, in the world frame (or an obstacle's own frame).
+
+Walls are boxes along their segment, extended by half their thickness at both ends so that corners close
+(a door gap therefore narrows by one wall thickness). Stairs are solid blocks, one per step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from bipedsim.world.spec import Obstacle, Stairs, Wall, World
+
+FLOOR_THICKNESS_M = 0.1
+
+#: RGBA colours of each part of the building, chosen to read well in renders and figures.
+COLORS: dict[str, tuple[float, float, float, float]] = {
+    "floor": (0.82, 0.82, 0.80, 1.0),
+    "walls": (0.93, 0.86, 0.70, 1.0),
+    "obstacles": (0.90, 0.40, 0.20, 1.0),
+    "stairs": (0.35, 0.55, 0.85, 1.0),
+}
+
+
+def _box(extents: tuple[float, float, float], center: tuple[float, float, float], yaw_rad: float = 0.0
+         ) -> trimesh.Trimesh:
+    transform = trimesh.transformations.rotation_matrix(yaw_rad, (0, 0, 1))
+    transform[:3, 3] = center
+    return trimesh.creation.box(extents=extents, transform=transform)
+
+
+def floor_mesh(world: World) -> trimesh.Trimesh:
+    """The floor slab: top face at z = 0 spanning ``(0, 0)..size``."""
+    sx, sy = world.size_xy
+    return _box((sx, sy, FLOOR_THICKNESS_M), (sx / 2, sy / 2, -FLOOR_THICKNESS_M / 2))
+
+
+def wall_mesh(wall: Wall) -> trimesh.Trimesh:
+    (ax, ay), (bx, by) = wall.start_xy, wall.end_xy
+    yaw = math.atan2(by - ay, bx - ax)
+    length = wall.length_m + wall.thickness_m
+    center = ((ax + bx) / 2, (ay + by) / 2, wall.height_m / 2)
+    return _box((length, wall.thickness_m, wall.height_m), center, yaw)
+
+
+def obstacle_mesh_local(obstacle: Obstacle) -> trimesh.Trimesh:
+    """An obstacle in its own frame: footprint centred on the origin, bottom face at z = 0."""
+    sx, sy, sz = obstacle.size_xyz
+    if obstacle.shape == "box":
+        return _box((sx, sy, sz), (0.0, 0.0, sz / 2))
+    cyl = trimesh.creation.cylinder(radius=obstacle.radius_m, height=sz, sections=32)
+    cyl.apply_translation((0.0, 0.0, sz / 2))
+    return cyl
+
+
+def obstacle_pose(obstacle: Obstacle) -> tuple[tuple[float, float, float], float]:
+    """Base position (x, y, z of the bottom face) and yaw of an obstacle in the world frame."""
+    return (obstacle.center_xy[0], obstacle.center_xy[1], obstacle.base_z_m), obstacle.yaw_rad
+
+
+def stairs_mesh(stairs: Stairs) -> trimesh.Trimesh:
+    """All steps (and the landing) of one flight as solid blocks standing on the floor."""
+    c, s = math.cos(stairs.yaw_rad), math.sin(stairs.yaw_rad)
+    x0, y0 = stairs.start_xy
+    parts: list[trimesh.Trimesh] = []
+
+    def block(u0: float, u1: float, top: float) -> None:
+        u = (u0 + u1) / 2
+        parts.append(_box((u1 - u0, stairs.width_m, top), (x0 + c * u, y0 + s * u, top / 2), stairs.yaw_rad))
+
+    for i in range(stairs.steps):
+        block(i * stairs.run_m, (i + 1) * stairs.run_m, (i + 1) * stairs.rise_m)
+    top_u = stairs.steps * stairs.run_m
+    if stairs.landing_m > 0:
+        block(top_u, top_u + stairs.landing_m, stairs.steps * stairs.rise_m)
+    if stairs.down:
+        u = top_u + stairs.landing_m
+        for i in range(stairs.steps):
+            block(u + i * stairs.run_m, u + (i + 1) * stairs.run_m, (stairs.steps - i) * stairs.rise_m)
+    return trimesh.util.concatenate(parts)
+
+
+def stairs_height_at(stairs: Stairs, xy: np.ndarray) -> np.ndarray:
+    """Analytic tread height of a flight at points ``xy`` (n, 2) float; NaN where off the flight."""
+    c, s = math.cos(stairs.yaw_rad), math.sin(stairs.yaw_rad)
+    d = np.asarray(xy, dtype=float) - np.asarray(stairs.start_xy)
+    u = d[:, 0] * c + d[:, 1] * s
+    v = -d[:, 0] * s + d[:, 1] * c
+    out = np.full(len(d), np.nan)
+    inside = (u >= 0) & (u <= stairs.length_m) & (np.abs(v) <= stairs.width_m / 2)
+    up_len = stairs.steps * stairs.run_m
+    k_up = np.floor(u / stairs.run_m) + 1
+    h = np.minimum(k_up, stairs.steps) * stairs.rise_m
+    if stairs.down:
+        u_down = u - up_len - stairs.landing_m
+        k_down = stairs.steps - np.floor(u_down / stairs.run_m)
+        h = np.where(u_down > 0, np.clip(k_down, 0, stairs.steps) * stairs.rise_m, h)
+    out[inside] = h[inside]
+    return out
+
+
+@dataclass(frozen=True)
+class BuildingMeshes:
+    """The static parts of a world as meshes in the world frame, plus each obstacle in its own frame."""
+
+    floor: trimesh.Trimesh
+    walls: trimesh.Trimesh | None
+    stairs: trimesh.Trimesh | None
+    obstacles: tuple[trimesh.Trimesh, ...]
+
+
+def build_meshes(world: World) -> BuildingMeshes:
+    walls = trimesh.util.concatenate([wall_mesh(w) for w in world.walls]) if world.walls else None
+    stairs = trimesh.util.concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
+    return BuildingMeshes(
+        floor=floor_mesh(world),
+        walls=walls,
+        stairs=stairs,
+        obstacles=tuple(obstacle_mesh_local(o) for o in world.obstacles),
+    )

@@ -1,0 +1,147 @@
+"""The building loaded into PyBullet: static concave collision meshes plus OBJ visual meshes.
+
+Every PyBullet call names its client, so several scenes can live in one process. Visual meshes are written
+as OBJ files named by their content hash (PyBullet caches meshes by file name for the whole process, and the
+EGL renderer crashes on in-memory visual vertices).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+import trimesh
+
+from bipedsim.pbclient import connect
+from bipedsim.world.building import COLORS, BuildingMeshes, build_meshes, obstacle_pose
+from bipedsim.world.spec import Obstacle, World
+
+log = logging.getLogger(__name__)
+
+#: PyBullet's limit on vertices per mesh shape is 131,072; stay below it with a margin.
+MAX_VERTICES_PER_SHAPE = 120_000
+
+
+def mesh_cache_dir() -> Path:
+    """Folder for the OBJ visual meshes (``$BIPEDSIM_CACHE`` or a per-user temp folder)."""
+    root = os.environ.get("BIPEDSIM_CACHE")
+    d = Path(root) if root else Path(tempfile.gettempdir()) / f"bipedsim-{os.getuid()}" / "meshes"
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def write_obj(mesh: trimesh.Trimesh) -> Path:
+    """Write ``mesh`` with flat-shaded normals to an OBJ named by its content; returns the path."""
+    flat = mesh.copy()
+    flat.unmerge_vertices()
+    text = flat.export(file_type="obj", include_normals=True, include_texture=False)
+    assert isinstance(text, str)
+    digest = hashlib.sha1(text.encode()).hexdigest()[:20]
+    path = mesh_cache_dir() / f"{digest}.obj"
+    if not path.exists():
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    return path
+
+
+def split_mesh(mesh: trimesh.Trimesh, max_vertices: int = MAX_VERTICES_PER_SHAPE) -> list[trimesh.Trimesh]:
+    """Split a mesh into pieces of at most ``max_vertices`` vertices each (by face order)."""
+    if len(mesh.vertices) <= max_vertices:
+        return [mesh]
+    faces_per_piece = max(1, max_vertices // 3)
+    pieces = []
+    for start in range(0, len(mesh.faces), faces_per_piece):
+        sub = mesh.submesh([np.arange(start, min(start + faces_per_piece, len(mesh.faces)))], append=True)
+        assert isinstance(sub, trimesh.Trimesh)
+        pieces.append(sub)
+    return pieces
+
+
+def _quat_yaw(yaw_rad: float) -> tuple[float, float, float, float]:
+    return (0.0, 0.0, float(np.sin(yaw_rad / 2)), float(np.cos(yaw_rad / 2)))
+
+
+@dataclass
+class BuildingScene:
+    """A world's building in a PyBullet client.
+
+    Attributes:
+        world: the world it was built from.
+        client: the PyBullet physics client id; pass it to every PyBullet call.
+        static_bodies: body ids of floor, walls and stairs, by part name (a part may have several bodies).
+        obstacle_bodies: body id of each obstacle, in world order; obstacles with an ``id`` are also in
+            ``obstacle_ids``.
+    """
+
+    world: World
+    client: int
+    owns_client: bool
+    meshes: BuildingMeshes
+    static_bodies: dict[str, list[int]] = field(default_factory=dict)
+    obstacle_bodies: list[int] = field(default_factory=list)
+    obstacle_ids: dict[str, int] = field(default_factory=dict)
+
+    @classmethod
+    def create(cls, world: World, client: int | None = None) -> BuildingScene:
+        """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns."""
+        owns = client is None
+        cid = connect(p.DIRECT) if client is None else client
+        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world))
+        scene._load()
+        return scene
+
+    def _load(self) -> None:
+        parts = {"floor": self.meshes.floor, "walls": self.meshes.walls, "stairs": self.meshes.stairs}
+        for name, mesh in parts.items():
+            if mesh is None:
+                continue
+            self.static_bodies[name] = [self._add_body(piece, COLORS[name]) for piece in split_mesh(mesh)]
+        for obstacle, mesh in zip(self.world.obstacles, self.meshes.obstacles, strict=True):
+            self.add_obstacle(obstacle, mesh)
+        log.debug("scene %s: %d static bodies, %d obstacles", self.world.name,
+                  sum(len(b) for b in self.static_bodies.values()), len(self.obstacle_bodies))
+
+    def _add_body(self, mesh: trimesh.Trimesh, rgba: tuple[float, float, float, float],
+                  position: tuple[float, float, float] = (0.0, 0.0, 0.0), yaw_rad: float = 0.0) -> int:
+        col = p.createCollisionShape(
+            p.GEOM_MESH, vertices=np.asarray(mesh.vertices, dtype=np.float64),
+            indices=np.asarray(mesh.faces, dtype=np.int32).ravel(), physicsClientId=self.client)
+        vis = p.createVisualShape(p.GEOM_MESH, fileName=str(write_obj(mesh)), rgbaColor=rgba,
+                                  physicsClientId=self.client)
+        return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
+                                 basePosition=position, baseOrientation=_quat_yaw(yaw_rad),
+                                 physicsClientId=self.client)
+
+    def add_obstacle(self, obstacle: Obstacle, mesh: trimesh.Trimesh | None = None) -> int:
+        """Add one obstacle body (its mesh in its own frame, placed at its pose); returns the body id."""
+        from bipedsim.world.building import obstacle_mesh_local
+
+        position, yaw = obstacle_pose(obstacle)
+        body = self._add_body(mesh if mesh is not None else obstacle_mesh_local(obstacle), COLORS["obstacles"],
+                              position, yaw)
+        self.obstacle_bodies.append(body)
+        if obstacle.id is not None:
+            self.obstacle_ids[obstacle.id] = body
+        return body
+
+    def move_body(self, body: int, position: tuple[float, float, float], yaw_rad: float) -> None:
+        """Place a body at a new pose; rays see it at once."""
+        p.resetBasePositionAndOrientation(body, position, _quat_yaw(yaw_rad), physicsClientId=self.client)
+
+    def close(self) -> None:
+        """Disconnect the client if this scene created it."""
+        if self.owns_client and p.isConnected(self.client):
+            p.disconnect(self.client)
+
+    def __enter__(self) -> BuildingScene:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
