@@ -1,1 +1,1 @@
-"""bipedsim.robot."""
+"""The robot: its description file and the kinematic URDF biped."""
