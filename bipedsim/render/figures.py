@@ -11,7 +11,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
 
 from bipedsim.atomic import atomic_path  # noqa: E402
 from bipedsim.sensing.heightmap import SIDE, UNKNOWN, HeightMap  # noqa: E402

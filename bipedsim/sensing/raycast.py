@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bipedsim.sensing.carve import carve_free_space
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.sensing.rays import cast_rays
 
@@ -134,12 +135,18 @@ class RaycastSensor:
                    ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> Scan:
         """Scan and fuse the hits into ``heightmap``; side hits are pushed half a cell into the face."""
         scan = self.scan(x_m, y_m, yaw_rad, ground_z_m, rng)
-        fuse_scan(heightmap, scan, self.client)
+        fuse_scan(heightmap, scan)
         return scan
 
 
-def fuse_scan(heightmap: HeightMap, scan: Scan, client: int | None = None) -> int:
-    """Fuse ``scan`` into ``heightmap``: side hits move half a cell away from the sensor, into the face."""
+def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True) -> int:
+    """Fuse ``scan`` into ``heightmap``.
+
+    With ``carve``, cells that rays flew beneath are cleared first (see :mod:`bipedsim.sensing.carve`); then
+    side hits move half a cell away from the sensor, into the face, and all hits are fused.
+    """
+    if carve:
+        carve_free_space(heightmap, scan.origin_xyz, scan.points_xyz)
     pts = scan.points_xyz.copy()
     side = ~scan.from_above
     if side.any():
