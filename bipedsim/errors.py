@@ -47,6 +47,10 @@ class RobotSpecError(SpecError):
     """A robot description file is invalid."""
 
 
+class MapError(SpecError):
+    """A floor-plan map (ROS map_server YAML or image, MovingAI ``.map`` or ``.scen``) is missing or invalid."""
+
+
 class OptionsError(InputError):
     """A command-line option or an options/config value is invalid."""
 

@@ -1,7 +1,8 @@
 """Building geometry as trimesh meshes, in the world frame (or an obstacle's own frame).
 
 Walls are boxes along their segment, extended by half their thickness at both ends so that corners close
-(a door gap therefore narrows by one wall thickness). Stairs are solid blocks, one per step.
+(a door gap therefore narrows by one wall thickness), unless a wall has ``extend_ends=False``. Stairs are
+solid blocks, one per step.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ def floor_mesh(world: World) -> trimesh.Trimesh:
 def wall_mesh(wall: Wall) -> trimesh.Trimesh:
     (ax, ay), (bx, by) = wall.start_xy, wall.end_xy
     yaw = math.atan2(by - ay, bx - ax)
-    length = wall.length_m + wall.thickness_m
+    length = wall.length_m + (wall.thickness_m if wall.extend_ends else 0.0)
     center = ((ax + bx) / 2, (ay + by) / 2, wall.height_m / 2)
     return _box((length, wall.thickness_m, wall.height_m), center, yaw)
 
@@ -80,7 +81,13 @@ def stairs_mesh(stairs: Stairs) -> trimesh.Trimesh:
         u = top_u + stairs.landing_m
         for i in range(stairs.steps):
             block(u + i * stairs.run_m, u + (i + 1) * stairs.run_m, (stairs.steps - i) * stairs.rise_m)
-    return trimesh.util.concatenate(parts)
+    return _concatenate(parts)
+
+
+def _concatenate(meshes: list[trimesh.Trimesh]) -> trimesh.Trimesh:
+    out = trimesh.util.concatenate(meshes)
+    assert isinstance(out, trimesh.Trimesh)
+    return out
 
 
 def stairs_height_at(stairs: Stairs, xy: np.ndarray) -> np.ndarray:
@@ -113,8 +120,8 @@ class BuildingMeshes:
 
 
 def build_meshes(world: World) -> BuildingMeshes:
-    walls = trimesh.util.concatenate([wall_mesh(w) for w in world.walls]) if world.walls else None
-    stairs = trimesh.util.concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
+    walls = _concatenate([wall_mesh(w) for w in world.walls]) if world.walls else None
+    stairs = _concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
     return BuildingMeshes(
         floor=floor_mesh(world),
         walls=walls,

@@ -11,14 +11,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from bipedsim.errors import WorldSpecError
+from bipedsim.errors import OptionsError, WorldSpecError
 from bipedsim.specio import SpecReader, join
 
 ShapeName = Literal["box", "cylinder"]
 
 TOP_KEYS = (
     "name", "version", "description", "size", "wall_height", "wall_thickness", "walls", "obstacles",
-    "stairs", "graph", "start", "goal",
+    "stairs", "graph", "start", "goal", "floorplan", "map_frame",
 )
 
 
@@ -31,12 +31,15 @@ class Wall:
         end_xy: (2,) segment end [m].
         thickness_m: full thickness across the segment [m].
         height_m: height of the wall top above the floor [m].
+        extend_ends: when True (the default) the box reaches half the thickness past both ends so corners
+            close; when False it spans exactly start..end (walls made from imported map rectangles).
     """
 
     start_xy: tuple[float, float]
     end_xy: tuple[float, float]
     thickness_m: float
     height_m: float
+    extend_ends: bool = True
 
     @property
     def length_m(self) -> float:
@@ -114,8 +117,60 @@ class Pose2D:
 
 
 @dataclass(frozen=True)
+class MapFrame:
+    """Pose of the world frame in an imported map's own frame (e.g. a ROS map's ``origin``).
+
+    ``map_xy = origin_xy + R(yaw_rad) @ world_xy``; the world frame is the map's grid, axis-aligned, with
+    its floor at ``(0, 0)..size`` (see :mod:`bipedsim.maps.occupancy`).
+    """
+
+    origin_xy: tuple[float, float]
+    yaw_rad: float = 0.0
+
+    def to_map(self, xy: Any) -> Any:
+        """World points (n, 2) float -> map frame (n, 2) float64 (numpy arrays)."""
+        import numpy as np
+
+        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+        q = np.asarray(xy, dtype=np.float64)
+        return np.stack([self.origin_xy[0] + c * q[..., 0] - s * q[..., 1],
+                         self.origin_xy[1] + s * q[..., 0] + c * q[..., 1]], axis=-1)
+
+    def to_world(self, xy: Any) -> Any:
+        """Map-frame points (n, 2) float -> world frame (n, 2) float64 (numpy arrays)."""
+        import numpy as np
+
+        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+        q = np.asarray(xy, dtype=np.float64)
+        dx, dy = q[..., 0] - self.origin_xy[0], q[..., 1] - self.origin_xy[1]
+        return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=-1)
+
+
+@dataclass(frozen=True)
+class FloorplanSpec:
+    """A world's ``floorplan`` key: walls imported from a map file.
+
+    Attributes:
+        kind: ``ros_map`` (map_server YAML) or ``movingai`` (``.map``).
+        path: the map file, resolved against the world file.
+        unknown: ``wall`` or ``free``: how cells of unknown occupancy are read (ROS maps).
+        cell_size_m: MovingAI: metres per cell (default 1). ROS: coarsen to this cell size, an integer
+            multiple of the map resolution (None: the map's own resolution).
+    """
+
+    kind: Literal["ros_map", "movingai"]
+    path: Path
+    unknown: Literal["wall", "free"] = "wall"
+    cell_size_m: float | None = None
+
+
+@dataclass(frozen=True)
 class World:
-    """A validated world. ``source`` is the file it was loaded from (None when built in code)."""
+    """A validated world. ``source`` is the file it was loaded from (None when built in code).
+
+    ``map_frame`` is set for worlds imported from a map that has a pose of its own; ``floorplan`` when the
+    walls came from a ``floorplan`` key.
+    """
 
     name: str
     size_xy: tuple[float, float]
@@ -129,6 +184,8 @@ class World:
     goal: Pose2D
     description: str = ""
     source: Path | None = None
+    map_frame: MapFrame | None = None
+    floorplan: FloorplanSpec | None = None
 
     @property
     def max_height_m(self) -> float:
@@ -156,12 +213,33 @@ def parse_world(r: SpecReader) -> World:
     if version != 1:
         r.fail("version", f"unsupported world format version {version!r} (this bipedsim reads version 1)")
     name = r.string(r.require(d, "name"), "name")
-    size = r.vector(r.require(d, "size"), "size", 2, positive=True)
     wall_h = r.number(d.get("wall_height", 2.5), "wall_height", positive=True)
     wall_t = r.number(d.get("wall_thickness", 0.2), "wall_thickness", positive=True)
+    floorplan = _floorplan(r, d["floorplan"]) if "floorplan" in d else None
+    plan_walls: tuple[Wall, ...] = ()
+    map_frame = _map_frame(r, d["map_frame"]) if "map_frame" in d else None
+    if floorplan is not None:
+        from bipedsim.maps.floorplan import load_floorplan_grid
 
-    walls = tuple(_wall(r, w, join("walls", i), wall_t, wall_h)
-                  for i, w in enumerate(r.sequence(d.get("walls", []) or [], "walls")))
+        if map_frame is not None:
+            r.fail("map_frame", "taken from the floorplan map; remove one of floorplan and map_frame")
+        try:
+            grid = load_floorplan_grid(floorplan)
+        except OptionsError as exc:
+            r.fail("floorplan.cell_size", str(exc))
+        plan_walls = grid.walls(wall_h)
+        map_frame = grid.frame if floorplan.kind == "ros_map" else None
+        if "size" in d:
+            size = r.vector(d["size"], "size", 2, positive=True)
+            if size[0] < grid.size_xy[0] - 1e-9 or size[1] < grid.size_xy[1] - 1e-9:
+                r.fail("size", f"smaller than the floorplan map ({grid.size_xy[0]:g}, {grid.size_xy[1]:g})")
+        else:
+            size = grid.size_xy
+    else:
+        size = r.vector(r.require(d, "size"), "size", 2, positive=True)
+
+    walls = plan_walls + tuple(_wall(r, w, join("walls", i), wall_t, wall_h)
+                               for i, w in enumerate(r.sequence(d.get("walls", []) or [], "walls")))
     obstacles = tuple(_obstacle(r, o, join("obstacles", i))
                       for i, o in enumerate(r.sequence(d.get("obstacles", []) or [], "obstacles")))
     ids = [o.id for o in obstacles if o.id is not None]
@@ -176,8 +254,31 @@ def parse_world(r: SpecReader) -> World:
     return World(
         name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
         obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
-        description=str(d.get("description", "")), source=r.path,
+        description=str(d.get("description", "")), source=r.path, map_frame=map_frame, floorplan=floorplan,
     )
+
+
+def _floorplan(r: SpecReader, f: Any) -> FloorplanSpec:
+    m = r.mapping(f, "floorplan", ("ros_map", "movingai", "unknown", "cell_size"))
+    kinds = [k for k in ("ros_map", "movingai") if k in m]
+    if len(kinds) != 1:
+        r.fail("floorplan", "needs exactly one of ros_map: PATH or movingai: PATH")
+    kind = kinds[0]
+    key = join("floorplan", kind)
+    path = r.resolve_path(m[kind], key)
+    if not path.is_file():
+        r.fail(key, f"map file not found: {path}")
+    unknown = r.string(m.get("unknown", "wall"), "floorplan.unknown", ("wall", "free"))
+    if "unknown" in m and kind != "ros_map":
+        r.fail("floorplan.unknown", "only a ros_map has unknown cells")
+    cell = r.number(m["cell_size"], "floorplan.cell_size", positive=True) if "cell_size" in m else None
+    return FloorplanSpec(kind, path, "free" if unknown == "free" else "wall", cell)  # type: ignore[arg-type]
+
+
+def _map_frame(r: SpecReader, f: Any) -> MapFrame:
+    m = r.mapping(f, "map_frame", ("origin", "yaw"))
+    origin = r.vector(r.require(m, "origin", "map_frame"), "map_frame.origin", 2)
+    return MapFrame(_xy(origin), r.number(m.get("yaw", 0.0), "map_frame.yaw"))
 
 
 def _xy(v: tuple[float, ...]) -> tuple[float, float]:
@@ -185,19 +286,21 @@ def _xy(v: tuple[float, ...]) -> tuple[float, float]:
 
 
 def _wall(r: SpecReader, w: Any, key: str, thickness: float, height: float) -> Wall:
+    extend = True
     if isinstance(w, list):
         if len(w) != 2:
             r.fail(key, f"short form is [from, to], got {len(w)} items")
         a, b = r.vector(w[0], join(key, 0), 2), r.vector(w[1], join(key, 1), 2)
     else:
-        m = r.mapping(w, key, ("from", "to", "thickness", "height"))
+        m = r.mapping(w, key, ("from", "to", "thickness", "height", "extend_ends"))
         a = r.vector(r.require(m, "from", key), join(key, "from"), 2)
         b = r.vector(r.require(m, "to", key), join(key, "to"), 2)
         thickness = r.number(m.get("thickness", thickness), join(key, "thickness"), positive=True)
         height = r.number(m.get("height", height), join(key, "height"), positive=True)
+        extend = r.boolean(m.get("extend_ends", True), join(key, "extend_ends"))
     if math.dist(a, b) <= 0:
         r.fail(key, "wall has zero length (from == to)")
-    return Wall(_xy(a), _xy(b), thickness, height)
+    return Wall(_xy(a), _xy(b), thickness, height, extend)
 
 
 def _obstacle(r: SpecReader, o: Any, key: str) -> Obstacle:
