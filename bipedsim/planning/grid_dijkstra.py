@@ -1,0 +1,246 @@
+"""Compiled kernels of the cost-to-go grid: exact 8-connected Dijkstra, clearance and coarsening.
+
+All kernels are numba-compiled with ``cache=True`` (first call compiles, about a second; later processes load
+the cache). They take plain arrays so that they can be tested against reference implementations.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+# 8-neighbourhood: (dy, dx); the first four are the straight moves.
+_DY = np.array([0, 0, 1, -1, 1, 1, -1, -1], dtype=np.int64)
+_DX = np.array([1, -1, 0, 0, 1, -1, 1, -1], dtype=np.int64)
+
+
+@numba.njit(cache=True)
+def _heap_push(heap_key: np.ndarray, heap_node: np.ndarray, pos: np.ndarray, size: int,
+               key: float, node: int) -> int:
+    """Insert ``node`` or decrease its key in an indexed binary min-heap; returns the new size."""
+    i = pos[node]
+    if i < 0:
+        i = size
+        size += 1
+    heap_key[i] = key
+    heap_node[i] = node
+    pos[node] = i
+    while i > 0:
+        parent = (i - 1) >> 1
+        if heap_key[parent] <= key:
+            break
+        heap_key[i] = heap_key[parent]
+        heap_node[i] = heap_node[parent]
+        pos[heap_node[i]] = i
+        i = parent
+    heap_key[i] = key
+    heap_node[i] = node
+    pos[node] = i
+    return size
+
+
+@numba.njit(cache=True)
+def _heap_pop(heap_key: np.ndarray, heap_node: np.ndarray, pos: np.ndarray, size: int) -> int:
+    """Remove the minimum of the heap (read it from ``heap_node[0]`` first); returns the new size."""
+    top = heap_node[0]
+    pos[top] = -2
+    size -= 1
+    if size == 0:
+        return size
+    key = heap_key[size]
+    node = heap_node[size]
+    i = 0
+    while True:
+        child = 2 * i + 1
+        if child >= size:
+            break
+        if child + 1 < size and heap_key[child + 1] < heap_key[child]:
+            child += 1
+        if heap_key[child] >= key:
+            break
+        heap_key[i] = heap_key[child]
+        heap_node[i] = heap_node[child]
+        pos[heap_node[i]] = i
+        i = child
+    heap_key[i] = key
+    heap_node[i] = node
+    pos[node] = i
+    return size
+
+
+@numba.njit(cache=True)
+def dijkstra_grid(passable: np.ndarray, weight: np.ndarray, straddle: np.ndarray, cross_penalty_m: float,
+                  cell_size_m: float, goal_iy: int, goal_ix: int) -> np.ndarray:
+    """Exact shortest-path cost from every cell to the goal cell on an 8-connected grid.
+
+    Edge ``u -> v`` between passable neighbours costs ``length * (weight[u] + weight[v]) / 2`` plus
+    ``cross_penalty_m / 2`` when exactly one of ``straddle[u]``, ``straddle[v]`` is set (so stepping across a
+    straddle band costs ``cross_penalty_m`` once); ``length`` is ``cell_size_m`` or ``sqrt(2) * cell_size_m``.
+    A diagonal move needs both cells it cuts past to be passable (no corner cutting). The goal cell is the
+    source even if it is not passable. Edge costs are symmetric, so this is also the cost to walk to the goal.
+
+    Args:
+        passable: (ny, nx) bool.
+        weight: (ny, nx) float64 cost per metre (>= 0) of each cell.
+        straddle: (ny, nx) bool, cells holding a low obstacle that is stepped over.
+        cross_penalty_m: extra cost [m] of one crossing of a straddle band.
+        cell_size_m: cell edge [m].
+        goal_iy, goal_ix: goal cell.
+
+    Returns:
+        (ny, nx) float64 cost-to-go [m]; ``inf`` where the goal cannot be reached.
+    """
+    ny, nx = passable.shape
+    n = ny * nx
+    dist = np.full(n, np.inf)
+    heap_key = np.empty(n, np.float64)
+    heap_node = np.empty(n, np.int64)
+    pos = np.full(n, -1, np.int64)
+    diag = math.sqrt(2.0) * cell_size_m
+    half_pen = 0.5 * cross_penalty_m
+    flat_pass = passable.ravel()
+    flat_w = weight.ravel()
+    flat_s = straddle.ravel()
+    g = goal_iy * nx + goal_ix
+    dist[g] = 0.0
+    size = _heap_push(heap_key, heap_node, pos, 0, 0.0, g)
+    while size > 0:
+        u = heap_node[0]
+        du = heap_key[0]
+        size = _heap_pop(heap_key, heap_node, pos, size)
+        uy = u // nx
+        ux = u - uy * nx
+        wu = flat_w[u]
+        su = flat_s[u]
+        for k in range(8):
+            vy = uy + _DY[k]
+            vx = ux + _DX[k]
+            if vy < 0 or vy >= ny or vx < 0 or vx >= nx:
+                continue
+            v = vy * nx + vx
+            if not flat_pass[v] or pos[v] == -2:
+                continue
+            if k >= 4:
+                if not flat_pass[uy * nx + vx] or not flat_pass[vy * nx + ux]:
+                    continue
+                length = diag
+            else:
+                length = cell_size_m
+            c = du + length * 0.5 * (wu + flat_w[v])
+            if su != flat_s[v]:
+                c += half_pen
+            if c < dist[v]:
+                dist[v] = c
+                size = _heap_push(heap_key, heap_node, pos, size, c, v)
+    return dist.reshape(ny, nx)
+
+
+@numba.njit(cache=True)
+def clearance_blocked(blocked: np.ndarray, fine_x0_m: float, fine_y0_m: float, fine_m: float,
+                      xs_m: np.ndarray, ys_m: np.ndarray, radius_m: float) -> np.ndarray:
+    """Which sample points lie within ``radius_m`` of the centre of a blocked fine cell (exact Euclidean).
+
+    A two-pass exact distance test, done only at the sample points: per fine row, the nearest blocked cell
+    to the left and right of each sample column; then, per sample point, the minimum over the fine rows
+    within the radius.
+
+    Args:
+        blocked: (fy, fx) bool fine cells; cell [j, i] has its centre at
+            ``(fine_x0_m + (i + 0.5) * fine_m, fine_y0_m + (j + 0.5) * fine_m)``.
+        fine_x0_m, fine_y0_m: world corner of fine cell [0, 0] [m].
+        fine_m: fine cell edge [m].
+        xs_m: (nx,) float64 world x of the sample columns; ys_m: (ny,) float64 world y of the sample rows.
+        radius_m: clearance radius [m].
+
+    Returns:
+        (ny, nx) bool, True where a blocked cell centre is closer than ``radius_m``.
+    """
+    fy, fx = blocked.shape
+    nx = xs_m.shape[0]
+    ny = ys_m.shape[0]
+    dx2 = np.full((fy, nx), np.inf)
+    left = np.empty(fx, np.int64)
+    right = np.empty(fx, np.int64)
+    col = np.empty(nx, np.int64)
+    for j in range(nx):
+        col[j] = int(math.floor((xs_m[j] - fine_x0_m) / fine_m))
+    for r in range(fy):
+        last = -1
+        any_blocked = False
+        for i in range(fx):
+            if blocked[r, i]:
+                last = i
+                any_blocked = True
+            left[i] = last
+        if not any_blocked:
+            continue
+        nxt = -1
+        for i in range(fx - 1, -1, -1):
+            if blocked[r, i]:
+                nxt = i
+            right[i] = nxt
+        for j in range(nx):
+            cc = min(max(col[j], 0), fx - 1)
+            best = np.inf
+            for k in (left[cc], right[cc]):
+                if k >= 0:
+                    d = xs_m[j] - (fine_x0_m + (k + 0.5) * fine_m)
+                    best = min(best, d * d)
+            dx2[r, j] = best
+    out = np.zeros((ny, nx), np.bool_)
+    r2 = radius_m * radius_m
+    for i in range(ny):
+        y = ys_m[i]
+        r0 = max(int(math.floor((y - radius_m - fine_y0_m) / fine_m - 0.5)), 0)
+        r1 = min(int(math.ceil((y + radius_m - fine_y0_m) / fine_m - 0.5)), fy - 1)
+        for r in range(r0, r1 + 1):
+            dy = fine_y0_m + (r + 0.5) * fine_m - y
+            dy2 = dy * dy
+            if dy2 >= r2:
+                continue
+            for j in range(nx):
+                if not out[i, j] and dy2 + dx2[r, j] < r2:
+                    out[i, j] = True
+    return out
+
+
+@numba.njit(cache=True)
+def coarsen_flags(unknown: np.ndarray, straddle: np.ndarray, fine_x0_m: float, fine_y0_m: float,
+                  fine_m: float, x0_m: float, y0_m: float, cell_m: float, ny: int,
+                  nx: int) -> tuple[np.ndarray, np.ndarray]:
+    """Aggregate fine flags into coarse cells: each fine cell belongs to the coarse cell holding its centre.
+
+    Args:
+        unknown, straddle: (fy, fx) bool fine flags.
+        fine_x0_m, fine_y0_m, fine_m: fine grid corner and cell edge [m].
+        x0_m, y0_m, cell_m: coarse grid corner and cell edge [m]; ny, nx: coarse grid shape.
+
+    Returns:
+        unknown_fraction: (ny, nx) float64 share of the cell's fine cells that are unknown (1 where it holds
+            none); any_straddle: (ny, nx) bool, the cell holds at least one straddle fine cell.
+    """
+    fy, fx = unknown.shape
+    count = np.zeros((ny, nx), np.int64)
+    n_unknown = np.zeros((ny, nx), np.int64)
+    any_straddle = np.zeros((ny, nx), np.bool_)
+    for r in range(fy):
+        iy = int(math.floor((fine_y0_m + (r + 0.5) * fine_m - y0_m) / cell_m))
+        if iy < 0 or iy >= ny:
+            continue
+        for i in range(fx):
+            ix = int(math.floor((fine_x0_m + (i + 0.5) * fine_m - x0_m) / cell_m))
+            if ix < 0 or ix >= nx:
+                continue
+            count[iy, ix] += 1
+            if unknown[r, i]:
+                n_unknown[iy, ix] += 1
+            if straddle[r, i]:
+                any_straddle[iy, ix] = True
+    frac = np.ones((ny, nx), np.float64)
+    for iy in range(ny):
+        for ix in range(nx):
+            if count[iy, ix] > 0:
+                frac[iy, ix] = n_unknown[iy, ix] / count[iy, ix]
+    return frac, any_straddle
