@@ -1,0 +1,288 @@
+"""The kinematic URDF biped: placed footstep by footstep, joints set directly, no dynamics.
+
+The robot (``robots/biped.urdf``) is loaded into a PyBullet client with a fixed base; every pose is set with
+``resetBasePositionAndOrientation`` and ``resetJointState`` (``stepSimulation`` is never called). The URDF
+has no collision shapes, so the raycast sensor never sees the robot.
+
+Typical use::
+
+    biped = KinematicBiped(scene.client, robot)
+    biped.set_stance(left_foothold, right_foothold)
+    for pose in biped.step_poses("right", left_foothold, next_left, heightmap, n_frames=12):
+        biped.apply(pose)   # render a frame here
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pybullet as p
+
+from bipedsim.errors import RobotSpecError
+from bipedsim.robot.footpose import FootPose, as_foot_pose, wrap_angle
+from bipedsim.robot.leg_ik import LEG_JOINTS, SIDES, leg_inverse_kinematics, rot_z
+from bipedsim.robot.spec import RobotSpec
+from bipedsim.robot.swing import (
+    PelvisConfig,
+    SwingConfig,
+    SwingTrajectory,
+    pelvis_trajectory,
+    standing_pelvis,
+    swing_trajectory,
+)
+from bipedsim.sensing.heightmap import HeightMap
+
+log = logging.getLogger(__name__)
+
+#: Elbow bend of the relaxed arms [rad] (negative bends the forearm forward).
+ELBOW_REST_RAD = -0.35
+
+
+@dataclass(frozen=True)
+class BipedPose:
+    """One configuration of the whole robot.
+
+    Attributes:
+        position_pelvis_in_world: (3,) float64 pelvis frame origin (midway between the hip joints) [m].
+        yaw_pelvis_rad: pelvis yaw [rad]; the pelvis stays upright.
+        joint_angles_rad: URDF joint name -> angle [rad], for all leg and arm joints.
+        feet: ``"left"``/``"right"`` -> the sole pose the legs were solved for.
+        phase: phase of the step in [0, 1] (1 for a standing pose).
+        reachable: False if a leg could not reach its sole target (it then falls short).
+    """
+
+    position_pelvis_in_world: np.ndarray
+    yaw_pelvis_rad: float
+    joint_angles_rad: dict[str, float]
+    feet: dict[str, FootPose]
+    phase: float = 1.0
+    reachable: bool = True
+
+
+def _quat_yaw(yaw_rad: float) -> tuple[float, float, float, float]:
+    return (0.0, 0.0, math.sin(yaw_rad / 2), math.cos(yaw_rad / 2))
+
+
+def _side_name(value: Any) -> str | None:
+    if value is None:
+        return None
+    v = getattr(value, "value", value)
+    v = getattr(v, "name", v) if not isinstance(v, str) else v
+    s = str(v).lower()
+    return s if s in SIDES else None
+
+
+@dataclass
+class KinematicBiped:
+    """The URDF biped in a PyBullet client.
+
+    Attributes:
+        client: PyBullet physics client id.
+        robot: the robot description (URDF path, leg geometry, foot size, step-over height).
+        swing_config: swing-foot settings.
+        pelvis_config: pelvis settings.
+        arm_swing_rad_per_m: shoulder pitch per metre of fore-aft foot separation (arms swing opposite
+            to the legs).
+        body_id: the robot's PyBullet body id (set on construction).
+        footholds: where the feet are planned to stand after the last ``set_stance`` / ``step_poses``.
+    """
+
+    client: int
+    robot: RobotSpec
+    swing_config: SwingConfig = field(default_factory=SwingConfig)
+    pelvis_config: PelvisConfig = field(default_factory=PelvisConfig)
+    arm_swing_rad_per_m: float = 1.0
+    body_id: int = field(init=False, default=-1)
+    footholds: dict[str, FootPose] = field(init=False, default_factory=dict)
+    _joint_index: dict[str, int] = field(init=False, default_factory=dict)
+    _link_index: dict[str, int] = field(init=False, default_factory=dict)
+    joint_limits_rad: dict[str, tuple[float, float]] = field(init=False, default_factory=dict)
+
+    def __post_init__(self) -> None:
+        path = self.robot.urdf_path
+        if not path.is_file():
+            raise RobotSpecError(str(self.robot.source or path), "urdf", f"URDF file not found: {path}")
+        self.body_id = p.loadURDF(str(path), basePosition=(0.0, 0.0, 1.0), useFixedBase=True,
+                                  physicsClientId=self.client)
+        for j in range(p.getNumJoints(self.body_id, physicsClientId=self.client)):
+            info = p.getJointInfo(self.body_id, j, physicsClientId=self.client)
+            name, kind, child = info[1].decode(), info[2], info[12].decode()
+            self._link_index[child] = j
+            if kind == p.JOINT_REVOLUTE:
+                self._joint_index[name] = j
+                self.joint_limits_rad[name] = (float(info[8]), float(info[9]))
+        self._check_geometry()
+
+    def _check_geometry(self) -> None:
+        """The URDF's leg offsets must match the robot description's leg geometry (1 mm)."""
+        g = self.robot.legs
+        expected = {"left_hip_yaw": (0.0, g.hip_width_m / 2, 0.0), "left_knee": (0.0, 0.0, -g.thigh_m),
+                    "left_ankle_pitch": (0.0, 0.0, -g.shin_m), "left_sole_fixed": (0.0, 0.0, -g.ankle_height_m),
+                    "right_hip_yaw": (0.0, -g.hip_width_m / 2, 0.0)}
+        names = {p.getJointInfo(self.body_id, j, physicsClientId=self.client)[1].decode(): j
+                 for j in range(p.getNumJoints(self.body_id, physicsClientId=self.client))}
+        for name, xyz in expected.items():
+            if name not in names:
+                raise RobotSpecError(str(self.robot.urdf_path), name, "joint missing from the URDF")
+            got = p.getJointInfo(self.body_id, names[name], physicsClientId=self.client)[14]
+            if np.max(np.abs(np.asarray(got) - np.asarray(xyz))) > 1e-3:
+                raise RobotSpecError(str(self.robot.urdf_path), name,
+                                     f"joint offset {tuple(got)} does not match the leg geometry {xyz}")
+        for side in SIDES:
+            for j in LEG_JOINTS:
+                if f"{side}_{j}" not in self._joint_index:
+                    raise RobotSpecError(str(self.robot.urdf_path), f"{side}_{j}", "joint missing from the URDF")
+
+    # ----------------------------------------------------------------------------------------- poses
+
+    def solve(self, position_pelvis_in_world: np.ndarray, yaw_pelvis_rad: float, feet: dict[str, FootPose],
+              phase: float = 1.0) -> BipedPose:
+        """Whole-robot pose for a pelvis pose and two sole poses (leg IK, arm swing)."""
+        r_pelvis = rot_z(yaw_pelvis_rad)
+        angles: dict[str, float] = {}
+        reachable = True
+        x_in_pelvis = {}
+        for side in SIDES:
+            foot = feet[side]
+            res = leg_inverse_kinematics(self.robot.legs, side, position_pelvis_in_world, r_pelvis,
+                                         foot.position_in_world, rot_z(foot.yaw_rad))
+            reachable &= res.reachable
+            for name, q in zip(LEG_JOINTS, res.angles_rad, strict=True):
+                angles[f"{side}_{name}"] = float(q)
+            x_in_pelvis[side] = float((r_pelvis.T @ (foot.position_in_world - position_pelvis_in_world))[0])
+        swing = self.arm_swing_rad_per_m * (x_in_pelvis["left"] - x_in_pelvis["right"])
+        for side, sign in (("left", 1.0), ("right", -1.0)):
+            if f"{side}_shoulder_pitch" in self._joint_index:
+                angles[f"{side}_shoulder_pitch"] = float(np.clip(sign * swing, -0.6, 0.6))
+            if f"{side}_elbow" in self._joint_index:
+                angles[f"{side}_elbow"] = ELBOW_REST_RAD - 0.3 * abs(swing)
+        if not reachable:
+            log.debug("pose at phase %.2f: a leg cannot reach its sole target", phase)
+        return BipedPose(np.asarray(position_pelvis_in_world, dtype=np.float64).copy(), float(yaw_pelvis_rad),
+                         angles, dict(feet), float(phase), bool(reachable))
+
+    def stance_pose(self, left: Any, right: Any) -> BipedPose:
+        """Standing pose on two footholds (``(x, y, z, yaw)`` or objects with ``x_m, y_m, z_m, yaw_rad``)."""
+        feet = {"left": as_foot_pose(left), "right": as_foot_pose(right)}
+        position, yaw = standing_pelvis(feet["left"], feet["right"], self.robot.legs, self.pelvis_config)
+        return self.solve(position, yaw, feet)
+
+    def set_stance(self, left: Any, right: Any) -> BipedPose:
+        """Stand on two footholds: compute, apply and remember the pose."""
+        pose = self.stance_pose(left, right)
+        self.footholds = dict(pose.feet)
+        self.apply(pose)
+        return pose
+
+    def _resolve_stance(self, stance_foot: Any, swing_to: FootPose, swing_to_raw: Any) -> tuple[str, FootPose]:
+        side = _side_name(stance_foot) if isinstance(stance_foot, str) else None
+        if side is not None:
+            if side not in self.footholds:
+                raise ValueError("step_poses with a side name needs set_stance first")
+            return side, self.footholds[side]
+        stance = as_foot_pose(stance_foot)
+        side = _side_name(getattr(stance_foot, "side", None))
+        if side is None:
+            other = _side_name(getattr(swing_to_raw, "side", None))
+            if other is not None:
+                side = "right" if other == "left" else "left"
+        if side is None:  # the swing foot lands to the stance foot's left -> the stance foot is the right one
+            d = np.array([swing_to.x_m - stance.x_m, swing_to.y_m - stance.y_m])
+            lateral = -math.sin(stance.yaw_rad) * d[0] + math.cos(stance.yaw_rad) * d[1]
+            side = "right" if lateral > 0 else "left"
+        return side, stance
+
+    def swing_trajectory(self, swing_from: Any, swing_to: Any, heightmap: HeightMap | None,
+                         phase: np.ndarray) -> SwingTrajectory:
+        """The swing foot's trajectory between two footholds (see :func:`bipedsim.robot.swing.swing_trajectory`)."""
+        return swing_trajectory(as_foot_pose(swing_from), as_foot_pose(swing_to), heightmap,
+                                self.robot.step_over_height_m, self.robot.foot_length_m, self.robot.foot_width_m,
+                                phase, self.swing_config)
+
+    def step_poses(self, stance_foot: Any, swing_from: Any, swing_to: Any, heightmap: HeightMap | None = None,
+                   n_frames: int = 12) -> list[BipedPose]:
+        """Poses of one step: the swing foot travels from ``swing_from`` to ``swing_to`` over the terrain.
+
+        Args:
+            stance_foot: the planted foot: a side name (``"left"``/``"right"``, its pose taken from
+                ``footholds``) or a foothold. A foothold's side comes from its ``side`` attribute, else from
+                ``swing_to.side``, else from geometry (the swing foot lands on the stance foot's left or right).
+            swing_from: where the swing foot starts.
+            swing_to: where it lands.
+            heightmap: terrain the swing must clear (ground truth or sensed); None for a bare floor.
+            n_frames: number of poses; they sit at phases ``(i + 1) / n_frames``, so the last one is the
+                standing pose on the new footholds and the first is one frame after the step's start.
+
+        Returns:
+            ``n_frames`` poses; ``footholds`` is updated to the new stance.
+        """
+        if n_frames < 1:
+            raise ValueError(f"n_frames must be at least 1, got {n_frames}")
+        to = as_foot_pose(swing_to)
+        start = as_foot_pose(swing_from)
+        stance_side, stance = self._resolve_stance(stance_foot, to, swing_to)
+        swing_side = "right" if stance_side == "left" else "left"
+        phase = np.arange(1, n_frames + 1, dtype=np.float64) / n_frames
+        traj = self.swing_trajectory(start, to, heightmap, phase)
+        pelvis_xyz, pelvis_yaw = pelvis_trajectory(stance, stance_side, start, to, traj, self.robot.legs,
+                                                   self.pelvis_config)
+        poses = []
+        for i in range(n_frames):
+            if i == n_frames - 1:
+                swing_pose = to
+            else:
+                x, y, z = traj.position_sole_in_world[i]
+                swing_pose = FootPose(float(x), float(y), float(z), float(wrap_angle(traj.yaw_rad[i])))
+            feet = {stance_side: stance, swing_side: swing_pose}
+            poses.append(self.solve(pelvis_xyz[i], float(pelvis_yaw[i]), feet, float(phase[i])))
+        self.footholds = {stance_side: stance, swing_side: to}
+        return poses
+
+    # ------------------------------------------------------------------------------------- PyBullet
+
+    def apply(self, pose: BipedPose) -> None:
+        """Set the URDF to ``pose`` (base pose and joint angles); rays and cameras see it at once."""
+        p.resetBasePositionAndOrientation(self.body_id, pose.position_pelvis_in_world.tolist(),
+                                          _quat_yaw(pose.yaw_pelvis_rad), physicsClientId=self.client)
+        for name, q in pose.joint_angles_rad.items():
+            p.resetJointState(self.body_id, self._joint_index[name], q, physicsClientId=self.client)
+
+    def joint_angles_rad(self) -> dict[str, float]:
+        """Current angle of every revolute joint, read back from PyBullet [rad]."""
+        return {name: float(p.getJointState(self.body_id, j, physicsClientId=self.client)[0])
+                for name, j in self._joint_index.items()}
+
+    def link_pose_in_world(self, link_name: str) -> tuple[np.ndarray, np.ndarray]:
+        """``(position (3,), quaternion xyzw (4,))`` of a URDF link frame, from PyBullet's forward kinematics."""
+        st = p.getLinkState(self.body_id, self._link_index[link_name], computeForwardKinematics=True,
+                            physicsClientId=self.client)
+        return np.asarray(st[4], dtype=np.float64), np.asarray(st[5], dtype=np.float64)
+
+    def foot_pose_in_world(self, side: str) -> tuple[np.ndarray, float]:
+        """Sole centre ``(xyz (3,), yaw_rad)`` of a foot, read from the URDF's ``<side>_sole`` link."""
+        xyz, quat = self.link_pose_in_world(f"{side}_sole")
+        return xyz, _yaw_of(quat)
+
+    def foot_tilt_rad(self, side: str) -> float:
+        """Angle between the sole's normal and +z [rad] (0 for a flat foot)."""
+        _, quat = self.link_pose_in_world(f"{side}_sole")
+        m = np.asarray(p.getMatrixFromQuaternion(quat.tolist()), dtype=np.float64).reshape(3, 3)
+        return float(np.arccos(np.clip(m[2, 2], -1.0, 1.0)))
+
+    def sensor_pose_in_world(self) -> tuple[np.ndarray, float]:
+        """Position ``(3,)`` [m] and yaw [rad] of the head's ``sensor`` link."""
+        xyz, quat = self.link_pose_in_world("sensor")
+        return xyz, _yaw_of(quat)
+
+    def remove(self) -> None:
+        """Remove the robot's body from the client."""
+        p.removeBody(self.body_id, physicsClientId=self.client)
+
+
+def _yaw_of(quat_xyzw: np.ndarray) -> float:
+    x, y, z, w = (float(v) for v in quat_xyzw)
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
