@@ -225,3 +225,18 @@ def test_goal_outside_region_raises(robot: RobotSpec) -> None:
         p.compute(hm, (2.5, 1.0), region_xy=(0.0, 0.0, 1.0, 1.0))
     r = p.compute(hm, (0.5, 0.5), region_xy=(0.0, 0.0, 1.0, 1.0))
     assert r.values_m.shape == (10, 10)
+
+
+def test_square_opening_matches_brute_force() -> None:
+    from bipedsim.planning.grid_dijkstra import square_opening
+
+    rng = np.random.default_rng(1)
+    for _ in range(30):
+        m = rng.random((int(rng.integers(5, 40)), int(rng.integers(5, 40)))) < rng.uniform(0.5, 0.95)
+        k = int(rng.integers(1, 7))
+        ref = np.zeros_like(m)
+        for r in range(m.shape[0] - k + 1):
+            for i in range(m.shape[1] - k + 1):
+                if m[r:r + k, i:i + k].all():
+                    ref[r:r + k, i:i + k] = True
+        assert np.array_equal(square_opening(m, k), ref)

@@ -51,10 +51,10 @@ import numpy as np
 from scipy import ndimage
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.grid_dijkstra import clearance_blocked, coarsen_flags, dijkstra_grid
+from bipedsim.planning.grid_dijkstra import clearance_blocked, coarsen_flags, dijkstra_grid, fine_rules
 from bipedsim.planning.heuristic import HeuristicGrid
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 
 log = logging.getLogger(__name__)
 
@@ -367,22 +367,13 @@ class CostToGoPlanner:
     def _fine_rules(self, heights: np.ndarray, state: np.ndarray, f: float) -> tuple[np.ndarray, np.ndarray]:
         """Blocked and straddle fine cells (rules in the module doc); both (fy, fx) bool."""
         cfg = self.config
-        surface = state == SURFACE
-        floor_src = np.where(surface, heights, np.float32(np.inf)).astype(np.float32)
+        floor_src = np.where(state == SURFACE, heights, np.float32(np.inf)).astype(np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
         floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
-        floor = np.where(np.isfinite(floor), floor, heights)
-        relief = np.where(surface, heights - floor, np.float32(0.0))
-        raised = relief > cfg.raised_tolerance_m
         k = int(round(self.straddle_width_m / f)) + 1
-        if k > 1:
-            eroded = ndimage.minimum_filter(raised.view(np.uint8), size=k, mode="constant", cval=0)
-            wide = ndimage.maximum_filter(eroded, size=k, mode="constant", cval=0).astype(bool)
-        else:
-            wide = raised
-        narrow = raised & ~wide
-        straddle = narrow & (relief <= self.robot.step_over_height_m)
-        blocked = (state == SIDE) | (~straddle & (narrow | (relief > self.robot.max_step_up_m)))
+        blocked, straddle = fine_rules(np.ascontiguousarray(heights, np.float32), np.ascontiguousarray(state),
+                                       floor, float(cfg.raised_tolerance_m), k,
+                                       float(self.robot.step_over_height_m), float(self.robot.max_step_up_m))
         return blocked, straddle
 
     def _window_update(self, hm: HeightMap, old: TerrainClasses,

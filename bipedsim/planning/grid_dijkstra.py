@@ -244,3 +244,90 @@ def coarsen_flags(unknown: np.ndarray, straddle: np.ndarray, fine_x0_m: float, f
             if count[iy, ix] > 0:
                 frac[iy, ix] = n_unknown[iy, ix] / count[iy, ix]
     return frac, any_straddle
+
+
+@numba.njit(cache=True)
+def square_opening(mask: np.ndarray, k: int) -> np.ndarray:
+    """Binary opening by a ``k x k`` square: the union of all ``k x k`` squares lying inside ``mask``.
+
+    Squares must lie inside the array. Four O(n) run-length passes.
+
+    Args:
+        mask: (fy, fx) bool.
+        k: square side in cells (>= 1).
+
+    Returns:
+        (fy, fx) bool.
+    """
+    fy, fx = mask.shape
+    out = np.zeros((fy, fx), np.bool_)
+    if k <= 1:
+        out[:, :] = mask
+        return out
+    if k > fy or k > fx:
+        return out
+    # anchored[r, i]: the square with top-left corner (r, i) lies inside the mask.
+    hrun = np.zeros((fy, fx), np.int32)
+    for r in range(fy):
+        run = 0
+        for i in range(fx - 1, -1, -1):
+            run = run + 1 if mask[r, i] else 0
+            hrun[r, i] = run
+    anchored = np.zeros((fy, fx), np.bool_)
+    vrun = np.zeros(fx, np.int32)
+    for r in range(fy - 1, -1, -1):
+        for i in range(fx):
+            vrun[i] = vrun[i] + 1 if hrun[r, i] >= k else 0
+            anchored[r, i] = vrun[i] >= k
+    # Dilate back: cell (r, i) is covered when an anchor lies in [r-k+1, r] x [i-k+1, i].
+    last_row = np.full(fx, -(1 << 30), np.int64)
+    for r in range(fy):
+        for i in range(fx):
+            if anchored[r, i]:
+                last_row[i] = r
+        last_col = -(1 << 30)
+        for i in range(fx):
+            if r - last_row[i] < k:
+                last_col = i
+            out[r, i] = i - last_col < k
+    return out
+
+
+@numba.njit(cache=True)
+def fine_rules(heights: np.ndarray, state: np.ndarray, floor: np.ndarray, raised_tolerance_m: float,
+               k: int, step_over_height_m: float, max_step_up_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Blocked and straddle fine cells from heights and the local floor (rules in ``costtogo``'s module doc).
+
+    Args:
+        heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 UNKNOWN=0 / SURFACE=1 / SIDE=2.
+        floor: (fy, fx) float32 local floor height [m] (``inf`` where no surface is near).
+        raised_tolerance_m: relief below which a cell is floor [m].
+        k: side of the square [cells] a raised region must contain to be wide (not straddlable).
+        step_over_height_m, max_step_up_m: the robot's limits [m].
+
+    Returns:
+        blocked, straddle: (fy, fx) bool.
+    """
+    fy, fx = heights.shape
+    relief = np.zeros((fy, fx), np.float32)
+    raised = np.zeros((fy, fx), np.bool_)
+    for r in range(fy):
+        for i in range(fx):
+            if state[r, i] == 1 and np.isfinite(floor[r, i]):
+                rel = heights[r, i] - floor[r, i]
+                relief[r, i] = rel
+                raised[r, i] = rel > raised_tolerance_m
+    wide = square_opening(raised, k)
+    blocked = np.zeros((fy, fx), np.bool_)
+    straddle = np.zeros((fy, fx), np.bool_)
+    for r in range(fy):
+        for i in range(fx):
+            if state[r, i] == 2:
+                blocked[r, i] = True
+                continue
+            narrow = raised[r, i] and not wide[r, i]
+            if narrow and relief[r, i] <= step_over_height_m:
+                straddle[r, i] = True
+            elif narrow or relief[r, i] > max_step_up_m:
+                blocked[r, i] = True
+    return blocked, straddle
