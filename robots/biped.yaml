@@ -11,22 +11,23 @@ step_over_height: 0.12                # swing clearance: terrain swept by the sw
 body_radius: 0.25                     # footprint of the body for the mid-tier planner
 legs: {hip_width: 0.18, thigh: 0.30, shin: 0.30, ankle_height: 0.05}
 footsteps:
-  - {dx: 0.00, dy: 0.18, dyaw: 0.0, cost: 0.10}    # close the feet
-  - {dx: 0.10, dy: 0.18, dyaw: 0.0, cost: 0.15}    # short
-  - {dx: 0.20, dy: 0.18, dyaw: 0.0, cost: 0.25}
-  - {dx: 0.30, dy: 0.18, dyaw: 0.0, cost: 0.35}
-  - {dx: 0.40, dy: 0.18, dyaw: 0.0, cost: 0.47}    # long: clears a 0.1 m wide obstacle between the feet
-  - {dx: -0.10, dy: 0.18, dyaw: 0.0, cost: 0.25}   # back
-  - {dx: 0.00, dy: 0.14, dyaw: 0.0, cost: 0.12}    # side in
-  - {dx: 0.00, dy: 0.26, dyaw: 0.0, cost: 0.20}    # side out
-  - {dx: 0.00, dy: 0.34, dyaw: 0.0, cost: 0.30}
-  - {dx: 0.20, dy: 0.26, dyaw: 0.0, cost: 0.35}    # diagonal
-  - {dx: 0.10, dy: 0.18, dyaw: 0.30, cost: 0.20}   # turning
-  - {dx: 0.20, dy: 0.20, dyaw: 0.30, cost: 0.30}
-  - {dx: 0.00, dy: 0.20, dyaw: 0.50, cost: 0.20}
-  - {dx: 0.05, dy: 0.22, dyaw: 0.70, cost: 0.30}
-  - {dx: 0.25, dy: 0.18, dyaw: 0.15, cost: 0.32}
-  - {dx: 0.35, dy: 0.20, dyaw: 0.20, cost: 0.44}
-  - {dx: 0.10, dy: 0.16, dyaw: -0.25, cost: 0.20}  # turning in
-  - {dx: 0.30, dy: 0.18, dyaw: -0.10, cost: 0.38}
-  - {dx: 0.00, dy: 0.16, dyaw: -0.35, cost: 0.22}
+  # On the planner's lattice (0.04 m, 16 yaw bins of 0.3927 rad) these values are exact for a straight stance.
+  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}    # close the feet
+  - {dx: 0.12, dy: 0.20, dyaw: 0.0, cost: 0.16}    # short
+  - {dx: 0.20, dy: 0.20, dyaw: 0.0, cost: 0.25}
+  - {dx: 0.32, dy: 0.20, dyaw: 0.0, cost: 0.37}
+  - {dx: 0.40, dy: 0.20, dyaw: 0.0, cost: 0.47}    # long: clears a 0.1 m wide obstacle between the feet
+  - {dx: -0.12, dy: 0.20, dyaw: 0.0, cost: 0.28}   # back
+  - {dx: 0.00, dy: 0.16, dyaw: 0.0, cost: 0.12}    # side in
+  - {dx: 0.00, dy: 0.28, dyaw: 0.0, cost: 0.20}    # side out
+  - {dx: 0.00, dy: 0.36, dyaw: 0.0, cost: 0.30}
+  - {dx: 0.20, dy: 0.28, dyaw: 0.0, cost: 0.35}    # diagonal
+  - {dx: 0.12, dy: 0.20, dyaw: 0.3927, cost: 0.20}   # turning out
+  - {dx: 0.20, dy: 0.20, dyaw: 0.3927, cost: 0.30}
+  - {dx: 0.00, dy: 0.20, dyaw: 0.3927, cost: 0.18}
+  - {dx: 0.04, dy: 0.24, dyaw: 0.7854, cost: 0.30}
+  - {dx: 0.28, dy: 0.20, dyaw: 0.3927, cost: 0.36}
+  - {dx: 0.12, dy: 0.16, dyaw: -0.3927, cost: 0.22}  # turning in
+  - {dx: 0.28, dy: 0.20, dyaw: -0.3927, cost: 0.40}
+  - {dx: 0.00, dy: 0.16, dyaw: -0.3927, cost: 0.20}
+  - {dx: 0.00, dy: 0.20, dyaw: -0.7854, cost: 0.30}
