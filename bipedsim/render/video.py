@@ -1,0 +1,281 @@
+"""Offscreen video of a run: render the client each frame, draw the heads-up line, stream to H.264.
+
+Use::
+
+    recorder = VideoRecorder(client, VideoConfig(), "run.mp4")
+    recorder.check()                      # RendererError now, before any planning, if this cannot work
+    try:
+        for each rendered frame:          # after posing the robot
+            recorder.frame(OverlayState(...))
+    finally:
+        recorder.close()                  # always leaves a playable mp4 of the frames so far
+
+Frames go straight to imageio-ffmpeg's bundled ffmpeg through ``imageio.get_writer(...).append_data``; no list
+of frames is kept, so memory stays flat however long the run.
+"""
+
+from __future__ import annotations
+
+import logging
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+
+from bipedsim.errors import OptionsError, RendererError
+from bipedsim.render.camera import CAMERA_MODES, CameraRig, FollowCameraConfig, ray_clearance
+from bipedsim.render.hud import HudStyle, draw_hud
+from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState, OverlayStyle
+from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
+
+log = logging.getLogger(__name__)
+
+BoundsXY = tuple[tuple[float, float], tuple[float, float]]
+
+
+@dataclass(frozen=True)
+class VideoConfig:
+    """Settings of a video.
+
+    Attributes:
+        width, height: frame size [px]; multiples of 16 (H.264 macro blocks).
+        fps: frames per second of the video.
+        camera: ``follow`` (trailing the robot), ``overhead`` (the whole building, or a zoomed region
+            around the robot with ``overhead_zoom_m``) or ``both`` (follow with an overhead inset).
+        renderer: ``egl``, ``tiny`` or ``auto``.
+        frames_per_step: frames the executive renders per footstep (swing arc and pelvis motion).
+        codec: ffmpeg video codec.
+        quality: imageio's 0..10 quality scale (10 = best, largest).
+        shadows: cast shadows (about 1.7x the render time on TinyRenderer).
+        overhead_zoom_m: half size of the square region shown by the overhead view around the robot
+            (None: the whole building).
+        follow: the trailing camera's settings.
+    """
+
+    width: int = 1280
+    height: int = 720
+    fps: int = 30
+    camera: str = "follow"
+    renderer: str = "auto"
+    frames_per_step: int = 8
+    codec: str = "libx264"
+    quality: float = 7.0
+    shadows: bool = False
+    overhead_zoom_m: float | None = None
+    follow: FollowCameraConfig = FollowCameraConfig()
+
+    def __post_init__(self) -> None:
+        for name in ("width", "height"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or v < 16 or v % 16:
+                raise OptionsError(f"video {name} {v!r} must be a positive multiple of 16 (e.g. 1280x720)")
+        if not isinstance(self.fps, int) or not 1 <= self.fps <= 240:
+            raise OptionsError(f"video fps {self.fps!r} must be an integer in 1..240")
+        if self.camera not in CAMERA_MODES:
+            raise OptionsError(f"camera {self.camera!r} is not one of {', '.join(CAMERA_MODES)}")
+        if self.renderer not in RENDERER_CHOICES:
+            raise OptionsError(f"renderer {self.renderer!r} is not one of {', '.join(RENDERER_CHOICES)}")
+        if not isinstance(self.frames_per_step, int) or self.frames_per_step < 1:
+            raise OptionsError(f"frames per step {self.frames_per_step!r} must be an integer >= 1")
+        if not 0 <= self.quality <= 10:
+            raise OptionsError(f"video quality {self.quality} is out of 0..10")
+        if self.overhead_zoom_m is not None and self.overhead_zoom_m <= 0:
+            raise OptionsError("overhead zoom must be positive")
+        if not self.codec:
+            raise OptionsError("video codec must not be empty")
+
+
+def client_bounds_xy(client: int) -> BoundsXY:
+    """Extent in x, y of every body in ``client`` (overlay bodies parked under the floor excluded)."""
+    lo = np.full(2, np.inf)
+    hi = np.full(2, -np.inf)
+    for i in range(p.getNumBodies(physicsClientId=client)):
+        body = p.getBodyUniqueId(i, physicsClientId=client)
+        amin, amax = p.getAABB(body, -1, physicsClientId=client)
+        if amax[2] < PARK_XYZ[2] + 10 or amin[2] > amax[2]:
+            continue
+        lo = np.minimum(lo, amin[:2])
+        hi = np.maximum(hi, amax[:2])
+    if not np.all(np.isfinite(lo)) or np.any(hi - lo <= 0):
+        return (-5.0, -5.0), (5.0, 5.0)
+    return (float(lo[0]), float(lo[1])), (float(hi[0]), float(hi[1]))
+
+
+def check_encoder(codec: str) -> None:
+    """Encode two tiny frames with ``codec`` through imageio-ffmpeg's bundled ffmpeg.
+
+    Raises:
+        RendererError: ffmpeg is missing or cannot encode with ``codec``.
+    """
+    try:
+        import imageio_ffmpeg
+
+        imageio_ffmpeg.get_ffmpeg_exe()
+    except (ImportError, RuntimeError) as exc:
+        raise RendererError(f"video encoder: ffmpeg not found ({exc}); pip install imageio-ffmpeg") from exc
+    with tempfile.TemporaryDirectory(prefix="bipedsim-enc-") as tmp:
+        target = Path(tmp) / "probe.mp4"
+        try:
+            gen = imageio_ffmpeg.write_frames(str(target), (16, 16), fps=1, codec=codec,
+                                              macro_block_size=16, ffmpeg_log_level="error")
+            gen.send(None)
+            for _ in range(2):
+                gen.send(np.zeros((16, 16, 3), np.uint8).tobytes())
+            gen.close()
+        except (OSError, RuntimeError, BrokenPipeError) as exc:
+            raise RendererError(f"video encoder: ffmpeg cannot encode with codec {codec!r}: "
+                                f"{str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}") from exc
+        if not target.is_file() or target.stat().st_size == 0:
+            raise RendererError(f"video encoder: ffmpeg wrote nothing with codec {codec!r}")
+
+
+class VideoRecorder:
+    """Renders frames of a PyBullet client with overlays and streams them to an mp4 file.
+
+    Args:
+        client: the PyBullet client holding the building and the robot.
+        config: video settings.
+        path: the mp4 file to write (its folder is created).
+        bounds_xy: the building's extent for the overhead view (default: every body's extent now).
+        overlay_style: sizes and colours of the overlays.
+        hud_style: look of the heads-up line.
+        renderer: a renderer opened on ``client`` before the building was loaded (needed for EGL, which does
+            not see bodies created before it); None: :meth:`check` opens one (EGL then only when the client
+            already has the plugin, else TinyRenderer in ``auto``).
+
+    Attributes:
+        frames_written: frames appended to the video so far.
+        render_time_s: total time spent rendering and drawing [s].
+        encode_time_s: total time spent handing frames to the encoder [s].
+        renderer: the resolved renderer once :meth:`check` ran (None before).
+    """
+
+    def __init__(self, client: int, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY | None = None,
+                 overlay_style: OverlayStyle | None = None, hud_style: HudStyle | None = None,
+                 renderer: Renderer | None = None) -> None:
+        self.client = client
+        self.config = config
+        self.path = Path(path)
+        self.bounds_xy = bounds_xy if bounds_xy is not None else client_bounds_xy(client)
+        self.overlay_style = overlay_style
+        self.hud_style = hud_style
+        self.rig = CameraRig(config.camera, config.width, config.height, self.bounds_xy, follow=config.follow,
+                             overhead_zoom_m=config.overhead_zoom_m, clearance=ray_clearance(client))
+        self.frames_written = 0
+        self.render_time_s = 0.0
+        self.encode_time_s = 0.0
+        self.renderer: Renderer | None = renderer
+        self.overlays: Overlays | None = None
+        self._writer: Any = None
+        self._last_state = OverlayState()
+        self._closed = False
+
+    def check(self) -> None:
+        """Verify that the encoder and the renderer work and open the output; call before planning starts.
+
+        Raises:
+            RendererError: the encoder or the renderer (as configured) is missing or failing, or the output
+                file cannot be opened.
+        """
+        if self._writer is not None:
+            return
+        if self._closed:
+            raise RendererError(f"video {self.path}: the recorder is closed")
+        check_encoder(self.config.codec)
+        renderer = self.renderer or Renderer.open(self.client, self.config.renderer, shadows=self.config.shadows)
+        try:
+            img = renderer.render(self.rig.viewports((0.0, 0.0), 0.0, 0.0)[0].view, 32, 32)
+        except p.error as exc:
+            renderer.close()
+            raise RendererError(f"renderer {renderer.name}: rendering failed ({exc})") from exc
+        if img.shape != (32, 32, 3):
+            renderer.close()
+            raise RendererError(f"renderer {renderer.name}: unexpected image shape {img.shape}")
+        self.rig.follow.reset()
+        self.renderer = renderer
+        self.overlays = Overlays(self.client, self.overlay_style)
+        try:
+            import imageio
+
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._writer = imageio.get_writer(
+                str(self.path), format="FFMPEG", mode="I", fps=self.config.fps, codec=self.config.codec,
+                quality=self.config.quality, macro_block_size=16, pixelformat="yuv420p",
+                ffmpeg_log_level="error")
+        except (OSError, ValueError, RuntimeError) as exc:
+            renderer.close()
+            self.renderer = None
+            raise RendererError(f"video {self.path}: cannot open for writing ({exc})") from exc
+        log.info("video %s: %dx%d at %d fps, camera %s, renderer %s", self.path, self.config.width,
+                 self.config.height, self.config.fps, self.config.camera, renderer.name)
+
+    def compose(self, state: OverlayState) -> np.ndarray:
+        """Pose the overlays for ``state`` and render one frame without writing it.
+
+        Returns:
+            (height, width, 3) uint8 RGB frame, heads-up line included.
+        """
+        if self._writer is None or self.overlays is None:
+            self.check()
+        assert self.renderer is not None and self.overlays is not None
+        t0 = time.perf_counter()
+        self.overlays.apply(state)
+        c = self.config
+        frame = np.zeros((c.height, c.width, 3), np.uint8)
+        for vp in self.rig.viewports(state.robot_xy, state.robot_yaw_rad, 1.0 / c.fps, state.robot_z_m):
+            img = self.renderer.render(vp.view, vp.width_px, vp.height_px)
+            y, x = vp.y_px, vp.x_px
+            if (x, y, vp.width_px, vp.height_px) != (0, 0, c.width, c.height):
+                b = 2
+                frame[max(0, y - b):y + vp.height_px + b, max(0, x - b):x + vp.width_px + b] = 255
+            frame[y:y + vp.height_px, x:x + vp.width_px] = img
+        frame = draw_hud(frame, state.hud_text, self.hud_style)
+        self.render_time_s += time.perf_counter() - t0
+        return frame
+
+    def frame(self, state: OverlayState) -> np.ndarray:
+        """Render one frame showing ``state`` (the robot already posed) and append it to the video.
+
+        Returns:
+            (height, width, 3) uint8 RGB frame as written (e.g. to save a still).
+        """
+        if self._closed:
+            raise RendererError(f"video {self.path}: the recorder is closed")
+        img = self.compose(state)
+        t0 = time.perf_counter()
+        self._writer.append_data(img)
+        self.encode_time_s += time.perf_counter() - t0
+        self.frames_written += 1
+        self._last_state = state
+        return img
+
+    def close(self) -> None:
+        """Finish the mp4 so that it plays (with one frame of the scene if none was written); idempotent."""
+        if self._closed:
+            return
+        try:
+            if self._writer is not None and self.frames_written == 0 and p.isConnected(self.client):
+                self.frame(self._last_state)
+        except Exception:  # noqa: BLE001 - closing must still finish the file
+            log.exception("video %s: could not render a frame while closing", self.path)
+        finally:
+            self._closed = True
+            if self._writer is not None:
+                try:
+                    self._writer.close()
+                except Exception:  # noqa: BLE001
+                    log.exception("video %s: the encoder failed while closing", self.path)
+                self._writer = None
+            if self.renderer is not None:
+                self.renderer.close()
+        log.info("video %s: %d frames", self.path, self.frames_written)
+
+    def __enter__(self) -> VideoRecorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
