@@ -15,6 +15,9 @@ import yaml
 
 from bipedsim.errors import SpecError
 
+#: libyaml's safe loader when PyYAML was built with it (about ten times faster on large imported worlds).
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 ErrorFactory = Callable[[str, str, str, "int | None"], SpecError]
 
 
@@ -73,8 +76,8 @@ class SpecReader:
     def from_text(cls, text: str, path: str | Path, error: type[SpecError]) -> SpecReader:
         """Parse YAML ``text`` as if read from ``path``."""
         try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(text)
+            node = yaml.compose(text, Loader=_LOADER)
+            data = yaml.load(text, Loader=_LOADER)
         except yaml.MarkedYAMLError as exc:
             line = exc.problem_mark.line + 1 if exc.problem_mark is not None else None
             raise error(str(path), "", f"not valid YAML ({exc.problem})", line) from None

@@ -8,6 +8,7 @@ solid blocks, one per step.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +46,30 @@ def wall_mesh(wall: Wall) -> trimesh.Trimesh:
     length = wall.length_m + (wall.thickness_m if wall.extend_ends else 0.0)
     center = ((ax + bx) / 2, (ay + by) / 2, wall.height_m / 2)
     return _box((length, wall.thickness_m, wall.height_m), center, yaw)
+
+
+def walls_mesh(walls: Sequence[Wall]) -> trimesh.Trimesh:
+    """All walls as one mesh, the same boxes as :func:`wall_mesh` built in one vectorised pass.
+
+    Imported floor plans have thousands of walls; one trimesh box each takes about 0.3 ms.
+    """
+    unit = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
+    a = np.array([w.start_xy for w in walls], dtype=np.float64).reshape(-1, 2)
+    b = np.array([w.end_xy for w in walls], dtype=np.float64).reshape(-1, 2)
+    thickness = np.array([w.thickness_m for w in walls], dtype=np.float64)
+    height = np.array([w.height_m for w in walls], dtype=np.float64)
+    extend = np.array([w.extend_ends for w in walls], dtype=bool)
+    d = b - a
+    yaw = np.arctan2(d[:, 1], d[:, 0])
+    length = np.hypot(d[:, 0], d[:, 1]) + np.where(extend, thickness, 0.0)
+    local = np.asarray(unit.vertices)[None, :, :] * np.stack([length, thickness, height], axis=1)[:, None, :]
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    center = (a + b) / 2
+    vertices = np.stack([c * local[:, :, 0] - s * local[:, :, 1] + center[:, :1],
+                         s * local[:, :, 0] + c * local[:, :, 1] + center[:, 1:],
+                         local[:, :, 2] + height[:, None] / 2], axis=2)
+    faces = np.asarray(unit.faces)[None, :, :] + 8 * np.arange(len(a))[:, None, None]
+    return trimesh.Trimesh(vertices.reshape(-1, 3), faces.reshape(-1, 3), process=False)
 
 
 def obstacle_mesh_local(obstacle: Obstacle) -> trimesh.Trimesh:
@@ -120,7 +145,7 @@ class BuildingMeshes:
 
 
 def build_meshes(world: World) -> BuildingMeshes:
-    walls = _concatenate([wall_mesh(w) for w in world.walls]) if world.walls else None
+    walls = walls_mesh(world.walls) if world.walls else None
     stairs = _concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
     return BuildingMeshes(
         floor=floor_mesh(world),
