@@ -169,7 +169,7 @@
     <child link="left_ankle_link"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.3" upper="1" effort="100" velocity="10"/>
+    <limit lower="-1.6" upper="1" effort="100" velocity="10"/>
   </joint>
   <link name="left_foot">
     <inertial>
@@ -368,7 +368,7 @@
     <child link="right_ankle_link"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.3" upper="1" effort="100" velocity="10"/>
+    <limit lower="-1.6" upper="1" effort="100" velocity="10"/>
   </joint>
   <link name="right_foot">
     <inertial>

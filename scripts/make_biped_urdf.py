@@ -39,7 +39,7 @@ LIMITS = {
     "hip_roll": (-0.6, 0.6),
     "hip_pitch": (-2.0, 0.9),
     "knee": (0.0, 2.6),
-    "ankle_pitch": (-1.3, 1.0),
+    "ankle_pitch": (-1.6, 1.0),
     "ankle_roll": (-0.6, 0.6),
     "shoulder_pitch": (-1.5, 1.5),
     "elbow": (-2.0, 0.0),

@@ -1,10 +1,11 @@
 """Swing-foot and pelvis trajectories for one step of the kinematic biped (pure numpy).
 
-A step is parameterised by its phase ``s`` in [0, 1]. The swing foot lifts during ``[0, lift_phase]``, holds
-its apex, and lowers during ``[1 - lift_phase, 1]``; it travels horizontally (position and yaw, minimum-jerk)
-during ``[move_start, move_end]``. Its apex height is the lowest that keeps the sole ``margin_m`` above every
-terrain cell its (slightly inflated) footprint sweeps, apart from the cells of the footholds it leaves and
-lands on, and at least ``min_lift_m`` above the higher of the two footholds.
+A step is parameterised by its phase ``s`` in [0, 1]. The swing foot travels horizontally (position and
+yaw, minimum-jerk progress ``h(s)``) during ``[move_start, move_end]``; its sole height is the straight
+line between the two footholds' heights at that progress plus a lift ``L * w(s)``, where the envelope ``w``
+rises during ``[0, lift_phase]``, holds 1, and falls during ``[1 - lift_phase, 1]``. The lift ``L`` is the
+lowest that keeps the sole ``margin_m`` above every terrain cell its (slightly inflated) footprint sweeps,
+apart from the cells of the footholds it leaves and lands on, and at least ``min_lift_m``.
 
 The pelvis moves from its standing pose over the old pair of feet to the one over the new pair, swaying
 towards the stance foot mid-step; its height follows the feet and is lowered wherever a leg would otherwise
@@ -29,7 +30,7 @@ log = logging.getLogger(__name__)
 #: Swept terrain is cleared by raising the apex only where the lift weight is at least this (near the
 #: footholds the foot cannot rise fast enough; such steps are flagged infeasible instead).
 MIN_LIFT_WEIGHT = 0.1
-#: The apex never rises more than this above the highest clearance the swept terrain asks for [m].
+#: The lift never exceeds the largest clearance the swept terrain asks for by more than this [m].
 MAX_EXTRA_APEX_M = 0.15
 
 
@@ -38,7 +39,7 @@ class SwingConfig:
     """Swing-foot settings.
 
     Attributes:
-        min_lift_m: apex at least this far above the higher foothold [m].
+        min_lift_m: the foot rises at least this far above the line between the footholds [m].
         margin_m: sole clearance above the swept terrain [m].
         footprint_margin_m: the footprint checked against the terrain is the sole grown by this on every
             side [m].
@@ -53,7 +54,7 @@ class SwingConfig:
     lift_phase: float = 0.3
     move_start: float = 0.2
     move_end: float = 0.8
-    samples: int = 64
+    samples: int = 96
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lift_phase <= 0.5:
@@ -87,6 +88,7 @@ class SwingTrajectory:
         position_sole_in_world: (n, 3) float64 sole centre [m].
         yaw_rad: (n,) float64 foot yaw [rad].
         apex_z_m: highest sole height of the step [m].
+        lift_m: the lift ``L`` above the line between the footholds [m].
         terrain_max_m: highest swept terrain that had to be cleared (``-inf`` when none) [m].
         within_step_over: False when that terrain stands higher than ``step_over_height_m`` above the
             higher foothold (the step should not have been planned; it is cleared anyway).
@@ -98,6 +100,7 @@ class SwingTrajectory:
     position_sole_in_world: np.ndarray
     yaw_rad: np.ndarray
     apex_z_m: float
+    lift_m: float
     terrain_max_m: float
     within_step_over: bool
     feasible: bool
@@ -114,12 +117,10 @@ def travel_progress(phase: np.ndarray, cfg: SwingConfig) -> np.ndarray:
     return min_jerk((np.asarray(phase, dtype=np.float64) - cfg.move_start) / (cfg.move_end - cfg.move_start))
 
 
-def lift_envelope(phase: np.ndarray, cfg: SwingConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Per phase (n,): the lift weight in [0, 1] and a bool mask of the first half (lifting from the start)."""
+def lift_envelope(phase: np.ndarray, cfg: SwingConfig) -> np.ndarray:
+    """(n,) lift weight in [0, 1] at phases (n,): rises, holds 1, falls."""
     s = np.asarray(phase, dtype=np.float64)
-    first = s <= 0.5
-    w = np.where(first, min_jerk(s / cfg.lift_phase), min_jerk((1.0 - s) / cfg.lift_phase))
-    return w, first
+    return np.where(s <= 0.5, min_jerk(s / cfg.lift_phase), min_jerk((1.0 - s) / cfg.lift_phase))
 
 
 def horizontal_path(swing_from: FootPose, swing_to: FootPose, progress: np.ndarray
@@ -199,19 +200,20 @@ def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: Height
     """
     s_check = np.linspace(0.0, 1.0, cfg.samples + 1)
     terrain = swept_terrain_heights(heightmap, swing_from, swing_to, foot_length_m, foot_width_m, s_check, cfg)
+    # between two check phases the foot may lie over terrain of either: demand both at each end
+    terrain = np.maximum(terrain, np.maximum(np.r_[terrain[1:], -np.inf], np.r_[-np.inf, terrain[:-1]]))
     z_high = max(swing_from.z_m, swing_to.z_m)
-    apex = z_high + cfg.min_lift_m
-    w, first = lift_envelope(s_check, cfg)
-    z_base = np.where(first, swing_from.z_m, swing_to.z_m)
+    w = lift_envelope(s_check, cfg)
+    z_base = swing_from.z_m + (swing_to.z_m - swing_from.z_m) * travel_progress(s_check, cfg)
     need = terrain + cfg.margin_m
     active = np.isfinite(terrain) & (need > z_base + 1e-9)
     use = active & (w >= MIN_LIFT_WEIGHT)
+    lift = cfg.min_lift_m
     if np.any(use):
-        apex = max(apex, float(np.max(z_base[use] + (need[use] - z_base[use]) / w[use])))
+        lift = max(lift, float(np.max((need[use] - z_base[use]) / w[use])))
     if np.any(active):
-        apex = min(apex, max(float(np.max(need[active])), z_high + cfg.min_lift_m) + MAX_EXTRA_APEX_M)
-    z_check = z_base + (apex - z_base) * w
-    feasible = not bool(np.any(active & (z_check < need - 1e-9)))
+        lift = min(lift, max(float(np.max(need[active] - z_base[active])), cfg.min_lift_m) + MAX_EXTRA_APEX_M)
+    feasible = not bool(np.any(active & (z_base + lift * w < need - 1e-9)))
     terrain_max = float(np.max(terrain)) if np.any(np.isfinite(terrain)) else -math.inf
     within = not (terrain_max - z_high > step_over_height_m)
     if not within:
@@ -220,11 +222,10 @@ def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: Height
                     swing_to.y_m, terrain_max - z_high, step_over_height_m)
     s = np.asarray(phase, dtype=np.float64)
     xy, yaw = horizontal_path(swing_from, swing_to, travel_progress(s, cfg))
-    w_out, first_out = lift_envelope(s, cfg)
-    z0 = np.where(first_out, swing_from.z_m, swing_to.z_m)
-    z = z0 + (apex - z0) * w_out
+    z = swing_from.z_m + (swing_to.z_m - swing_from.z_m) * travel_progress(s, cfg) + lift * lift_envelope(s, cfg)
     pos = np.column_stack([xy, z])
-    return SwingTrajectory(phase=s, position_sole_in_world=pos, yaw_rad=yaw, apex_z_m=float(apex),
+    apex = float(np.max(z_base + lift * w))
+    return SwingTrajectory(phase=s, position_sole_in_world=pos, yaw_rad=yaw, apex_z_m=apex, lift_m=float(lift),
                            terrain_max_m=terrain_max, within_step_over=within, feasible=feasible)
 
 
