@@ -165,8 +165,9 @@ def _ridge(free: np.ndarray, dist_m: np.ndarray, feat: np.ndarray, jump_cells: f
         sl_b = (slice(1, None), slice(None)) if axis == 0 else (slice(None), slice(1, None))
         d2 = (fy[sl_a] - fy[sl_b]).astype(np.int64) ** 2 + (fx[sl_a] - fx[sl_b]).astype(np.int64) ** 2
         pair = (d2 > thr2) & free[sl_a] & free[sl_b]
-        ridge[sl_a] |= pair
-        ridge[sl_b] |= pair
+        a_wins = dist_m[sl_a] >= dist_m[sl_b]  # one cell per pair keeps the ridge thin
+        ridge[sl_a] |= pair & a_wins
+        ridge[sl_b] |= pair & ~a_wins
     return ridge & (dist_m >= min_clearance_m)
 
 

@@ -378,7 +378,7 @@ class RoutePlanner:
         if here is not None and head is not None and math.dist(here, head) > 1e-9:
             d = math.dist(here, head)
             hx, hy = (head[0] - here[0]) / d, (head[1] - here[1]) / d
-            a = min(0.5 * self.config.block_width_m, 0.5 * d)
+            a = min(self.config.block_width_m, 0.5 * d)  # the region stays clear of the robot itself
             b = min(self.config.block_stretch_m, d)
             if b > a:
                 stretch = ((here[0] + a * hx, here[1] + a * hy), (here[0] + b * hx, here[1] + b * hy))

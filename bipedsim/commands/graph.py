@@ -1,0 +1,59 @@
+"""``bipedsim graph``: draw the floor plan with its route graph (and the generated one) and the route."""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from bipedsim.commands.common import out_dir, positive_float
+
+NAME = "graph"
+HELP = "Draw the floor plan with the route graph and the start-goal route; writes graph.png."
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("world", help="world YAML file or bundled world name (e.g. office)")
+    p.add_argument("--out", default=None, help="output folder (default: runs/graph-<world>)")
+    p.add_argument("--auto", action="store_true",
+                   help="draw only the graph generated from the walls, even when the world has an explicit one")
+    p.add_argument("--cell-size", type=positive_float, default=0.05,
+                   help="raster cell size for graph generation [m] (coarser is faster on big maps)")
+    p.add_argument("--linking", choices=("los", "nearest"), default="los",
+                   help="start/goal linking: k nearest in line of sight, or the paper's nearest vertex")
+
+
+def main(args: argparse.Namespace) -> int:
+    from bipedsim.planning.graph_auto import AutoGraphConfig, graph_from_world
+    from bipedsim.planning.route import NoRoute, Route, RouteConfig, RouteGraph, RoutePlanner
+    from bipedsim.render.graph_figure import GraphPanel, save_graph_png
+    from bipedsim.world.spec import load_world
+
+    world = load_world(args.world)
+    directory = out_dir(args.out, f"runs/graph-{world.name}")
+    config = RouteConfig(linking=args.linking)
+    t0 = time.perf_counter()
+    auto = graph_from_world(world, AutoGraphConfig(cell_size_m=args.cell_size))
+    gen_s = time.perf_counter() - t0
+    graphs: list[tuple[str, RouteGraph, dict[str, str] | None]] = []
+    if not world.graph.auto and not args.auto:
+        graphs.append(("explicit graph", RouteGraph.from_spec(world.graph), None))
+    graphs.append((f"generated graph (cell {args.cell_size:g} m)",
+                   RouteGraph.from_spec(auto.to_spec(), generated=True), auto.kinds))
+    panels = []
+    status = 0
+    for title, graph, kinds in graphs:
+        result = RoutePlanner(world, config, graph=graph).plan(world.start.position_xy, world.goal.position_xy)
+        route = result if isinstance(result, Route) else None
+        panels.append(GraphPanel(title, graph, route, kinds))
+        n_v, n_e = graph.graph.number_of_nodes(), graph.graph.number_of_edges()
+        if isinstance(result, NoRoute):
+            status = 1
+            print(f"{title}: {n_v} vertices, {n_e} edges; no route: {result.reason}")
+        else:
+            print(f"{title}: {n_v} vertices, {n_e} edges; route {result.length_m:.2f} m via "
+                  f"{' '.join(result.vertices)}")
+    print(f"graph generation: {gen_s * 1000:.0f} ms")
+    png = directory / "graph.png"
+    save_graph_png(world, panels, png)
+    print(f"wrote {png}")
+    return status

@@ -1,0 +1,197 @@
+"""Route planning: linking, route choice, blocked edges and expiry, no_route, route geometry."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+from bipedsim.errors import OptionsError
+from bipedsim.planning.route import (
+    GOAL,
+    START,
+    NoRoute,
+    Route,
+    RouteConfig,
+    RouteGraph,
+    RoutePlanner,
+)
+from bipedsim.planning.visibility import WallVisibility
+from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
+
+
+def _world(walls: list[tuple[tuple[float, float], tuple[float, float]]], size: tuple[float, float],
+           vertices: dict[str, tuple[float, float]], edges: list[tuple[str, str]],
+           start: tuple[float, float], goal: tuple[float, float]) -> World:
+    sx, sy = size
+    outer = [((0, 0), (sx, 0)), ((sx, 0), (sx, sy)), ((sx, sy), (0, sy)), ((0, sy), (0, 0))]
+    ws = tuple(Wall((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), 0.2, 2.5) for a, b in outer + walls)
+    return World(name="test", size_xy=size, wall_height_m=2.5, wall_thickness_m=0.2, walls=ws, obstacles=(),
+                 stairs=(), graph=GraphSpec(vertices=vertices, edges=tuple(edges)), start=Pose2D(start),
+                 goal=Pose2D(goal))
+
+
+def paper_failure_world() -> World:
+    """A wall splits the floor up to x = 16; the start's nearest vertex lies behind the wall (wrong way)."""
+    vertices = {"s_w": (3.0, 2.0), "s_m": (10.0, 2.0), "s_e": (18.0, 2.5),
+                "n_w": (4.0, 5.8), "n_e": (18.0, 7.5)}
+    edges = [("s_w", "s_m"), ("s_m", "s_e"), ("s_e", "n_e"), ("n_w", "n_e")]
+    return _world([((0.0, 5.0), (16.0, 5.0))], (20.0, 10.0), vertices, edges, (3.0, 4.6), (12.0, 3.0))
+
+
+def test_paper_nearest_vertex_linking_goes_the_wrong_way_and_los_fixes_it() -> None:
+    world = paper_failure_world()
+    start, goal = world.start.position_xy, world.goal.position_xy
+    nearest = RoutePlanner(world, RouteConfig(linking="nearest")).plan(start, goal)
+    assert isinstance(nearest, Route)
+    assert nearest.vertices[1] == "n_w"  # the nearest vertex, behind the wall
+    assert "s_e" in nearest.vertices and nearest.length_m > 30.0
+    fixed = RoutePlanner(world, RouteConfig(linking="los", direct_link=False)).plan(start, goal)
+    assert isinstance(fixed, Route)
+    assert "n_w" not in fixed.vertices and "n_e" not in fixed.vertices
+    assert fixed.length_m < 12.0
+    assert fixed.length_m < 0.4 * nearest.length_m
+    # every link of the fixed route is in line of sight on the floor plan
+    vis = WallVisibility.from_world(world)
+    for a, b in zip(fixed.waypoints_xy[:-1], fixed.waypoints_xy[1:], strict=True):
+        assert vis.visible(a, b)
+
+
+def test_direct_link_when_goal_is_visible() -> None:
+    world = paper_failure_world()
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    assert r.vertices == (START, GOAL)
+    assert r.length_m == pytest.approx(math.dist(world.start.position_xy, world.goal.position_xy))
+
+
+def test_fallback_to_nearest_vertex_when_none_is_visible() -> None:
+    world = _world([((0.0, 5.0), (20.0, 5.0))], (20.0, 10.0), {"a": (5.0, 2.0), "b": (15.0, 2.0)},
+                   [("a", "b")], (6.0, 8.0), (14.0, 1.0))
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    assert r.vertices[1] == "a"  # nothing visible from the closed north half: the nearest vertex
+
+
+def test_office_route_uses_the_hallway_and_ends_at_goal() -> None:
+    world = load_world("office")
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    assert r.vertices[0] == START and r.vertices[-1] == GOAL
+    assert "cross" in r.vertices and "hall_e" in r.vertices
+    assert r.waypoints_xy.shape == (len(r.vertices), 2)
+    seg = np.linalg.norm(np.diff(r.waypoints_xy, axis=0), axis=1).sum()
+    assert r.length_m == pytest.approx(seg)
+    np.testing.assert_allclose(r.waypoints_xy[0], world.start.position_xy)
+    np.testing.assert_allclose(r.waypoints_xy[-1], world.goal.position_xy)
+    assert r.cost_to_go_m(world.start.position_xy) == pytest.approx(r.length_m)
+
+
+def test_route_graph_has_euclidean_lengths() -> None:
+    g = RouteGraph.from_world(load_world("office"))
+    for u, v in g.edges():
+        assert g.graph.edges[u, v]["length_m"] == pytest.approx(math.dist(g.position(u), g.position(v)))
+
+
+def test_cost_to_go_and_edge_at_on_an_l_route() -> None:
+    r = Route(("start", "a", "goal"), np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 5.0]]), 15.0)
+    assert r.cost_to_go_m((0.0, 0.0)) == pytest.approx(15.0)
+    assert r.cost_to_go_m((5.0, 1.0)) == pytest.approx(11.0)
+    assert r.cost_to_go_m((10.0, 2.0)) == pytest.approx(3.0)
+    assert r.cost_to_go_m((12.0, 5.0)) == pytest.approx(2.0)
+    assert r.cost_to_go_m((9.0, 0.0)) > r.cost_to_go_m((10.0, 1.0))
+    assert r.edge_at((5.0, 0.3)) == ("start", "a")
+    assert r.edge_at((10.0, 0.0)) == ("a", "goal")
+    assert r.edge_at((10.4, 3.0)) == ("a", "goal")
+    np.testing.assert_allclose(r.point_at(12.0), [10.0, 2.0])
+
+
+def test_blocking_replans_around_and_expiry_allows_a_retry() -> None:
+    world = load_world("blocked_hallway")
+    planner = RoutePlanner(world, RouteConfig(expiry_s=30.0))
+    start, goal = world.start.position_xy, world.goal.position_xy
+    first = planner.plan(start, goal, now_s=0.0)
+    assert isinstance(first, Route) and first.length_m == pytest.approx(27.6)
+    stuck = (10.0, 11.0)  # in front of the crates
+    planner.block_edge(*first.edge_at(stuck), now_s=12.0, reason="no progress", at_xy=stuck)
+    [blocked] = planner.blocked_edges(12.0)
+    assert (blocked.u, blocked.v) == first.edge_at(stuck)
+    assert blocked.blocked_at_s == 12.0 and blocked.expires_at_s == 42.0 and blocked.reason == "no progress"
+    second = planner.plan(stuck, goal, now_s=12.0)
+    assert isinstance(second, Route)
+    assert "w0" in second.vertices and "e0" in second.vertices  # around by the south hall
+    line = shapely.LineString(second.waypoints_xy)
+    assert not line.intersects(shapely.box(10.5, 10.1, 13.0, 11.9))
+    assert second.length_m > 40.0
+    assert planner.retries == ()
+    # still blocked before expiry
+    again = planner.plan(stuck, goal, now_s=30.0)
+    assert isinstance(again, Route) and "w0" in again.vertices
+    # after expiry the short hall is tried again and the retry is recorded
+    assert planner.blocked_edges(42.0) == []
+    later = planner.plan(stuck, goal, now_s=42.0)
+    assert isinstance(later, Route) and later.vertices == (START, GOAL)
+    [retry] = planner.retries
+    assert retry.blocked_at_s == 12.0 and retry.expired_at_s == 42.0 and retry.retried_at_s == 42.0
+
+
+def test_blocks_never_expire_by_default() -> None:
+    world = load_world("blocked_hallway")
+    planner = RoutePlanner(world)
+    r = planner.plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    planner.block_edge(START, GOAL, now_s=1.0, at_xy=(10.0, 11.0))
+    assert len(planner.blocked_edges(1e9)) == 1
+    assert planner.blocked_edges(1e9)[0].expires_at_s is None
+
+
+def test_graph_edge_block_and_no_route() -> None:
+    world = load_world("blocked_hallway")
+    planner = RoutePlanner(world, RouteConfig(linking="nearest"))
+    start, goal = world.start.position_xy, world.goal.position_xy
+    r = planner.plan(start, goal)
+    assert isinstance(r, Route)
+    assert r.vertices == (START, "w1", "m1", "e1", GOAL)
+    planner.block_edge("w1", "m1", now_s=5.0, reason="no progress")
+    r2 = planner.plan(start, goal, now_s=5.0)
+    assert isinstance(r2, Route)
+    assert r2.vertices == (START, "w1", "w0", "m0", "e0", "e1", GOAL)
+    planner.block_edge("m0", "w0", now_s=9.0)
+    r3 = planner.plan(start, goal, now_s=9.0)
+    assert isinstance(r3, NoRoute)
+    assert r3.failure == "no_route"
+    assert {b.key for b in r3.blocked_edges} == {("m1", "w1"), ("m0", "w0")}
+    assert "blocked" in r3.reason
+
+
+def test_disconnected_graph_gives_no_route() -> None:
+    world = _world([((0.0, 5.0), (20.0, 5.0))], (20.0, 10.0), {"a": (5.0, 2.0), "b": (5.0, 8.0)}, [],
+                   (2.0, 2.0), (2.0, 8.0))
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, NoRoute)
+    assert r.blocked_edges == ()
+
+
+def test_bad_blocks_and_bad_config_are_refused() -> None:
+    world = load_world("blocked_hallway")
+    planner = RoutePlanner(world)
+    with pytest.raises(ValueError):
+        planner.block_edge("w0", "e1", now_s=0.0)  # not an edge
+    with pytest.raises(ValueError):
+        planner.block_edge(START, "w0", now_s=0.0)  # no plan yet
+    with pytest.raises(OptionsError):
+        RouteConfig(linking="bogus")  # type: ignore[arg-type]
+    with pytest.raises(OptionsError):
+        RouteConfig(k_link=0)
+    with pytest.raises(OptionsError):
+        RouteConfig(expiry_s=-1.0)
+
+
+@pytest.mark.parametrize("name", ["office", "blocked_hallway", "double_blocked", "cluttered", "trap", "terrain"])
+def test_every_bundled_world_has_a_route(name: str) -> None:
+    world = load_world(name)
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    assert r.length_m >= math.dist(world.start.position_xy, world.goal.position_xy) - 1e-9

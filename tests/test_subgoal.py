@@ -1,0 +1,85 @@
+"""Subgoal selection: vertex and carrot methods on a straight and an L-shaped route."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bipedsim.errors import OptionsError
+from bipedsim.planning.route import Route
+from bipedsim.planning.subgoal import SubgoalConfig, SubgoalSelector
+
+
+def straight() -> Route:
+    pts = np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0], [15.0, 0.0], [20.0, 0.0]])
+    return Route(("start", "a", "b", "c", "goal"), pts, 20.0)
+
+
+def l_shaped() -> Route:
+    return Route(("start", "corner", "goal"), np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]), 20.0)
+
+
+def test_vertex_method_on_a_straight_route() -> None:
+    sel = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=1.5))
+    sel.reset(straight())
+    sg = sel.update((0.0, 0.0))
+    assert sg.vertex == "a" and sg.route_index == 1 and not sg.is_goal
+    np.testing.assert_allclose(sg.position_xy, [5.0, 0.0])
+    assert sel.update((3.0, 0.0)).vertex == "a"  # 2 m away: not yet
+    assert sel.update((3.6, 0.2)).vertex == "b"  # within 1.5 m of a: switch well before reaching it
+    assert sel.update((0.0, 0.0)).vertex == "b"  # never switches back
+    assert sel.update((13.7, 0.0)).vertex == "goal"  # passed c's switch radius (and b along the route)
+    last = sel.update((19.9, 0.0))
+    assert last.is_goal and last.vertex == "goal"
+    np.testing.assert_allclose(last.position_xy, [20.0, 0.0])
+
+
+def test_vertex_method_on_an_l_route() -> None:
+    sel = SubgoalSelector(SubgoalConfig(method="vertex"))
+    sel.reset(l_shaped())
+    assert sel.update((2.0, 0.0)).vertex == "corner"
+    sg = sel.update((9.0, 0.5))  # 1.1 m from the corner
+    assert sg.is_goal and sg.vertex == "goal"
+    np.testing.assert_allclose(sg.position_xy, [10.0, 10.0])
+
+
+def test_carrot_method_on_a_straight_route() -> None:
+    sel = SubgoalSelector(SubgoalConfig(method="carrot", lookahead_m=3.0))
+    sel.reset(straight())
+    sg = sel.update((2.0, 0.0))
+    np.testing.assert_allclose(sg.position_xy, [5.0, 0.0], atol=1e-9)
+    sg = sel.update((6.0, 1.0))  # off the route: lookahead from its projection
+    np.testing.assert_allclose(sg.position_xy, [9.0, 0.0], atol=1e-9)
+    assert sg.vertex == "b" and not sg.is_goal
+    seen = []
+    for x in np.arange(6.5, 18.01, 0.5):  # walk on in steps
+        sg = sel.update((x, 0.0))
+        seen.append(sg.s_m)
+    assert seen == sorted(seen)  # the carrot only moves forward
+    assert sg.is_goal
+    np.testing.assert_allclose(sg.position_xy, [20.0, 0.0])
+
+
+def test_carrot_method_on_an_l_route_within_sensor_range() -> None:
+    sel = SubgoalSelector(SubgoalConfig(method="carrot", lookahead_m=3.0))
+    sel.reset(l_shaped())
+    sg = sel.update((9.0, 0.0))
+    np.testing.assert_allclose(sg.position_xy, [10.0, 2.0], atol=1e-9)
+    assert sg.vertex == "goal" and not sg.is_goal
+    ranged = SubgoalSelector(SubgoalConfig(method="carrot", lookahead_m=3.0, sensor_range_m=2.0))
+    ranged.reset(l_shaped())
+    sg = ranged.update((9.0, 0.0))
+    assert np.linalg.norm(sg.position_xy - np.array([9.0, 0.0])) == pytest.approx(2.0, abs=1e-6)
+    np.testing.assert_allclose(sg.position_xy, [10.0, np.sqrt(3.0)], atol=1e-6)
+    end = ranged.update((10.0, 8.5))
+    assert end.is_goal
+    np.testing.assert_allclose(end.position_xy, [10.0, 10.0])
+
+
+def test_update_needs_a_route_and_config_is_validated() -> None:
+    with pytest.raises(RuntimeError):
+        SubgoalSelector().update((0.0, 0.0))
+    with pytest.raises(OptionsError):
+        SubgoalConfig(method="bogus")  # type: ignore[arg-type]
+    with pytest.raises(OptionsError):
+        SubgoalConfig(lookahead_m=0.0)
