@@ -1,6 +1,6 @@
 """Render a few frames of the kinematic biped stepping over a low box onto a step, to a PNG strip.
 
-``python scripts/show_biped.py [--out biped_strip.png] [--frames 8] [--size 320x400]`` uses PyBullet's
+``python scripts/show_biped.py [--out runs/biped_strip.png] [--frames 8] [--size 320x400]`` uses PyBullet's
 TinyRenderer (no display, no GPU). The scene: a floor, a 0.10 m box to step over and a 0.12 m platform.
 """
 
@@ -49,7 +49,7 @@ def render(client: int, target: np.ndarray, width: int, height: int, yaw_deg: fl
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="biped_strip.png")
+    ap.add_argument("--out", default="runs/biped_strip.png")
     ap.add_argument("--frames", type=int, default=8, help="frames in the strip")
     ap.add_argument("--size", default="320x400", help="frame WIDTHxHEIGHT")
     ap.add_argument("--yaw", type=float, default=60.0, help="camera yaw [deg]")
