@@ -9,7 +9,7 @@ Usage: python scripts/reproduce_fig6.py [--out DIR] [--quick] [--cap-s 300] [--b
 
 Prints a table beside the paper's figures (117 s, 560 ms, 400 ms), writes ``DIR/fig6.png`` (two partial
 plans and the complete path), ``DIR/fig4_costtogo.png`` (the cost-to-go grid) and ``DIR/fig6.json``.
-``--quick`` caps the Euclidean search at 10 s so that a test or CI can run it in seconds.
+``--quick`` caps the Euclidean search at 3 s so that a test or CI can run it in seconds.
 """
 
 from __future__ import annotations
@@ -79,12 +79,12 @@ def draw_plan(ax: Any, hm: HeightMap, plan: FootstepPlan, goal_xy: tuple[float, 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="results/fig6")
-    ap.add_argument("--quick", action="store_true", help="cap the Euclidean search at 10 s")
+    ap.add_argument("--quick", action="store_true", help="cap the Euclidean search at 3 s")
     ap.add_argument("--cap-s", type=float, default=300.0)
     ap.add_argument("--budget-s", type=float, default=0.4)
     args = ap.parse_args()
     logging.basicConfig(level=logging.WARNING)
-    cap_s = min(args.cap_s, 10.0) if args.quick else args.cap_s
+    cap_s = min(args.cap_s, 3.0) if args.quick else args.cap_s
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
