@@ -1,1 +1,1 @@
-"""bipedsim.execution."""
+"""Execution: the step-cycle executive, the progress monitor and the run report."""

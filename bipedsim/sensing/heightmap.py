@@ -138,3 +138,50 @@ class HeightMap:
         self.version += 1
         self.changed_box = (int(cx.min()), int(cy.min()), int(cx.max()) + 1, int(cy.max()) + 1)
         return int(len(cells))
+
+
+def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
+                     min_neighbours: int = 6, flat_tol_m: float = 0.01) -> int:
+    """Fill sampling holes: UNKNOWN cells amid a flat patch of SURFACE cells become SURFACE.
+
+    Rays a degree apart land a few centimetres apart a couple of metres away, so a 2 cm map has holes between
+    hits even on open floor. A hole is filled only when at least ``min_neighbours`` of its 8 neighbours are
+    SURFACE and their heights agree within ``flat_tol_m``; it takes their mean. Holes at height edges stay
+    UNKNOWN. Each pass fills holes one cell deep.
+
+    Args:
+        hm: the map, updated in place.
+        box: (ix0, iy0, ix1, iy1) cells to work on; None = the whole map.
+
+    Returns:
+        number of cells filled.
+    """
+    from scipy import ndimage
+
+    ny, nx = hm.shape
+    ix0, iy0, ix1, iy1 = box if box is not None else (0, 0, nx, ny)
+    ix0, iy0 = max(0, ix0 - passes), max(0, iy0 - passes)
+    ix1, iy1 = min(nx, ix1 + passes), min(ny, iy1 + passes)
+    if ix1 - ix0 < 3 or iy1 - iy0 < 3:
+        return 0
+    h = hm.heights_m[iy0:iy1, ix0:ix1]
+    s = hm.state[iy0:iy1, ix0:ix1]
+    kernel = np.ones((3, 3), bool)
+    kernel[1, 1] = False
+    filled = 0
+    for _ in range(passes):
+        known = s == SURFACE
+        n = ndimage.convolve(known.astype(np.int16), kernel.astype(np.int16), mode="constant")
+        hi = ndimage.maximum_filter(np.where(known, h, -np.inf), footprint=kernel, mode="constant", cval=-np.inf)
+        lo = ndimage.minimum_filter(np.where(known, h, np.inf), footprint=kernel, mode="constant", cval=np.inf)
+        total = ndimage.convolve(np.where(known, h, 0.0).astype(np.float64), kernel.astype(np.float64),
+                                 mode="constant")
+        hole = (s == UNKNOWN) & (n >= min_neighbours) & (hi - lo <= flat_tol_m)
+        if not hole.any():
+            break
+        h[hole] = (total[hole] / n[hole]).astype(np.float32)
+        s[hole] = SURFACE
+        filled += int(hole.sum())
+    if filled:
+        hm.version += 1
+    return filled

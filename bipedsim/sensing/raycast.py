@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bipedsim.sensing.carve import carve_free_space
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.heightmap import HeightMap, fill_small_holes
 from bipedsim.sensing.rays import cast_rays
 
 #: Hits whose surface normal has at least this z component count as seen from above.
@@ -139,11 +139,12 @@ class RaycastSensor:
         return scan
 
 
-def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True) -> int:
+def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True) -> int:
     """Fuse ``scan`` into ``heightmap``.
 
     With ``carve``, cells that rays flew beneath are cleared first (see :mod:`bipedsim.sensing.carve`); then
-    side hits move half a cell away from the sensor, into the face, and all hits are fused.
+    side hits move half a cell away from the sensor, into the face, and all hits are fused; with
+    ``fill_holes``, sampling holes amid flat known floor are filled (:func:`fill_small_holes`).
     """
     if carve:
         carve_free_space(heightmap, scan.origin_xyz, scan.points_xyz)
@@ -153,4 +154,7 @@ def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True) -> int:
         d = pts[side, :2] - scan.origin_xyz[:2]
         norm = np.linalg.norm(d, axis=1, keepdims=True)
         pts[side, :2] += d / np.maximum(norm, 1e-9) * (0.5 * heightmap.cell_size_m)
-    return heightmap.fuse(pts, scan.from_above)
+    touched = heightmap.fuse(pts, scan.from_above)
+    if fill_holes and heightmap.changed_box is not None:
+        fill_small_holes(heightmap, heightmap.changed_box)
+    return touched

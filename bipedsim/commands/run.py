@@ -1,0 +1,107 @@
+"""``bipedsim run``: the three-tier planner walks the biped through a world, one footstep per step cycle."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+from pathlib import Path
+from typing import Any
+
+from bipedsim.commands.common import out_dir, positive_float
+from bipedsim.errors import OptionsError
+
+NAME = "run"
+HELP = "Walk the biped through a world with the three-tier planner; writes report.json and topdown.png."
+
+log = logging.getLogger(__name__)
+
+
+def add_run_options(p: argparse.ArgumentParser) -> None:
+    """Options shared by ``run`` and ``bench``: the settings of one run."""
+    p.add_argument("--seed", type=int, default=None, help="seed for sensor noise and every random choice")
+    p.add_argument("--config", default=None, metavar="FILE", help="YAML file of run options (see README)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override one option, e.g. --set sensor.range_m=2 (repeatable; VALUE is YAML)")
+    p.add_argument("--subgoal", choices=("vertex", "carrot"), default=None, help="subgoal method")
+    p.add_argument("--heuristic", choices=("costtogo", "euclidean"), default=None, help="footstep heuristic")
+    p.add_argument("--linking", choices=("los", "nearest"), default=None,
+                   help="start/goal linking into the route graph")
+    p.add_argument("--budget", type=positive_float, default=None, metavar="SECONDS",
+                   help="wall-clock footstep planning budget per cycle (default 1.0)")
+    p.add_argument("--budget-expansions", type=int, default=None, metavar="N",
+                   help="deterministic mode: an expansion budget per cycle replaces the time budget")
+    p.add_argument("--max-steps", type=int, default=None, metavar="N",
+                   help="step cap (default: scaled to the first route's length)")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("world", nargs="?", default="office", help="world YAML file or bundled world name")
+    p.add_argument("--out", default=None, help="output folder (default runs/<world>-<timestamp>)")
+    add_run_options(p)
+    p.add_argument("--video", action="store_true", help="also write run.mp4 (offscreen rendering)")
+    p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
+    p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
+    p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
+    p.add_argument("--fps", type=int, default=30, help="video frames per second")
+    p.add_argument("--frames-per-step", type=int, default=8, help="video frames per footstep")
+    p.add_argument("--json", action="store_true", help="print the report summary as JSON on stdout")
+
+
+def options_from_args(args: argparse.Namespace) -> Any:
+    import yaml
+
+    from bipedsim.execution.options import RunOptions, load_options
+
+    options = load_options(args.config) if args.config else RunOptions()
+    overrides: dict[str, Any] = {}
+    for item in args.set:
+        if "=" not in item:
+            raise OptionsError(f"--set {item!r}: expected KEY=VALUE")
+        key, value = item.split("=", 1)
+        try:
+            overrides[key.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError:
+            raise OptionsError(f"--set {item!r}: VALUE is not valid YAML") from None
+    flags = {"seed": args.seed, "subgoal.method": args.subgoal, "footsteps.heuristic": args.heuristic,
+             "route.linking": args.linking, "footsteps.budget_s": args.budget,
+             "footsteps.budget_expansions": args.budget_expansions, "max_steps": args.max_steps}
+    overrides.update({k: v for k, v in flags.items() if v is not None})
+    return options.with_overrides(overrides) if overrides else options
+
+
+def summary(report: Any) -> dict[str, Any]:
+    keys = ("world", "seed", "reached_goal", "failure", "steps", "path_length_m", "replans", "blocked_edges",
+            "expansions", "timing_ms", "sim_time_s", "wall_time_s")
+    d = report.to_dict()
+    return {k: d[k] for k in keys}
+
+
+def main(args: argparse.Namespace) -> int:
+    from bipedsim.execution.executive import Executive
+    from bipedsim.render.topdown import save_topdown_png
+    from bipedsim.world.spec import load_world
+
+    world = load_world(args.world)
+    options = options_from_args(args)
+    directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    ex = Executive(world, options)
+    try:
+        report = ex.run()
+        report.write(directory / "report.json")
+        save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
+                         ex.robot.foot_width_m)
+    finally:
+        ex.close()
+    if args.json:
+        print(json.dumps(summary(report), indent=1))
+    else:
+        outcome = "reached the goal" if report.reached_goal else f"did not reach the goal ({report.failure})"
+        t = report.timing_ms
+        print(f"{world.name}: {outcome} in {report.steps} steps, {report.path_length_m:.2f} m, "
+              f"{report.replans} replans; footstep planning median {t['footstep']['median']:.1f} ms, "
+              f"cycle median {t['cycle']['median']:.1f} ms; {report.wall_time_s:.1f} s wall for "
+              f"{report.sim_time_s:.0f} s simulated")
+        print(f"outputs: {Path(directory) / 'report.json'}, {Path(directory) / 'topdown.png'}")
+    return report.exit_status

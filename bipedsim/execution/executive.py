@@ -1,0 +1,367 @@
+"""The step-cycle executive: the three tiers and the monitor, one footstep per cycle.
+
+Each cycle: sense (raycast scan from the head) -> fuse into the sensed height map -> choose the subgoal on the
+route -> cost-to-go from the subgoal on the sensed map -> footstep search from the current stance, seeded with
+the rest of the previous plan, within the cycle's budget -> execute the first step -> monitor progress. The
+robot plans only on what it has sensed, plus the cells under its own soles (it stands on them).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from bipedsim import __version__
+from bipedsim.errors import SimulationError
+from bipedsim.execution.local_goal import descend
+from bipedsim.execution.monitor import Escalation, ProgressMonitor
+from bipedsim.execution.options import RunOptions
+from bipedsim.execution.report import CycleRecord, RunReport, timing_summary
+from bipedsim.planning.costtogo import CostToGo, CostToGoPlanner
+from bipedsim.planning.footsteps import (
+    Foothold,
+    FootstepPlan,
+    FootstepPlanner,
+    FootstepPlannerConfig,
+    PlanStatus,
+    Stance,
+)
+from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.planning.route import NoRoute, Route, RoutePlanner
+from bipedsim.planning.subgoal import Subgoal, SubgoalSelector
+from bipedsim.robot.biped import BipedPose, KinematicBiped
+from bipedsim.robot.spec import RobotSpec, load_robot
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.raycast import RaycastSensor
+from bipedsim.sensing.rays import cast_rays
+from bipedsim.world.scene import BuildingScene
+from bipedsim.world.spec import World
+
+log = logging.getLogger(__name__)
+
+#: Called after every cycle with the executive, the cycle's record and the biped poses of its step.
+CycleObserver = Callable[["Executive", CycleRecord, list[BipedPose]], None]
+
+
+def foothold_json(f: Foothold) -> list[Any]:
+    return f.as_list()
+
+
+@dataclass
+class _Timers:
+    sense: list[float] = field(default_factory=list)
+    costtogo: list[float] = field(default_factory=list)
+    footstep: list[float] = field(default_factory=list)
+    cycle: list[float] = field(default_factory=list)
+
+
+class Executive:
+    """Runs one world with one set of options.
+
+    Args:
+        world: the world to walk through.
+        options: every setting of the run.
+        robot: the robot description (default: ``options.robot`` loaded).
+        frames_per_step: biped poses produced per step for observers (video); 1 = only the landing pose.
+        observers: called after every cycle.
+    """
+
+    def __init__(self, world: World, options: RunOptions | None = None, robot: RobotSpec | None = None,
+                 frames_per_step: int = 1, observers: list[CycleObserver] | None = None) -> None:
+        self.world = world
+        self.options = options or RunOptions()
+        o = self.options
+        self.robot = robot or load_robot(o.robot)
+        self.frames_per_step = max(1, frames_per_step)
+        self.observers = list(observers or [])
+        self.scene = BuildingScene.create(world)
+        self.client = self.scene.client
+        self.sensor = RaycastSensor(self.client, o.sensor)
+        self.rng = np.random.default_rng(o.seed)
+        self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
+        self.routes = RoutePlanner(world, o.route)
+        sub_cfg = o.subgoal
+        if sub_cfg.method == "carrot" and sub_cfg.sensor_range_m is None:
+            sub_cfg = replace(sub_cfg, sensor_range_m=o.sensor.range_m)
+        self.subgoals = SubgoalSelector(sub_cfg)
+        self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
+        self._footstep_config = FootstepPlannerConfig(
+            budget_s=o.footsteps.budget_s, goal_tolerance_m=o.footsteps.goal_tolerance_m,
+            heuristic_weight=o.footsteps.heuristic_weight, window_m=o.footsteps.window_m)
+        self.footsteps = FootstepPlanner(self.robot, self._footstep_config)
+        self.monitor = ProgressMonitor(o.monitor)
+        self.biped = KinematicBiped(self.client, self.robot)
+        self.goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
+        self.stance = self._initial_stance()
+        self.biped.set_stance(self.stance.left, self.stance.right)
+        self.route: Route | None = None
+        self.subgoal: Subgoal | None = None
+        self.plan: FootstepPlan | None = None
+        self.step = 0
+        self.sim_time_s = 0.0
+        self.state = "walking"
+        self.report = RunReport(world=world.name, seed=o.seed, options=o.to_dict(), version=__version__,
+                                goal_xy=list(self.goal_xy))
+        self.report.start_footholds = [foothold_json(self.stance.left), foothold_json(self.stance.right)]
+        self.report.graph = {"vertices": {n: list(self.routes.graph.position(n)) for n in self.routes.graph.names},
+                             "edges": [list(e) for e in self.routes.graph.edges()]}
+        self._timers = _Timers()
+        self._max_steps = o.max_steps
+        self._done = False
+        self._t_start = time.perf_counter()
+
+    # -- setup ------------------------------------------------------------------------------------------
+    def _ground_z(self, x: float, y: float) -> float:
+        top = self.world.max_height_m + 1.0
+        hits = cast_rays(self.client, np.array([[x, y, top]]), np.array([[x, y, -0.05]]))
+        return float(hits.position[0, 2]) if hits.hit[0] else 0.0
+
+    def _initial_stance(self) -> Stance:
+        (x, y), yaw = self.world.start.position_xy, self.world.start.yaw_rad
+        half = self.robot.stance_width_m / 2
+        lx, ly = x - half * math.sin(yaw), y + half * math.cos(yaw)
+        rx, ry = x + half * math.sin(yaw), y - half * math.cos(yaw)
+        return Stance(left=Foothold(lx, ly, self._ground_z(lx, ly), yaw, "left"),
+                      right=Foothold(rx, ry, self._ground_z(rx, ry), yaw, "right"), swing="left")
+
+    # -- helpers ----------------------------------------------------------------------------------------
+    @property
+    def midpoint_xy(self) -> tuple[float, float]:
+        s = self.stance
+        return ((s.left.x_m + s.right.x_m) / 2, (s.left.y_m + s.right.y_m) / 2)
+
+    @property
+    def yaw_rad(self) -> float:
+        s = self.stance
+        return math.atan2(math.sin(s.left.yaw_rad) + math.sin(s.right.yaw_rad),
+                          math.cos(s.left.yaw_rad) + math.cos(s.right.yaw_rad))
+
+    @property
+    def done(self) -> bool:
+        return self._done
+
+    def _stamp_soles(self, margin_m: float = 0.06) -> None:
+        """The robot feels the ground under its soles: those cells become known at the foot's height.
+
+        Cells within ``margin_m`` around a sole that are still UNKNOWN get the foot's height too (at the start
+        the head cannot see its own feet, and the swing check needs a little room around the old foothold).
+        """
+        hm = self.map
+        c = hm.cell_size_m
+        for f in (self.stance.left, self.stance.right):
+            for margin, overwrite in ((margin_m, False), (0.0, True)):
+                hl, hw = self.robot.foot_length_m / 2 + margin, self.robot.foot_width_m / 2 + margin
+                u = np.arange(-hl + c / 4, hl, c / 2)
+                v = np.arange(-hw + c / 4, hw, c / 2)
+                uu, vv = np.meshgrid(u, v)
+                cy, sy = math.cos(f.yaw_rad), math.sin(f.yaw_rad)
+                xy = np.stack([f.x_m + cy * uu.ravel() - sy * vv.ravel(), f.y_m + sy * uu.ravel() + cy * vv.ravel()],
+                              1)
+                ix, iy = hm.cell_index(xy)
+                ok = hm.in_bounds(ix, iy)
+                ix, iy = ix[ok], iy[ok]
+                if not overwrite:
+                    keep = hm.state[iy, ix] == UNKNOWN
+                    ix, iy = ix[keep], iy[keep]
+                hm.heights_m[iy, ix] = np.float32(f.z_m)
+                hm.state[iy, ix] = SURFACE
+        hm.version += 1
+
+    def _plan_route(self) -> Route | NoRoute:
+        result = self.routes.plan(self.midpoint_xy, self.goal_xy, self.sim_time_s)
+        if isinstance(result, Route):
+            self.route = result
+            self.report.routes.append(list(result.vertices))
+            self.report.route_lengths_m.append(round(result.length_m, 3))
+            self.subgoals.reset(result)
+            self.monitor.reset()
+            if self._max_steps is None:
+                self._max_steps = int(math.ceil(4.0 * result.length_m / 0.25)) + 60
+        return result
+
+    def _fail(self, reason: str) -> None:
+        self.report.failure = reason
+        self.state = f"failed: {reason}"
+        self._done = True
+        log.info("run ends at step %d: %s", self.step, reason)
+
+    def _escalation(self, kind: str, **data: Any) -> None:
+        entry = {"step": self.step, "sim_time_s": round(self.sim_time_s, 3), "kind": kind, **data}
+        self.report.escalations.append(entry)
+        log.info("step %d: %s %s", self.step, kind, data or "")
+
+    def _region(self, subgoal_xy: tuple[float, float]) -> tuple[float, float, float, float]:
+        m = self.options.footsteps.window_m / 2 + 1.0
+        (x, y), (gx, gy) = self.midpoint_xy, subgoal_xy
+        sx, sy = self.world.size_xy
+        return (max(0.0, min(x, gx) - m), max(0.0, min(y, gy) - m), min(sx, max(x, gx) + m), min(sy, max(y, gy) + m))
+
+    # -- the cycle --------------------------------------------------------------------------------------
+    def start(self) -> None:
+        """Plan the first route (or end the run with ``no_route``)."""
+        if self.route is None and not self._done and isinstance(self._plan_route(), NoRoute):
+            self._fail("no_route")
+
+    def cycle(self) -> CycleRecord | None:
+        """Run one step cycle; returns its record, or None when the run has ended."""
+        if self._done:
+            return None
+        if self.route is None:
+            self.start()
+            if self._done:
+                return None
+        assert self.route is not None
+        o = self.options
+        t0 = time.perf_counter()
+        # sense
+        ground_z = (self.stance.left.z_m + self.stance.right.z_m) / 2
+        x, y = self.midpoint_xy
+        self.sensor.sense_into(self.map, x, y, self.yaw_rad, ground_z, self.rng)
+        self._stamp_soles()
+        t1 = time.perf_counter()
+        # subgoal and mid tier
+        self.subgoal = self.subgoals.update(self.midpoint_xy)
+        sg = (float(self.subgoal.position_xy[0]), float(self.subgoal.position_xy[1]))
+        ctg: CostToGo = self.costtogo.compute(self.map, sg, self._region(sg))
+        heuristic: Heuristic = ctg if o.footsteps.heuristic == "costtogo" else EuclideanHeuristic(sg)
+        t2 = time.perf_counter()
+        # low tier: a receding-horizon goal when the subgoal lies beyond the horizon
+        target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
+        if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
+            local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m)
+            if local is not None:
+                target, tolerance = local, 0.4
+        self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance)
+        factor = self.monitor.budget_factor
+        budget_exp = o.footsteps.budget_expansions
+        seed = self.plan.remainder() if self.plan is not None else None
+        plan = self.footsteps.plan(
+            self.map, self.stance, target, heuristic,
+            budget_s=None if budget_exp is not None else o.footsteps.budget_s * factor,
+            max_expansions=int(budget_exp * factor) if budget_exp is not None else None,
+            seed=seed)
+        t3 = time.perf_counter()
+        self.plan = plan
+        self.report.expansions += plan.expansions
+        # execute the first step
+        executed: Foothold | None = None
+        poses: list[BipedPose] = []
+        if plan.status == PlanStatus.START_INVALID and self.step == 0:
+            self._fail("start_invalid")
+        elif plan.footholds:
+            executed = plan.footholds[0]
+            stance_foot = self.stance.right if executed.side == "left" else self.stance.left
+            swing_from = self.stance.left if executed.side == "left" else self.stance.right
+            poses = self.biped.step_poses(stance_foot, swing_from, executed, self.map, self.frames_per_step)
+            self.biped.apply(poses[-1])
+            self.stance = self.stance.after(executed)
+            self.report.footholds.append(foothold_json(executed))
+            self.step += 1
+        self.sim_time_s += o.step_duration_s
+        state = "longer search" if self.monitor.level >= 1 else "walking"
+        # monitor
+        if not self._done:
+            if math.dist(self.midpoint_xy, self.goal_xy) <= o.footsteps.goal_tolerance_m:
+                self.report.reached_goal = True
+                self._done = True
+                state = "goal reached"
+            else:
+                state = self._monitor(state)
+        if not self._done and self._max_steps is not None and self._cycles_run() >= self._max_steps:
+            self._fail("max_steps")
+        if self._done and self.report.failure:
+            state = f"failed: {self.report.failure}"
+        t4 = time.perf_counter()
+        self.state = state
+        for timer, dt in ((self._timers.sense, t1 - t0), (self._timers.costtogo, t2 - t1),
+                          (self._timers.footstep, t3 - t2), (self._timers.cycle, t4 - t0)):
+            timer.append(dt)
+        record = CycleRecord(
+            step=self.step, sim_time_s=round(self.sim_time_s, 3), state=state, status=plan.status.value,
+            partial=plan.status != PlanStatus.COMPLETE, plan=[foothold_json(f) for f in plan.footholds],
+            executed=foothold_json(executed) if executed is not None else None,
+            subgoal_xy=[round(sg[0], 3), round(sg[1], 3)], route_index=len(self.report.routes) - 1,
+            expansions=plan.expansions)
+        self.report.cycles.append(record)
+        for observer in self.observers:
+            observer(self, record, poses)
+        return record
+
+    def _cycles_run(self) -> int:
+        return len(self.report.cycles) + 1
+
+    def _monitor(self, state: str) -> str:
+        assert self.route is not None
+        escalation = self.monitor.record(self.route.cost_to_go_m(self.midpoint_xy))
+        if escalation == Escalation.LONGER_SEARCH:
+            self._escalation("longer_search", budget_factor=self.options.monitor.longer_search_factor)
+            return "longer search"
+        if escalation == Escalation.BLOCK_EDGE:
+            u, v = self.route.edge_at(self.midpoint_xy)
+            self.routes.block_edge(u, v, self.sim_time_s, reason="no progress")
+            self.report.blocked_edges.append([u, v])
+            self._escalation("block_edge", edge=[u, v])
+            result = self._plan_route()
+            self.plan = None
+            if isinstance(result, NoRoute):
+                self._fail("no_route")
+                return state
+            self.report.replans += 1
+            self._escalation("replan", route=list(result.vertices))
+            return f"replanning: edge {u}-{v} blocked"
+        return state
+
+    # -- whole run --------------------------------------------------------------------------------------
+    def finish(self) -> RunReport:
+        """Fill the report's summary fields (call once the loop has ended or was interrupted)."""
+        r = self.report
+        r.steps = self.step
+        mids = []
+        feet = {"left": r.start_footholds[0], "right": r.start_footholds[1]}
+        mids.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
+        for f in r.footholds:
+            feet[f[4]] = f
+            mids.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
+        r.path_length_m = round(float(sum(math.dist(a, b) for a, b in zip(mids, mids[1:], strict=False))), 4)
+        r.edge_history = [
+            {"edge": [b.u, b.v], "blocked_at_s": b.blocked_at_s, "reason": b.reason, "expires_at_s": b.expires_at_s}
+            for b in self.routes.block_history]
+        t = self._timers
+        r.timing_ms = {"sense": timing_summary(t.sense), "costtogo": timing_summary(t.costtogo),
+                       "footstep": timing_summary(t.footstep), "cycle": timing_summary(t.cycle)}
+        r.sim_time_s = round(self.sim_time_s, 3)
+        r.wall_time_s = round(time.perf_counter() - self._t_start, 3)
+        return r
+
+    def run(self, stop: Callable[[], bool] | None = None) -> RunReport:
+        """Cycle until the goal, a failure or ``stop()``; Ctrl-C ends the loop cleanly with a report."""
+        try:
+            self.start()
+            while not self._done:
+                if stop is not None and stop():
+                    break
+                self.cycle()
+        except KeyboardInterrupt:
+            log.warning("interrupted at step %d; writing the report so far", self.step)
+            self.report.failure = self.report.failure or "interrupted"
+        return self.finish()
+
+    def close(self) -> None:
+        self.scene.close()
+
+
+def run(world: World, options: RunOptions | None = None, robot: RobotSpec | None = None) -> RunReport:
+    """Run ``world`` with ``options`` headless and return the report."""
+    ex = Executive(world, options, robot)
+    try:
+        return ex.run()
+    except SimulationError:
+        raise
+    finally:
+        ex.close()
