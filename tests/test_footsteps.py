@@ -1,0 +1,325 @@
+"""Tests of the footstep planner (low tier)."""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from bipedsim.planning.footsteps import (
+    Foothold,
+    FootstepPlan,
+    FootstepPlanner,
+    FootstepPlannerConfig,
+    PlanStatus,
+    Stance,
+    foothold_cost,
+    foothold_is_feasible,
+    lattice_transitions,
+    swing_is_clear,
+)
+from bipedsim.planning.heuristic import EuclideanHeuristic
+from bipedsim.planning.terrain import TerrainConfig, eval_foothold, swing_clear
+from bipedsim.robot.spec import RobotSpec, load_robot
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+
+
+@pytest.fixture(scope="module")
+def robot() -> RobotSpec:
+    return load_robot()
+
+
+def flat_map(size_xy: tuple[float, float], cell: float = 0.02) -> HeightMap:
+    hm = HeightMap.empty(size_xy, cell)
+    hm.state[:] = SURFACE
+    hm.version = 1
+    return hm
+
+
+def add_box(hm: HeightMap, x0: float, y0: float, x1: float, y1: float, h: float) -> None:
+    c = hm.cell_size_m
+    hm.heights_m[int(y0 / c):int(math.ceil(y1 / c)), int(x0 / c):int(math.ceil(x1 / c))] = h
+    hm.version += 1
+
+
+def check_plan(plan: FootstepPlan, hm: HeightMap, robot: RobotSpec, planner: FootstepPlanner) -> None:
+    """Every step is a transition of the set, feet alternate, footholds feasible, swings clear, limits hold."""
+    assert plan.start is not None
+    tcfg = planner.tcfg
+    lat = tcfg.lattice_cells * hm.cell_size_m
+    stance = plan.start
+    for n, f in enumerate(plan.footholds):
+        assert f.side == stance.swing, f"step {n}: feet do not alternate"
+        fixed, moving = stance.stance_foot, stance.swing_foot
+        assert foothold_is_feasible(hm, f, robot, tcfg), f"step {n}: infeasible foothold {f}"
+        zc = foothold_cost(hm, f, robot, tcfg)
+        assert zc is not None and abs(zc[0] - f.z_m) < 1e-5
+        dz = f.z_m - fixed.z_m
+        assert -robot.max_step_down_m - 1e-6 <= dz <= robot.max_step_up_m + 1e-6
+        assert swing_is_clear(hm, moving, f, robot, tcfg), f"step {n}: swing from {moving} to {f} not clear"
+        # relative pose in the stance foot's frame, mirrored for a right swing
+        c, s = math.cos(fixed.yaw_rad), math.sin(fixed.yaw_rad)
+        rx, ry = f.x_m - fixed.x_m, f.y_m - fixed.y_m
+        u, v = c * rx + s * ry, -s * rx + c * ry
+        sgn = 1.0 if f.side == "left" else -1.0
+        dyaw = math.remainder(f.yaw_rad - fixed.yaw_rad, 2 * math.pi) * sgn
+        tol = lat * 0.75 if n > 0 else lat * 0.75 + 0.45 * tcfg.yaw_step_rad / 2
+        assert any(math.hypot(u - t.dx_m, sgn * v - t.dy_m) <= tol
+                   and abs(math.remainder(dyaw - t.dyaw_rad, 2 * math.pi)) <= tcfg.yaw_step_rad / 2 + 1e-6
+                   for t in robot.footsteps), f"step {n}: ({u:.3f}, {v:.3f}, {dyaw:.3f}) is no transition"
+        stance = stance.after(f)
+
+
+@st.composite
+def terrains(draw: st.DrawFn) -> HeightMap:
+    hm = flat_map((2.0, 1.2))
+    for _ in range(draw(st.integers(0, 4))):
+        x0 = draw(st.floats(0.5, 1.6))
+        y0 = draw(st.floats(0.0, 1.0))
+        w = draw(st.floats(0.04, 0.4))
+        d = draw(st.floats(0.04, 0.6))
+        h = draw(st.sampled_from([0.03, 0.06, 0.1, 0.14, 0.3, 1.0]))
+        add_box(hm, x0, y0, x0 + w, y0 + d, h)
+    if draw(st.booleans()):
+        x0 = draw(st.floats(0.6, 1.5))
+        hm.state[:, int(x0 / 0.02):int(x0 / 0.02) + 3] = UNKNOWN
+    return hm
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(hm=terrains(), yaw=st.sampled_from([0.0, 0.3, -0.2]))
+def test_property_plans_are_valid(robot: RobotSpec, hm: HeightMap, yaw: float) -> None:
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, max_expansions=100_000))
+    start = Stance.initial(0.3, 0.6, yaw, robot.stance_width_m, hm)
+    plan = planner.plan(hm, start, (1.8, 0.6), EuclideanHeuristic((1.8, 0.6)))
+    assert plan.status in (PlanStatus.COMPLETE, PlanStatus.PARTIAL, PlanStatus.NO_PLAN)
+    check_plan(plan, hm, robot, planner)
+    if plan.reached_goal:
+        mid = plan.midpoints_xy()[-1]
+        assert math.dist(mid, (1.8, 0.6)) <= 0.25 + 1e-9
+    # unknown cells are never stood on
+    for f in plan.footholds:
+        ix, iy = hm.cell_index(np.array([[f.x_m, f.y_m]]))
+        assert hm.state[iy[0], ix[0]] == SURFACE
+
+
+def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal: tuple[float, float],
+                   path: list[tuple[int, int, int, int]] | None = None) -> float:
+    """Exhaustive uniform-cost search (pure Python, heapq) over the same successor model; inf if none.
+
+    ``path``, when given, receives the optimal lattice states ``(i, j, bin, side)``.
+    """
+    robot, tcfg = planner.robot, planner.tcfg
+    model = planner.prepare(hm, (0, 0, hm.shape[1], hm.shape[0]))
+    c = hm.cell_size_m
+    k = tcfg.lattice_cells
+    trans = lattice_transitions(robot, tcfg, c)
+    heights = np.ascontiguousarray(hm.heights_m, np.float32)
+    state = np.ascontiguousarray(hm.state, np.uint8)
+    foot_cache: dict[tuple[int, int, int], tuple[bool, float, float]] = {}
+    nly, nlx = model.lattice_shape
+
+    def foot(i: int, j: int, b: int) -> tuple[bool, float, float]:
+        key = (i, j, b)
+        if key not in foot_cache:
+            if not (0 <= i < nlx and 0 <= j < nly):
+                foot_cache[key] = (False, 0.0, 0.0)
+            else:
+                ok, z, cost = eval_foothold(heights, state, k * i, k * j, b, model.fp_off, model.fp_n,
+                                            tcfg.support_tol_m, tcfg.min_support_fraction,
+                                            tcfg.max_unknown_fraction, tcfg.support_weight, tcfg.roughness_weight)
+                foot_cache[key] = (ok, float(np.float32(z)), float(np.float32(cost)))
+        return foot_cache[key]
+
+    sf, wf = start.stance_foot, start.swing_foot
+    # node: (x_cells, y_cells, z, i, j, b, side); the swing foot of a node is its parent's foot
+    root = ((sf.x_m / c, sf.y_m / c, sf.z_m, -1, -1, tcfg.yaw_bin(sf.yaw_rad), 0 if sf.side == "left" else 1),
+            (wf.x_m / c, wf.y_m / c, wf.z_m))
+    sgn = 1.0 if wf.side == "left" else -1.0
+    root_succ = []
+    for f in robot.footsteps:
+        cy, sy = math.cos(sf.yaw_rad), math.sin(sf.yaw_rad)
+        i, j = model.lattice_index(sf.x_m + cy * f.dx_m - sy * sgn * f.dy_m, sf.y_m + sy * f.dx_m + cy * sgn * f.dy_m)
+        root_succ.append((i, j, tcfg.yaw_bin(sf.yaw_rad + sgn * f.dyaw_rad)))
+    gx, gy = goal[0] / c, goal[1] / c
+    tol = planner.cfg.goal_tolerance_m / c
+    best: dict[object, float] = {"root": 0.0}
+    parent: dict[object, object] = {}
+    info: dict[object, tuple[tuple[float, ...], tuple[float, float, float]]] = {"root": root}
+    heap: list[tuple[float, int, object]] = [(0.0, 0, "root")]
+    closed: set[object] = set()
+    counter = 1
+    while heap:
+        g, _, key = heapq.heappop(heap)
+        if key in closed:
+            continue
+        closed.add(key)
+        (x, y, z, i0, j0, b0, side0), (px, py, pz) = info[key]
+        if math.hypot((x + px) / 2 - gx, (y + py) / 2 - gy) <= tol:
+            while path is not None and key != "root":
+                path.insert(0, key)  # type: ignore[arg-type]
+                key = parent[key]
+            return g
+        side = 1 - int(side0)
+        for t, fstep in enumerate(robot.footsteps):
+            if key == "root":
+                i, j, b = root_succ[t]
+            else:
+                di, dj, db = trans[side, int(b0), t]
+                i, j, b = int(i0) + int(di), int(j0) + int(dj), (int(b0) + int(db)) % tcfg.yaw_bins
+            nkey = (i, j, b, side)
+            if nkey in closed:
+                continue
+            ok, zn, lc = foot(i, j, b)
+            if not ok:
+                continue
+            dz = zn - z
+            if dz > robot.max_step_up_m + 1e-9 or -dz > robot.max_step_down_m + 1e-9:
+                continue
+            gn = g + fstep.cost + lc + tcfg.height_change_weight * abs(dz)
+            if gn >= best.get(nkey, math.inf) - 1e-12:
+                continue
+            xn, yn = k * i + 0.5, k * j + 0.5
+            if not swing_clear(model.swing, px, py, xn, yn, max(pz, zn) + robot.step_over_height_m):
+                continue
+            best[nkey] = gn
+            parent[nkey] = key
+            info[nkey] = ((xn, yn, zn, i, j, b, side), (x, y, z))
+            heapq.heappush(heap, (gn, counter, nkey))
+            counter += 1
+    return math.inf
+
+
+@pytest.mark.parametrize("case", range(3))
+def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
+    rng = np.random.default_rng(case)
+    hm = flat_map((1.2, 0.8))
+    hm.heights_m[:] = rng.uniform(0.0, 0.006, hm.shape).astype(np.float32)   # rough: breaks cost ties
+    add_box(hm, 0.5 + 0.05 * case, 0.0, 0.56 + 0.05 * case, 0.5 + 0.1 * case, [0.08, 0.3, 0.11][case])
+    if case == 2:
+        add_box(hm, 0.7, 0.5, 0.8, 0.8, 0.1)
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=0.0))
+    start = Stance.initial(0.2, 0.4, 0.0, robot.stance_width_m, hm)
+    goal = (1.0, 0.4)
+    ref = reference_cost(planner, hm, start, goal)
+    plan = planner.plan(hm, start, goal, EuclideanHeuristic(goal))
+    assert math.isfinite(ref) and plan.reached_goal
+    assert plan.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
+    # an admissible heuristic finds the same optimal cost with fewer expansions
+    fast = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=planner.admissible_weight))
+    plan2 = fast.plan(hm, start, goal, EuclideanHeuristic(goal))
+    assert plan2.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
+    assert plan2.expansions <= plan.expansions
+    check_plan(plan, hm, robot, planner)
+
+
+def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, terrain_world: object) -> None:
+    from bipedsim.world.spec import World
+
+    assert isinstance(terrain_world, World)
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=20.0))
+    start = Stance.initial(*terrain_world.start.position_xy, terrain_world.start.yaw_rad, robot.stance_width_m,
+                           terrain_truth)
+    goal = terrain_world.goal.position_xy
+    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    assert plan.reached_goal
+    check_plan(plan, terrain_truth, robot, planner)
+    xs = np.array([f.x_m for f in plan.footholds])
+    zs = np.array([f.z_m for f in plan.footholds])
+    # the bar (x 3.47..3.53, 0.08 high) is stepped over: no sole on it, feet on both sides
+    assert not np.any((np.abs(xs - 3.5) < 0.13) & (zs > 0.01))
+    assert np.any(xs < 3.4) and np.any(xs > 3.6)
+    # stairs up and down: every tread height appears, and the top landing
+    for tread in (0.08, 0.16, 0.24, 0.32):
+        assert np.any(np.abs(zs - tread) < 0.01), f"no foothold on the tread at {tread} m"
+
+
+def test_steps_onto_platform(robot: RobotSpec, terrain_truth: HeightMap) -> None:
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=10.0))
+    start = Stance.initial(12.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
+    plan = planner.plan(terrain_truth, start, (13.5, 2.0), EuclideanHeuristic((13.5, 2.0)), )
+    assert plan.reached_goal
+    check_plan(plan, terrain_truth, robot, planner)
+    assert plan.footholds[-1].z_m == pytest.approx(0.1, abs=0.01)
+    assert plan.footholds[-2].z_m == pytest.approx(0.1, abs=0.01)
+
+
+def test_budget_honoured(robot: RobotSpec, terrain_truth: HeightMap) -> None:
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=0.1, heuristic_weight=0.5))
+    start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
+    goal = (15.8, 2.0)
+    planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget_s=0.05)  # warm-up
+    t0 = time.perf_counter()
+    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    wall = time.perf_counter() - t0
+    assert wall <= 0.15, wall
+    assert plan.status is PlanStatus.PARTIAL and plan.steps >= 1
+    assert plan.expansions > 1000
+    check_plan(plan, terrain_truth, robot, planner)
+
+
+def test_seed_is_reused_and_window_cached(robot: RobotSpec, terrain_truth: HeightMap) -> None:
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, window_m=4.0))
+    start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
+    goal = (2.6, 2.2)
+    first = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    assert first.reached_goal and first.steps >= 3
+    model = planner.model
+    seed = first.remainder(1)
+    second = planner.plan(terrain_truth, seed.start, goal, EuclideanHeuristic(goal), seed=seed)  # type: ignore[arg-type]
+    assert planner.model is model            # same map version and (snapped) window: grids reused
+    assert second.reached_goal
+    assert second.seeded_steps == first.steps - 1
+    assert second.cost <= first.cost - robot.footsteps[0].cost * 0.5
+    # a seed that no longer fits (an obstacle appeared on its footholds) is cut where it breaks
+    hm = terrain_truth.copy()
+    assert len(seed.footholds) >= 4
+    f = seed.footholds[3]
+    add_box(hm, f.x_m - 0.04, f.y_m - 0.04, f.x_m + 0.04, f.y_m + 0.04, 1.0)
+    third = planner.plan(hm, seed.start, goal, EuclideanHeuristic(goal), seed=seed)  # type: ignore[arg-type]
+    assert 1 <= third.seeded_steps <= 3
+    check_plan(third, hm, robot, planner)
+    # everything stays in the window
+    box = planner.window_box(hm, seed.start)  # type: ignore[arg-type]
+    for g in third.footholds:
+        assert box[0] * 0.02 <= g.x_m <= box[2] * 0.02 and box[1] * 0.02 <= g.y_m <= box[3] * 0.02
+
+
+def test_start_invalid_and_no_plan(robot: RobotSpec) -> None:
+    hm = flat_map((1.0, 1.0))
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=1.0, check_start_feasible=True))
+    outside = Stance.initial(5.0, 5.0, 0.0, robot.stance_width_m)
+    assert planner.plan(hm, outside, (0.5, 0.5), EuclideanHeuristic((0.5, 0.5))).status is PlanStatus.START_INVALID
+    hm.state[:, :] = UNKNOWN
+    hm.version += 1
+    boxed = Stance.initial(0.5, 0.5, 0.0, robot.stance_width_m, hm)
+    plan = planner.plan(hm, boxed, (0.9, 0.5), EuclideanHeuristic((0.9, 0.5)))
+    assert plan.status is PlanStatus.START_INVALID    # standing on unknown terrain
+    hm.state[10:40, 10:40] = SURFACE                  # an island 0.6 m square; the goal lies off it
+    hm.version += 1
+    plan = planner.plan(hm, boxed, (1.4, 0.5), EuclideanHeuristic((1.4, 0.5)))
+    assert not plan.reached_goal and plan.exhausted
+    for f in plan.footholds:
+        assert foothold_is_feasible(hm, f, robot)
+
+
+def test_foothold_rules(robot: RobotSpec) -> None:
+    hm = flat_map((1.0, 1.0))
+    cfg = TerrainConfig()
+    on_flat = Foothold(0.51, 0.51, 0.0, 0.0, "left")
+    assert foothold_is_feasible(hm, on_flat, robot, cfg)
+    add_box(hm, 0.5, 0.0, 1.0, 1.0, 0.1)            # an edge under the sole: overhang -> infeasible
+    assert not foothold_is_feasible(hm, on_flat, robot, cfg)
+    assert foothold_is_feasible(hm, Foothold(0.65, 0.51, 0.1, 0.0, "left"), robot, cfg)
+    hm.state[25, 32] = UNKNOWN                      # one unknown cell under the sole
+    assert not foothold_is_feasible(hm, Foothold(0.65, 0.51, 0.1, 0.0, "left"), robot, cfg)
+    low = Foothold(0.31, 0.51, 0.0, 0.0, "left")
+    high = Foothold(0.71, 0.71, 0.1, 0.0, "left")
+    assert swing_is_clear(hm, low, high, robot, cfg)
+    add_box(hm, 0.4, 0.0, 0.45, 1.0, 0.3)           # a wall between them
+    assert not swing_is_clear(hm, low, high, robot, cfg)
