@@ -1,0 +1,133 @@
+"""``bipedsim plan``: a full-knowledge footstep plan from a world's start to its goal."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+from bipedsim.commands.common import out_dir, positive_float
+
+NAME = "plan"
+HELP = "Plan footsteps with full knowledge (ground-truth height map) from the world's start to its goal."
+
+log = logging.getLogger(__name__)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return v
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("world", help="world YAML file or bundled world name (e.g. terrain)")
+    p.add_argument("--heuristic", choices=("euclidean", "costtogo"), default="euclidean",
+                   help="footstep heuristic: straight-line distance or the mid tier's cost-to-go grid")
+    p.add_argument("--budget", type=positive_float, default=30.0, help="planning budget [s]")
+    p.add_argument("--max-expansions", type=_positive_int, default=20_000_000, help="expansion cap")
+    p.add_argument("--weight", type=float, default=None, help="heuristic weight (default: the planner's)")
+    p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
+    p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")
+
+
+def main(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from bipedsim.atomic import write_json_atomic
+    from bipedsim.errors import OptionsError
+    from bipedsim.planning.footsteps import FootstepPlanner, FootstepPlannerConfig, Stance
+    from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+    from bipedsim.robot.spec import load_robot
+    from bipedsim.sensing.ground_truth import ground_truth_heightmap
+    from bipedsim.world.scene import BuildingScene
+    from bipedsim.world.spec import load_world
+
+    world = load_world(args.world)
+    robot = load_robot(args.robot)
+    directory = out_dir(args.out, f"runs/plan-{world.name}")
+    with BuildingScene.create(world) as scene:
+        hm = ground_truth_heightmap(scene)
+    goal = world.goal.position_xy
+    config = FootstepPlannerConfig(budget_s=args.budget, max_expansions=args.max_expansions,
+                                   check_start_feasible=True)
+    if args.weight is not None:
+        if not (args.weight >= 0 and math.isfinite(args.weight)):
+            raise OptionsError(f"--weight {args.weight}: must be a non-negative number")
+        config = replace(config, heuristic_weight=args.weight)
+    t0 = time.perf_counter()
+    heuristic: Heuristic
+    if args.heuristic == "costtogo":
+        try:
+            from bipedsim.planning.costtogo import CostToGoPlanner
+        except ImportError as exc:
+            raise OptionsError(f"--heuristic costtogo: the cost-to-go planner is not available ({exc})") from None
+        heuristic = CostToGoPlanner(robot).compute(hm, goal)
+    else:
+        heuristic = EuclideanHeuristic(goal)
+    heuristic_s = time.perf_counter() - t0
+    start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
+    plan = FootstepPlanner(robot, config).plan(hm, start, goal, heuristic)
+    report: dict[str, Any] = {
+        "world": world.name,
+        "heuristic": args.heuristic,
+        "complete": plan.reached_goal,
+        "status": plan.status.value,
+        "expansions": plan.expansions,
+        "generated": plan.generated,
+        "planning_s": round(plan.elapsed_s, 4),
+        "heuristic_s": round(heuristic_s, 4),
+        "cost": round(plan.cost, 4),
+        "steps": plan.steps,
+        "path_length_m": round(plan.path_length_m, 4),
+        "start": [start.left.as_list(), start.right.as_list()],
+        "goal": [goal[0], goal[1]],
+        "footholds": [f.as_list() for f in plan.footholds],
+    }
+    write_json_atomic(directory / "report.json", report)
+    _figure(hm, plan, robot, directory / "plan.png", f"{world.name}: {plan.status.value}, {plan.steps} steps, "
+            f"{plan.expansions} expansions, {plan.elapsed_s:.2f} s ({args.heuristic})", goal)
+    print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions, "
+          f"{plan.elapsed_s:.3f} s")
+    print(f"wrote {directory / 'report.json'} and {directory / 'plan.png'}")
+    return 0 if plan.reached_goal else 1
+
+
+LEFT_RGB = (0.15, 0.35, 0.95)
+RIGHT_RGB = (0.95, 0.55, 0.1)
+
+
+def _figure(hm: Any, plan: Any, robot: Any, path: Path, title: str, goal: tuple[float, float]) -> None:
+    """The height map from above with every foothold drawn as its sole rectangle (start feet hatched)."""
+    from matplotlib.patches import Polygon
+
+    from bipedsim.atomic import atomic_path
+    from bipedsim.render.figures import draw_heightmap, plt
+
+    sx, sy = hm.size_xy
+    fig, ax = plt.subplots(figsize=(min(16.0, 3 + sx * 0.6), min(12.0, 1.5 + sy * 0.6)), dpi=110)
+    draw_heightmap(ax, hm)
+    half_l, half_w = robot.foot_length_m / 2, robot.foot_width_m / 2
+    feet = [(f, True) for f in (plan.start.left, plan.start.right)] + [(f, False) for f in plan.footholds]
+    for f, is_start in feet:
+        c, s = math.cos(f.yaw_rad), math.sin(f.yaw_rad)
+        corners = [(f.x_m + c * u - s * v, f.y_m + s * u + c * v)
+                   for u, v in ((half_l, half_w), (-half_l, half_w), (-half_l, -half_w), (half_l, -half_w))]
+        colour = LEFT_RGB if f.side == "left" else RIGHT_RGB
+        ax.add_patch(Polygon(corners, closed=True, facecolor=colour, edgecolor="black", linewidth=0.4,
+                             alpha=0.85, hatch="///" if is_start else None))
+    mids = plan.midpoints_xy()
+    ax.plot(mids[:, 0], mids[:, 1], "-", color="white", lw=0.6, alpha=0.8)
+    ax.plot([goal[0]], [goal[1]], "*", color="gold", ms=14, mec="black")
+    ax.set_title(title + "\n(left feet blue, right feet orange, start hatched)", fontsize=9)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
