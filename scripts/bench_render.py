@@ -1,7 +1,8 @@
 """Rendering throughput of the offscreen video machinery on the office world.
 
 For each renderer that loads here (TinyRenderer always, EGL when its probe succeeds) and each frame size
-(1280x720, 640x480) it times bare renders of the follow camera walking down the office, and the whole
+(1280x720, 640x480, and 1280x720 rendered at half size) it times bare renders of the follow camera walking
+down the office, and the whole
 recorder pipeline (overlays, render, heads-up line, H.264 encode) at the same sizes. Prints medians of the
 per-frame times and the frames per second they mean.
 
@@ -29,7 +30,8 @@ from bipedsim.render.video import VideoConfig, VideoRecorder
 from bipedsim.world.scene import BuildingScene
 from bipedsim.world.spec import World, load_world
 
-SIZES = ((1280, 720), (640, 480))
+#: (width, height, render scale): the last renders at half size and scales up.
+SIZES = ((1280, 720, 1.0), (640, 480, 1.0), (1280, 720, 0.5))
 
 
 def state_at(world: World, i: int) -> OverlayState:
@@ -52,8 +54,8 @@ def bench(name: str, world: World, frames: int) -> list[str]:
     scene = BuildingScene.create(world, client=client)
     lines = []
     try:
-        for width, height in SIZES:
-            cfg = VideoConfig(width=width, height=height, renderer=name)
+        for width, height, scale in SIZES:
+            cfg = VideoConfig(width=width, height=height, renderer=name, render_scale=scale)
             with tempfile.TemporaryDirectory() as tmp:
                 rec = VideoRecorder(client, cfg, Path(tmp) / "bench.mp4", renderer=renderer)
                 rec.check()
@@ -62,7 +64,7 @@ def bench(name: str, world: World, frames: int) -> list[str]:
                     st = state_at(world, i)
                     view = rec.rig.viewports(st.robot_xy, st.robot_yaw_rad, 1 / 30)[0].view
                     t0 = time.perf_counter()
-                    renderer.render(view, width, height)
+                    renderer.render(view, round(width * scale), round(height * scale))
                     t1 = time.perf_counter()
                     rec.frame(st)
                     t2 = time.perf_counter()
@@ -71,7 +73,8 @@ def bench(name: str, world: World, frames: int) -> list[str]:
                         full.append(t2 - t1)
                 rec.close()
             mb, mf = statistics.median(bare), statistics.median(full)
-            lines.append(f"{renderer.name:5s} {width}x{height}: render {mb * 1e3:6.1f} ms ({1 / mb:5.1f} fps), "
+            lines.append(f"{renderer.name:5s} {width}x{height} scale {scale}: "
+                         f"render {mb * 1e3:6.1f} ms ({1 / mb:5.1f} fps), "
                          f"recorder frame {mf * 1e3:6.1f} ms ({1 / mf:5.1f} fps)  [median of {frames}]")
     finally:
         scene.close()

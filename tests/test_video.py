@@ -118,6 +118,14 @@ def test_close_without_frames_still_leaves_a_video(stage: Stage, tmp_path: Path)
         rec.frame(OverlayState())
 
 
+def test_render_scale_keeps_frame_size(stage: Stage, tmp_path: Path) -> None:
+    stage.place(3.0, 2.0)
+    cfg = VideoConfig(width=W, height=H, camera="overhead", renderer="tiny", render_scale=0.5)
+    with VideoRecorder(stage.client, cfg, tmp_path / "half.mp4") as rec:
+        img = rec.frame(stage.state(0, 3.0))
+    assert img.shape == (H, W, 3) and magenta_mask(img).sum() > 5
+
+
 def test_both_mode_has_an_inset(stage: Stage, tmp_path: Path) -> None:
     stage.place(3.0, 2.0)
     cfg = VideoConfig(width=W, height=H, camera="both", renderer="tiny")
@@ -168,7 +176,7 @@ def test_overlay_state_validates() -> None:
 def test_video_config_validates() -> None:
     VideoConfig()
     for bad in ({"width": 1000}, {"height": 700}, {"fps": 0}, {"camera": "drone"}, {"renderer": "vulkan"},
-                {"frames_per_step": 0}, {"quality": 11}):
+                {"frames_per_step": 0}, {"quality": 11}, {"render_scale": 0.0}):
         with pytest.raises(OptionsError):
             VideoConfig(**bad)  # type: ignore[arg-type]
 

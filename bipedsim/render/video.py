@@ -25,9 +25,10 @@ from typing import Any
 
 import numpy as np
 import pybullet as p
+from PIL import Image
 
 from bipedsim.errors import OptionsError, RendererError
-from bipedsim.render.camera import CAMERA_MODES, CameraRig, FollowCameraConfig, ray_clearance
+from bipedsim.render.camera import CAMERA_MODES, CameraRig, CameraView, FollowCameraConfig, ray_clearance
 from bipedsim.render.hud import HudStyle, draw_hud
 from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState, OverlayStyle
 from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
@@ -54,6 +55,8 @@ class VideoConfig:
         overhead_zoom_m: half size of the square region shown by the overhead view around the robot
             (None: the whole building).
         follow: the trailing camera's settings.
+        render_scale: render at this fraction of the frame size and scale up (bilinear); 0.5 makes
+            TinyRenderer, whose time grows with the pixel count, about 3-4x faster at a softer picture.
     """
 
     width: int = 1280
@@ -67,6 +70,7 @@ class VideoConfig:
     shadows: bool = False
     overhead_zoom_m: float | None = None
     follow: FollowCameraConfig = FollowCameraConfig()
+    render_scale: float = 1.0
 
     def __post_init__(self) -> None:
         for name in ("width", "height"):
@@ -85,6 +89,8 @@ class VideoConfig:
             raise OptionsError(f"video quality {self.quality} is out of 0..10")
         if self.overhead_zoom_m is not None and self.overhead_zoom_m <= 0:
             raise OptionsError("overhead zoom must be positive")
+        if not 0.1 <= self.render_scale <= 1.0:
+            raise OptionsError(f"render scale {self.render_scale} is out of [0.1, 1]")
         if not self.codec:
             raise OptionsError("video codec must not be empty")
 
@@ -227,7 +233,7 @@ class VideoRecorder:
         c = self.config
         frame = np.zeros((c.height, c.width, 3), np.uint8)
         for vp in self.rig.viewports(state.robot_xy, state.robot_yaw_rad, 1.0 / c.fps, state.robot_z_m):
-            img = self.renderer.render(vp.view, vp.width_px, vp.height_px)
+            img = self._render(vp.view, vp.width_px, vp.height_px)
             y, x = vp.y_px, vp.x_px
             if (x, y, vp.width_px, vp.height_px) != (0, 0, c.width, c.height):
                 b = 2
@@ -236,6 +242,14 @@ class VideoRecorder:
         frame = draw_hud(frame, state.hud_text, self.hud_style)
         self.render_time_s += time.perf_counter() - t0
         return frame
+
+    def _render(self, view: CameraView, width: int, height: int) -> np.ndarray:
+        assert self.renderer is not None
+        scale = self.config.render_scale
+        if scale >= 1.0:
+            return self.renderer.render(view, width, height)
+        small = self.renderer.render(view, max(8, round(width * scale)), max(8, round(height * scale)))
+        return np.asarray(Image.fromarray(small).resize((width, height), Image.Resampling.BILINEAR))
 
     def frame(self, state: OverlayState) -> np.ndarray:
         """Render one frame showing ``state`` (the robot already posed) and append it to the video.
