@@ -1,0 +1,147 @@
+"""Benchmark of the footstep planner: expansions per second, full-knowledge plans, per-cycle local plans.
+
+Usage: ``python scripts/bench_footsteps.py [--worlds terrain office] [--budget 60] [--repeat 3] [--json FILE]``
+
+Prints medians over ``--repeat`` runs (the machine is shared and noisy), the peak resident memory of the
+process, and a per-cycle-like replanning loop: a local window around the robot, a subgoal a few metres
+ahead, a small budget, the previous plan's remainder as seed, one executed step per cycle.
+Targets (issue 3): >= 200,000 expansions/s; a complete `terrain` plan in < 1 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import resource
+import statistics
+import time
+from typing import Any
+
+from bipedsim.planning.footsteps import FootstepPlanner, FootstepPlannerConfig, Stance
+from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.robot.spec import load_robot
+from bipedsim.sensing.ground_truth import ground_truth_heightmap
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world.scene import BuildingScene
+from bipedsim.world.spec import load_world
+
+
+def peak_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget_s: float,
+              repeat: int, weight: float | None) -> dict[str, Any]:
+    goal = world.goal.position_xy
+    start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
+    cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000)
+    if weight is not None:
+        cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000, heuristic_weight=weight)
+    times, rates, ctg_times = [], [], []
+    plan = None
+    for r in range(repeat):
+        planner = FootstepPlanner(robot, cfg)        # a fresh planner: terrain model built every time
+        t0 = time.perf_counter()
+        heuristic: Heuristic
+        if heuristic_name == "costtogo":
+            from bipedsim.planning.costtogo import CostToGoPlanner
+
+            heuristic = CostToGoPlanner(robot).compute(hm, goal)
+        else:
+            heuristic = EuclideanHeuristic(goal)
+        ctg_times.append(time.perf_counter() - t0)
+        plan = planner.plan(hm, start, goal, heuristic)
+        times.append(time.perf_counter() - t0)
+        rates.append(plan.expansions / max(plan.elapsed_s, 1e-9))
+        if r == 0 and not plan.reached_goal:
+            break
+    assert plan is not None
+    return {"heuristic": heuristic_name, "weight": cfg.heuristic_weight, "status": plan.status.value,
+            "steps": plan.steps, "expansions": plan.expansions, "path_length_m": round(plan.path_length_m, 2),
+            "cost": round(plan.cost, 3), "median_total_s": round(statistics.median(times), 4),
+            "median_heuristic_s": round(statistics.median(ctg_times), 4),
+            "median_expansions_per_s": round(statistics.median(rates)), "runs": len(times)}
+
+
+def cycle_loop(hm: HeightMap, world: Any, robot: Any, cycles: int, budget_s: float, window_m: float,
+               lookahead_m: float) -> dict[str, Any]:
+    """Replan every step on a local window towards a carrot ``lookahead_m`` ahead along start->goal."""
+    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=budget_s, window_m=window_m))
+    stance = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
+    gx, gy = world.goal.position_xy
+    seed = None
+    times, exps = [], []
+    for _ in range(cycles):
+        mx, my = stance.midpoint_xy
+        d = math.hypot(gx - mx, gy - my)
+        if d < 0.3:
+            break
+        a = min(1.0, lookahead_m / d)
+        carrot = (mx + a * (gx - mx), my + a * (gy - my))
+        t0 = time.perf_counter()
+        plan = planner.plan(hm, stance, carrot, EuclideanHeuristic(carrot), seed=seed)
+        times.append(time.perf_counter() - t0)
+        exps.append(plan.expansions)
+        if not plan.footholds:
+            break
+        seed = plan.remainder(1)
+        stance = stance.after(plan.footholds[0])
+    times_ms = sorted(t * 1000 for t in times)
+    return {"cycles": len(times), "window_m": window_m, "budget_s": budget_s,
+            "median_ms": round(statistics.median(times_ms), 2) if times_ms else None,
+            "p95_ms": round(times_ms[int(0.95 * (len(times_ms) - 1))], 2) if times_ms else None,
+            "max_ms": round(times_ms[-1], 2) if times_ms else None,
+            "median_expansions": statistics.median(exps) if exps else None,
+            "end_distance_to_goal_m": round(math.dist(stance.midpoint_xy, (gx, gy)), 2)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--worlds", nargs="+", default=["terrain", "office"])
+    ap.add_argument("--budget", type=float, default=60.0, help="budget of a full-knowledge plan [s]")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--cycles", type=int, default=40)
+    ap.add_argument("--cycle-budget", type=float, default=0.05)
+    ap.add_argument("--window", type=float, default=8.0)
+    ap.add_argument("--json", default=None)
+    args = ap.parse_args()
+    logging.basicConfig(level=logging.WARNING)
+    robot = load_robot()
+    try:
+        import bipedsim.planning.costtogo  # noqa: F401
+
+        heuristics = ["euclidean", "costtogo"]
+    except ImportError:
+        heuristics = ["euclidean"]
+    # warm the compiled code (cache load) outside the measurements
+    warm = HeightMap.empty((1.0, 1.0), 0.02)
+    warm.state[:] = 1
+    FootstepPlanner(robot).plan(warm, Stance.initial(0.3, 0.5, 0.0, robot.stance_width_m), (0.8, 0.5),
+                                EuclideanHeuristic((0.8, 0.5)))
+    results: dict[str, Any] = {}
+    for name in args.worlds:
+        world = load_world(name)
+        with BuildingScene.create(world) as scene:
+            hm = ground_truth_heightmap(scene)
+        res: dict[str, Any] = {"map_cells": list(hm.shape)}
+        for h in heuristics:
+            res[h] = full_plan(hm, world, robot, h, args.budget, args.repeat, None)
+            print(f"{name:8s} {h:9s} {json.dumps(res[h])}", flush=True)
+        if name == "terrain":
+            res["euclidean_weight_1.0"] = full_plan(hm, world, robot, "euclidean", args.budget, 1, 1.0)
+            print(f"{name:8s} eps=1.0   {json.dumps(res['euclidean_weight_1.0'])}", flush=True)
+        res["cycle"] = cycle_loop(hm, world, robot, args.cycles, args.cycle_budget, args.window, 3.0)
+        print(f"{name:8s} cycle     {json.dumps(res['cycle'])}", flush=True)
+        results[name] = res
+    results["peak_rss_mb"] = round(peak_rss_mb(), 1)
+    print(f"peak resident memory: {results['peak_rss_mb']} MB")
+    if args.json:
+        from bipedsim.atomic import write_json_atomic
+
+        write_json_atomic(args.json, results)
+
+
+if __name__ == "__main__":
+    main()
