@@ -35,7 +35,8 @@ def peak_rss_mb() -> float:
 def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget_s: float,
               repeat: int, weight: float | None) -> dict[str, Any]:
     goal = world.goal.position_xy
-    start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
+    start = Stance.initial(world.start.position_xy[0], world.start.position_xy[1], world.start.yaw_rad,
+                            robot.stance_width_m, hm)
     cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000)
     if weight is not None:
         cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000, heuristic_weight=weight)
@@ -69,7 +70,8 @@ def cycle_loop(hm: HeightMap, world: Any, robot: Any, cycles: int, budget_s: flo
                lookahead_m: float) -> dict[str, Any]:
     """Replan every step on a local window towards a carrot ``lookahead_m`` ahead along start->goal."""
     planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=budget_s, window_m=window_m))
-    stance = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
+    stance = Stance.initial(world.start.position_xy[0], world.start.position_xy[1], world.start.yaw_rad,
+                            robot.stance_width_m, hm)
     gx, gy = world.goal.position_xy
     seed = None
     times, exps = [], []
