@@ -71,6 +71,14 @@ def options_from_args(args: argparse.Namespace) -> Any:
     return options.with_overrides(overrides) if overrides else options
 
 
+def _parse_size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise OptionsError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 1280x720") from None
+    return w, h
+
+
 def summary(report: Any) -> dict[str, Any]:
     keys = ("world", "seed", "reached_goal", "failure", "steps", "path_length_m", "replans", "blocked_edges",
             "expansions", "timing_ms", "sim_time_s", "wall_time_s")
@@ -86,14 +94,47 @@ def main(args: argparse.Namespace) -> int:
     world = load_world(args.world)
     options = options_from_args(args)
     directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
-    ex = Executive(world, options)
+    recorder = None
+    client = None
+    observers = []
+    frames = 1
+    if args.video:
+        import pybullet as p
+
+        from bipedsim.pbclient import connect
+        from bipedsim.render.renderer import Renderer
+        from bipedsim.render.run_video import RunVideo
+        from bipedsim.render.video import VideoConfig, VideoRecorder
+
+        width, height = _parse_size(args.size)
+        config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera,
+                             renderer=args.renderer, frames_per_step=args.frames_per_step)
+        client = connect()
+        try:
+            renderer = Renderer.open(client, config.renderer)
+            bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
+            recorder = VideoRecorder(client, config, directory / "run.mp4", bounds_xy=bounds, renderer=renderer)
+            recorder.check()
+        except BaseException:
+            p.disconnect(client)
+            raise
+        observers.append(RunVideo(recorder))
+        frames = config.frames_per_step
+    ex = Executive(world, options, frames_per_step=frames, observers=observers, client=client)
     try:
         report = ex.run()
         report.write(directory / "report.json")
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:
+        if recorder is not None:
+            recorder.close()
         ex.close()
+        if client is not None:
+            import pybullet as p
+
+            if p.isConnected(client):
+                p.disconnect(client)
     if args.json:
         print(json.dumps(summary(report), indent=1))
     else:
@@ -103,5 +144,8 @@ def main(args: argparse.Namespace) -> int:
               f"{report.replans} replans; footstep planning median {t['footstep']['median']:.1f} ms, "
               f"cycle median {t['cycle']['median']:.1f} ms; {report.wall_time_s:.1f} s wall for "
               f"{report.sim_time_s:.0f} s simulated")
-        print(f"outputs: {Path(directory) / 'report.json'}, {Path(directory) / 'topdown.png'}")
+        outputs = [Path(directory) / "report.json", Path(directory) / "topdown.png"]
+        if recorder is not None:
+            outputs.append(Path(directory) / "run.mp4")
+        print("outputs: " + ", ".join(str(o) for o in outputs))
     return report.exit_status

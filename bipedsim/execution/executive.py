@@ -19,6 +19,7 @@ import numpy as np
 
 from bipedsim import __version__
 from bipedsim.errors import SimulationError
+from bipedsim.execution.dynamic import DynamicWorld
 from bipedsim.execution.local_goal import descend
 from bipedsim.execution.monitor import Escalation, ProgressMonitor
 from bipedsim.execution.options import RunOptions
@@ -70,17 +71,20 @@ class Executive:
         robot: the robot description (default: ``options.robot`` loaded).
         frames_per_step: biped poses produced per step for observers (video); 1 = only the landing pose.
         observers: called after every cycle.
+        client: a PyBullet client to build the scene in (e.g. one with a renderer already attached); None:
+            a new DIRECT client owned by the executive.
     """
 
     def __init__(self, world: World, options: RunOptions | None = None, robot: RobotSpec | None = None,
-                 frames_per_step: int = 1, observers: list[CycleObserver] | None = None) -> None:
+                 frames_per_step: int = 1, observers: list[CycleObserver] | None = None,
+                 client: int | None = None) -> None:
         self.world = world
         self.options = options or RunOptions()
         o = self.options
         self.robot = robot or load_robot(o.robot)
         self.frames_per_step = max(1, frames_per_step)
         self.observers = list(observers or [])
-        self.scene = BuildingScene.create(world)
+        self.scene = BuildingScene.create(world, client)
         self.client = self.scene.client
         self.sensor = RaycastSensor(self.client, o.sensor)
         self.rng = np.random.default_rng(o.seed)
@@ -115,6 +119,7 @@ class Executive:
         self._max_steps = o.max_steps
         self._done = False
         self._t_start = time.perf_counter()
+        self.dynamic = DynamicWorld(self)
 
     # -- setup ------------------------------------------------------------------------------------------
     def _ground_z(self, x: float, y: float) -> float:
@@ -212,6 +217,9 @@ class Executive:
         """Run one step cycle; returns its record, or None when the run has ended."""
         if self._done:
             return None
+        self.dynamic.before_cycle()  # world events, goal changes, expired blocks
+        if self._done:
+            return None
         if self.route is None:
             self.start()
             if self._done:
@@ -234,7 +242,7 @@ class Executive:
         # low tier: a receding-horizon goal when the subgoal lies beyond the horizon
         target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
         if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
-            local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m)
+            local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m, self.map)
             if local is not None:
                 target, tolerance = local, 0.4
         self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance)
@@ -304,7 +312,7 @@ class Executive:
             return "longer search"
         if escalation == Escalation.BLOCK_EDGE:
             u, v = self.route.edge_at(self.midpoint_xy)
-            self.routes.block_edge(u, v, self.sim_time_s, reason="no progress")
+            self.routes.block_edge(u, v, self.sim_time_s, reason="no progress", at_xy=self.midpoint_xy)
             self.report.blocked_edges.append([u, v])
             self._escalation("block_edge", edge=[u, v])
             result = self._plan_route()
@@ -332,6 +340,7 @@ class Executive:
         r.edge_history = [
             {"edge": [b.u, b.v], "blocked_at_s": b.blocked_at_s, "reason": b.reason, "expires_at_s": b.expires_at_s}
             for b in self.routes.block_history]
+        self.dynamic.finish(r)  # adds retried_at_s and cleared_at_s
         t = self._timers
         r.timing_ms = {"sense": timing_summary(t.sense), "costtogo": timing_summary(t.costtogo),
                        "footstep": timing_summary(t.footstep), "cycle": timing_summary(t.cycle)}

@@ -12,12 +12,17 @@ import math
 import numpy as np
 
 from bipedsim.planning.heuristic import HeuristicGrid
+from bipedsim.sensing.heightmap import SURFACE, HeightMap
 
 _NEIGHBOURS = [(dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy]
 
 
-def descend(grid: HeuristicGrid, start_xy: tuple[float, float], horizon_m: float) -> tuple[float, float] | None:
+def descend(grid: HeuristicGrid, start_xy: tuple[float, float], horizon_m: float,
+            known: HeightMap | None = None) -> tuple[float, float] | None:
     """Follow the steepest descent of ``grid`` from ``start_xy`` for ``horizon_m`` metres of path.
+
+    With ``known``, the walk also stops before the first point whose map cell is not SURFACE: footholds can
+    only be planned on sensed terrain, so a goal beyond the sensed frontier could never be reached.
 
     Returns:
         the (x, y) reached [m], or None when the start cell is outside the grid or cannot reach the goal.
@@ -38,6 +43,12 @@ def descend(grid: HeuristicGrid, start_xy: tuple[float, float], horizon_m: float
                 best, step = v[jy, jx], (dx, dy)
         if step is None:
             break
+        if known is not None:
+            px = grid.origin_xy[0] + (ix + step[0] + 0.5) * c
+            py = grid.origin_xy[1] + (iy + step[1] + 0.5) * c
+            kx, ky = known.cell_index(np.array([[px, py]]))
+            if not known.in_bounds(kx, ky)[0] or known.state[ky[0], kx[0]] != SURFACE:
+                break
         ix, iy = ix + step[0], iy + step[1]
         walked += c * (math.sqrt(2.0) if step[0] and step[1] else 1.0)
     return (grid.origin_xy[0] + (ix + 0.5) * c, grid.origin_xy[1] + (iy + 0.5) * c)

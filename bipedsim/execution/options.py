@@ -44,7 +44,7 @@ class FootstepOptions:
     budget_s: float = 1.0
     budget_expansions: int | None = None
     window_m: float = 6.0
-    horizon_m: float = 2.5
+    horizon_m: float = 2.0
     goal_tolerance_m: float = 0.25
     heuristic_weight: float = 1.5
 

@@ -73,6 +73,7 @@ class RunReport:
     replans: int = 0
     blocked_edges: list[list[str]] = field(default_factory=list)
     edge_history: list[dict[str, Any]] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)
     escalations: list[dict[str, Any]] = field(default_factory=list)
     expansions: int = 0
     timing_ms: dict[str, dict[str, float]] = field(default_factory=dict)
