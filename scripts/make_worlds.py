@@ -235,7 +235,38 @@ def terrain() -> dict[str, Any]:
     }
 
 
+def temporary_blockage() -> dict[str, Any]:
+    """The short north hall is blocked by a crowd for a while; then the crowd leaves."""
+    w = ring("temporary_blockage",
+             "Two east-west halls; a crowd stands in the short (north) one from 1 s to 45 s and then leaves. "
+             "Run it with route.expiry_s set and the robot comes back to the short hall.",
+             16.0, 8.0, [1.0, 7.0], [], 7.0, 7.0)
+    w["events"] = [
+        {"at": 1.0, "add": {"shape": "box", "center": [6.0, 7.0], "size": [1.0, 1.8, 1.7]}, "id": "crowd"},
+        {"at": 45.0, "remove": "crowd"},
+    ]
+    return w
+
+
+def moving_goal() -> dict[str, Any]:
+    """A room around a central block; the goal jumps twice during the run."""
+    sx, sy = 12.0, 8.0
+    return {
+        "name": "moving_goal",
+        "description": "A room around a central block; the goal jumps to the north-east corner at 12 s and to "
+                       "the north-west corner at 30 s.",
+        "size": [sx, sy], "wall_height": 2.5, "wall_thickness": 0.2,
+        "walls": outer(sx, sy) + block(4.0, 3.0, 8.0, 5.0),
+        "graph": {"vertices": {"sw": [2.0, 1.5], "se": [10.0, 1.5], "ne": [10.0, 6.5], "nw": [2.0, 6.5]},
+                  "edges": [["sw", "se"], ["se", "ne"], ["ne", "nw"], ["nw", "sw"]]},
+        "start": {"position": [1.5, 1.5], "yaw": 0.0}, "goal": {"position": [10.5, 1.5]},
+        "events": [{"at": 12.0, "goal": {"position": [10.5, 6.5]}},
+                   {"at": 30.0, "goal": {"position": [1.5, 6.5]}}],
+    }
+
+
 WORLDS = {f.__name__: f for f in (office, blocked_hallway, double_blocked, cluttered, trap, terrain)}
+WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal)})
 
 
 class _Dumper(yaml.SafeDumper):

@@ -9,16 +9,19 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from bipedsim.errors import OptionsError, WorldSpecError
 from bipedsim.specio import SpecReader, join
+
+if TYPE_CHECKING:
+    from bipedsim.world.events import WorldEvent
 
 ShapeName = Literal["box", "cylinder"]
 
 TOP_KEYS = (
     "name", "version", "description", "size", "wall_height", "wall_thickness", "walls", "obstacles",
-    "stairs", "graph", "start", "goal", "floorplan", "map_frame",
+    "stairs", "graph", "start", "goal", "floorplan", "map_frame", "events",
 )
 
 
@@ -186,12 +189,14 @@ class World:
     source: Path | None = None
     map_frame: MapFrame | None = None
     floorplan: FloorplanSpec | None = None
+    events: tuple[WorldEvent, ...] = ()
 
     @property
     def max_height_m(self) -> float:
         """The tallest thing in the world [m] (for placing vertical rays above everything)."""
         h = [self.wall_height_m] + [w.height_m for w in self.walls] + [o.top_z_m for o in self.obstacles]
         h += [s.steps * s.rise_m for s in self.stairs]
+        h += [e.obstacle.top_z_m for e in self.events if e.kind == "add"]  # type: ignore[union-attr]
         return max(h)
 
 
@@ -251,10 +256,14 @@ def parse_world(r: SpecReader) -> World:
     graph = _graph(r, d.get("graph", "auto"), size)
     start = _pose(r, r.require(d, "start"), "start", size)
     goal = _pose(r, r.require(d, "goal"), "goal", size)
+    from bipedsim.world.events import parse_events
+
+    events = parse_events(r, d.get("events", []), obstacles, size)
     return World(
         name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
         obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
         description=str(d.get("description", "")), source=r.path, map_frame=map_frame, floorplan=floorplan,
+        events=events,
     )
 
 
