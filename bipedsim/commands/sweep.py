@@ -1,0 +1,77 @@
+"""``bipedsim sweep``: many runs (worlds x seeds x settings) on local processes or Ray, into one table."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from typing import Any
+
+NAME = "sweep"
+HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on local processes or Ray; writes "
+        "results.csv, summary.md and one plot per varied setting; resumable.")
+
+log = logging.getLogger(__name__)
+
+
+def _jobs(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return n
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("sweep", metavar="SWEEP.yaml", help="the sweep file (see README, Sweeps)")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="sweep folder; running again into it skips finished runs (default runs/sweep-<name>)")
+    p.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="local worker processes (default 1); with --ray the CPUs of a local Ray")
+    p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
+                   help="run the runs as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
+
+
+class _Progress:
+    """``sweep 3/8 runs (1 error)`` redrawn in place on stderr when it is a terminal."""
+
+    def __init__(self, total: int) -> None:
+        self.enabled = sys.stderr.isatty()
+        self.total = total
+        self.errors = 0
+
+    def __call__(self, record: dict[str, Any], finished: int, total: int) -> None:
+        self.errors += record["status"] == "error"
+        if self.enabled:
+            n = round(30 * finished / max(total, 1))
+            sys.stderr.write(f"\rsweep [{'#' * n}{'.' * (30 - n)}] {finished}/{total} runs"
+                             f"{f' ({self.errors} errors)' if self.errors else ''}\x1b[K")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def main(args: argparse.Namespace) -> int:
+    from bipedsim.experiments.sweep import run_sweep
+    from bipedsim.experiments.sweep_engines import LocalEngine, RayEngine
+    from bipedsim.experiments.sweep_spec import load_sweep
+
+    spec = load_sweep(args.sweep)
+    out = args.out or f"runs/sweep-{spec.name}"
+    engine = RayEngine(args.ray or None, args.jobs) if args.ray is not None else LocalEngine(args.jobs or 1)
+    progress = _Progress(len(spec.runs))
+    try:
+        result = run_sweep(spec, out, engine, progress)
+    finally:
+        progress.close()
+    ran = result.total - result.skipped
+    print(f"sweep {spec.name}: {result.done}/{result.total} runs done, {result.errors} errors "
+          f"({result.skipped} already done, {ran} run on {engine.name} with {result.attempts} attempts) in "
+          f"{result.wall_time_s:.1f} s")
+    print(f"outputs: {', '.join(str(p) for p in result.outputs)}")
+    return 0 if result.errors == 0 else 1
