@@ -31,7 +31,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bipedsim.errors import InputError, OptionsError, SpecError
+from bipedsim.errors import InputError, SpecError
 from bipedsim.execution.options import RunOptions, load_options
 from bipedsim.resources import resolve_world
 from bipedsim.specio import SpecReader, join
@@ -117,7 +117,7 @@ def _canonical(options: RunOptions, dotted: str) -> Any:
 def _check(r: SpecReader, base: RunOptions, overrides: dict[str, Any], key: str) -> RunOptions:
     try:
         return base.with_overrides(overrides)
-    except OptionsError as exc:
+    except (InputError, ValueError, TypeError) as exc:
         r.fail(key, str(exc))
 
 
