@@ -21,8 +21,8 @@ $(STAMP_TEST): pyproject.toml | $(BIN)/python
 	touch $@ $(STAMP_RUN)
 
 run: $(STAMP_RUN)
-	$(BIN)/bipedsim sense office --out $(OUT)
-	@echo "outputs are in $(OUT)/"
+	$(BIN)/bipedsim run office --video --size 960x544 --frames-per-step 4 --out $(OUT)
+	@echo "outputs are in $(OUT)/ (report.json, topdown.png, run.mp4)"
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check bipedsim tests scripts

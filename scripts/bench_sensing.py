@@ -18,8 +18,8 @@ import numpy as np
 import bipedsim  # noqa: F401
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.sensing.rays import MAX_RAYS_PER_BATCH, cast_rays
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig, fuse_scan
+from bipedsim.sensing.rays import MAX_RAYS_PER_BATCH, cast_rays
 from bipedsim.world.scene import BuildingScene
 from bipedsim.world.spec import load_world
 

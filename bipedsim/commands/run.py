@@ -96,7 +96,7 @@ def main(args: argparse.Namespace) -> int:
     directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     recorder = None
     client = None
-    observers = []
+    observers: list[Any] = []
     frames = 1
     if args.video:
         import pybullet as p

@@ -36,6 +36,7 @@ from bipedsim.planning.footsteps import (
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
 from bipedsim.planning.route import NoRoute, Route, RoutePlanner
 from bipedsim.planning.subgoal import Subgoal, SubgoalSelector
+from bipedsim.planning.terrain import TerrainConfig
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
@@ -98,7 +99,11 @@ class Executive:
         self._footstep_config = FootstepPlannerConfig(
             budget_s=o.footsteps.budget_s, goal_tolerance_m=o.footsteps.goal_tolerance_m,
             heuristic_weight=o.footsteps.heuristic_weight, window_m=o.footsteps.window_m)
-        self.footsteps = FootstepPlanner(self.robot, self._footstep_config)
+        # Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would
+        # otherwise block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts
+        # as a little below the step-over height. Footholds still never stand on unknown cells.
+        terrain = TerrainConfig(unknown_swing_height_m=0.8 * self.robot.step_over_height_m)
+        self.footsteps = FootstepPlanner(self.robot, self._footstep_config, terrain)
         self.monitor = ProgressMonitor(o.monitor)
         self.biped = KinematicBiped(self.client, self.robot)
         self.goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
@@ -243,7 +248,9 @@ class Executive:
         target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
         if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
             local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m, self.map)
-            if local is not None:
+            # a local goal at the robot's feet (the sensed frontier is right here) would stop it: then search
+            # towards the subgoal itself and take the best partial plan
+            if local is not None and math.dist(local, self.midpoint_xy) > 0.6:
                 target, tolerance = local, 0.4
         self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance)
         factor = self.monitor.budget_factor

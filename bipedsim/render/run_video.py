@@ -42,12 +42,14 @@ class RunVideo:
             plan_footholds=plan, plan_partial=bool(record.partial) if record is not None else False,
             executed_footholds=tuple(_fh(f) for f in ex.report.footholds), graph_vertices=vertices,
             graph_edges=edges, route=route, blocked_edges=blocked,
-            subgoal_xy=tuple(record.subgoal_xy) if record is not None else None,
+            subgoal_xy=(record.subgoal_xy[0], record.subgoal_xy[1]) if record is not None else None,
             robot_xy=(x, y), robot_yaw_rad=ex.yaw_rad, robot_z_m=z, hud_text=text)
 
     def __call__(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
         text = hud_text(record.step, record.sim_time_s, record.state)
-        for pose in poses or [None] * ex.frames_per_step:
-            if pose is not None:
-                ex.biped.apply(pose)
+        if not poses:  # no step taken: hold the frame for the step's duration
+            for _ in range(ex.frames_per_step):
+                self.recorder.frame(self.state(ex, record, text))
+        for pose in poses:
+            ex.biped.apply(pose)
             self.recorder.frame(self.state(ex, record, text))
