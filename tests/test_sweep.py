@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import csv
 import functools
+import io
 import json
 import os
 import signal
 import subprocess
 import sys
 import time
+from contextlib import redirect_stdout
 from pathlib import Path
 from typing import Any
 
@@ -76,9 +78,6 @@ def local_sweep(small_yaml: Path) -> tuple[Path, list[int], str]:
     before = sorted((out / "runs").glob("*.json"))
     assert 1 <= len(before) < 8, "the sweep was killed after its first results"
     mtimes = [p.stat().st_mtime_ns for p in before]
-    import io
-    from contextlib import redirect_stdout
-
     buf = io.StringIO()
     with redirect_stdout(buf):
         assert main(["sweep", str(small_yaml), "--out", str(out), "--jobs", "2"]) == 0
