@@ -238,12 +238,13 @@ def terrain() -> dict[str, Any]:
 def temporary_blockage() -> dict[str, Any]:
     """The short north hall is blocked by a crowd for a while; then the crowd leaves."""
     w = ring("temporary_blockage",
-             "Two east-west halls; a crowd stands in the short (north) one from 1 s to 45 s and then leaves. "
-             "Run it with route.expiry_s set and the robot comes back to the short hall.",
-             16.0, 8.0, [1.0, 7.0], [], 7.0, 7.0)
+             "Two east-west halls; a crowd stands in the short (north) one from 1 s to 35 s and then leaves. "
+             "With route.expiry_s set (e.g. 20) the robot comes back to the short hall.",
+             16.0, 12.0, [1.0, 11.0], [], 11.0, 11.0)
+    w["start"] = {"position": [1.0, 8.0], "yaw": r(math.pi / 2)}
     w["events"] = [
-        {"at": 1.0, "add": {"shape": "box", "center": [6.0, 7.0], "size": [1.0, 1.8, 1.7]}, "id": "crowd"},
-        {"at": 45.0, "remove": "crowd"},
+        {"at": 1.0, "add": {"shape": "box", "center": [5.0, 11.0], "size": [1.0, 1.8, 1.7]}, "id": "crowd"},
+        {"at": 35.0, "remove": "crowd"},
     ]
     return w
 

@@ -9,7 +9,7 @@ At the start of every cycle the executive calls :meth:`DynamicWorld.before_cycle
   again (the robot comes back to it when it is now the shorter way).
 
 At the end :meth:`DynamicWorld.finish` writes, for every block, when it was made, when its edge was retried
-and when the robot got past the blocked stretch after a retry (``cleared_at_s``) into ``edge_history``.
+and when the robot went through the blocked stretch and on after a retry (``cleared_at_s``) into ``edge_history``.
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-#: A retried edge counts as cleared once the robot is past its blocked stretch within this distance of it [m].
-CLEARED_LATERAL_M = 1.5
+#: The robot counts as having entered a blocked stretch within this distance beyond its half width [m].
+CLEARED_SLACK_M = 0.5
 
 
 class DynamicWorld:
@@ -87,7 +87,7 @@ class DynamicWorld:
             ex._max_steps = max(ex._max_steps, needed)
 
     def finish(self, report: RunReport) -> None:
-        """Write ``edge_history``: per block ``edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s``."""
+        """Write ``edge_history``: per block edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s."""
         self.track.append((self.ex.sim_time_s, self.ex.midpoint_xy))
         history = self.ex.routes.block_history
         retries = self.ex.routes.retries
@@ -104,18 +104,25 @@ class DynamicWorld:
         report.edge_history = entries
 
     def _cleared_at(self, block: BlockedEdge, retried_s: float | None, until_s: float) -> float | None:
+        """When the robot, after the retry and before any new block of the edge, went through the blocked
+        stretch and on to ``block_stretch_m`` beyond it (it had stood still there before the block)."""
         if retried_s is None or block.stretch_xy is None:
             return None
+        cfg = self.ex.routes.config
         (x0, y0), (x1, y1) = block.stretch_xy
-        length = math.dist((x0, y0), (x1, y1))
-        if length <= 0:
-            return None
-        ux, uy = (x1 - x0) / length, (y1 - y0) / length
-        for t, (x, y) in self.track:
+        inside = False
+        for t, xy in self.track:
             if t < retried_s or t > until_s:
                 continue
-            along = (x - x0) * ux + (y - y0) * uy
-            lateral = abs(-(x - x0) * uy + (y - y0) * ux)
-            if along >= length and lateral <= CLEARED_LATERAL_M:
+            d = _segment_distance_m(xy, (x0, y0), (x1, y1))
+            inside = inside or d <= 0.5 * cfg.block_width_m + CLEARED_SLACK_M
+            if inside and d >= cfg.block_stretch_m:
                 return round(t, 3)
         return None
+
+
+def _segment_distance_m(p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    ax, ay = b[0] - a[0], b[1] - a[1]
+    n = ax * ax + ay * ay
+    t = 0.0 if n <= 0 else max(0.0, min(1.0, ((p[0] - a[0]) * ax + (p[1] - a[1]) * ay) / n))
+    return math.dist(p, (a[0] + t * ax, a[1] + t * ay))
