@@ -9,6 +9,7 @@ already started.
 from __future__ import annotations
 
 import argparse
+import logging
 import tempfile
 import time
 from pathlib import Path
@@ -50,7 +51,7 @@ def main() -> None:
             return
         timed("ray (2 CPUs, with start-up)", RayEngine(jobs=2))
         t0 = time.perf_counter()
-        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, logging_level="WARNING")
+        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, logging_level=logging.WARNING)
         start_s = time.perf_counter() - t0
         try:
             timed("ray (2 CPUs, started)", RayEngine(jobs=2))
