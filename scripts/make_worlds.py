@@ -235,6 +235,20 @@ def terrain() -> dict[str, Any]:
     }
 
 
+def sealed_room() -> dict[str, Any]:
+    sx, sy = 16.0, 8.0
+    return {
+        "name": "sealed_room",
+        "description": "Unreachable by design: the goal lies in a room with no door (the run must end with "
+                       "no_route in bounded steps).",
+        "size": [sx, sy], "wall_height": 2.5, "wall_thickness": 0.2,
+        "walls": outer(sx, sy) + [seg((10.0, 0.0), (10.0, sy))],
+        "graph": {"vertices": {"west": [1.0, 4.0], "mid": [5.0, 4.0], "east": [9.0, 4.0]},
+                  "edges": [["west", "mid"], ["mid", "east"]]},
+        "start": {"position": [1.5, 4.0], "yaw": 0.0}, "goal": {"position": [13.0, 4.0]},
+    }
+
+
 def temporary_blockage() -> dict[str, Any]:
     """The short north hall is blocked by a crowd for a while; then the crowd leaves."""
     w = ring("temporary_blockage",
@@ -266,7 +280,7 @@ def moving_goal() -> dict[str, Any]:
     }
 
 
-WORLDS = {f.__name__: f for f in (office, blocked_hallway, double_blocked, cluttered, trap, terrain)}
+WORLDS = {f.__name__: f for f in (office, blocked_hallway, double_blocked, cluttered, trap, terrain, sealed_room)}
 WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal)})
 
 
