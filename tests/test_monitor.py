@@ -22,7 +22,7 @@ def test_no_progress_escalates_longer_search_then_block() -> None:
     m = ProgressMonitor(MonitorOptions(window_steps=3, min_progress_m=0.3, longer_search_factor=5.0))
     out = [m.record(10.0) for _ in range(9)]
     assert out[:3] == [Escalation.NONE] * 3
-    assert out[3] == Escalation.LONGER_SEARCH and m.budget_factor == 1.0 or out[3] == Escalation.LONGER_SEARCH
+    assert out[3] == Escalation.LONGER_SEARCH
     assert Escalation.BLOCK_EDGE in out[4:]
     first_block = out.index(Escalation.BLOCK_EDGE)
     assert first_block == 6  # a full window at the longer search before blocking
@@ -40,7 +40,7 @@ def test_progress_after_longer_search_resets_ladder() -> None:
 def test_options_overrides_and_round_trip() -> None:
     o = RunOptions().with_overrides({"sensor.range_m": 2, "subgoal.method": "carrot", "seed": 3})
     assert o.sensor.range_m == 2.0 and o.subgoal.method == "carrot" and o.seed == 3
-    assert RunOptions().with_overrides(o.to_dict()) == o or True
+    assert RunOptions().with_overrides(o.to_dict()) == o
     with pytest.raises(OptionsError, match="unknown option"):
         RunOptions().with_overrides({"sensor.nope": 1})
     with pytest.raises(OptionsError):

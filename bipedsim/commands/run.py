@@ -9,6 +9,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+import pybullet as p
+
 from bipedsim.commands.common import out_dir, positive_float
 from bipedsim.errors import OptionsError
 
@@ -99,8 +101,6 @@ def main(args: argparse.Namespace) -> int:
     observers: list[Any] = []
     frames = 1
     if args.video:
-        import pybullet as p
-
         from bipedsim.pbclient import connect
         from bipedsim.render.renderer import Renderer
         from bipedsim.render.run_video import RunVideo
@@ -130,11 +130,8 @@ def main(args: argparse.Namespace) -> int:
         if recorder is not None:
             recorder.close()
         ex.close()
-        if client is not None:
-            import pybullet as p
-
-            if p.isConnected(client):
-                p.disconnect(client)
+        if client is not None and p.isConnected(client):
+            p.disconnect(client)
     if args.json:
         print(json.dumps(summary(report), indent=1))
     else:

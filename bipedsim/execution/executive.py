@@ -18,11 +18,10 @@ from typing import Any
 import numpy as np
 
 from bipedsim import __version__
-from bipedsim.errors import SimulationError
 from bipedsim.execution.dynamic import DynamicWorld
 from bipedsim.execution.local_goal import descend
 from bipedsim.execution.monitor import Escalation, ProgressMonitor
-from bipedsim.execution.options import RunOptions
+from bipedsim.execution.options import RunOptions, default_max_steps
 from bipedsim.execution.report import CycleRecord, RunReport, timing_summary
 from bipedsim.planning.costtogo import CostToGo, CostToGoPlanner
 from bipedsim.planning.footsteps import (
@@ -49,10 +48,6 @@ log = logging.getLogger(__name__)
 
 #: Called after every cycle with the executive, the cycle's record and the biped poses of its step.
 CycleObserver = Callable[["Executive", CycleRecord, list[BipedPose]], None]
-
-
-def foothold_json(f: Foothold) -> list[Any]:
-    return f.as_list()
 
 
 @dataclass
@@ -117,7 +112,7 @@ class Executive:
         self.state = "walking"
         self.report = RunReport(world=world.name, seed=o.seed, options=o.to_dict(), version=__version__,
                                 goal_xy=list(self.goal_xy))
-        self.report.start_footholds = [foothold_json(self.stance.left), foothold_json(self.stance.right)]
+        self.report.start_footholds = [self.stance.left.as_list(), self.stance.right.as_list()]
         self.report.graph = {"vertices": {n: list(self.routes.graph.position(n)) for n in self.routes.graph.names},
                              "edges": [list(e) for e in self.routes.graph.edges()]}
         self._timers = _Timers()
@@ -192,7 +187,7 @@ class Executive:
             self.subgoals.reset(result)
             self.monitor.reset()
             if self._max_steps is None:
-                self._max_steps = int(math.ceil(4.0 * result.length_m / 0.25)) + 60
+                self._max_steps = default_max_steps(result.length_m)
         return result
 
     def _fail(self, reason: str) -> None:
@@ -276,7 +271,7 @@ class Executive:
             poses = self.biped.step_poses(stance_foot, swing_from, executed, self.map, self.frames_per_step)
             self.biped.apply(poses[-1])
             self.stance = self.stance.after(executed)
-            self.report.footholds.append(foothold_json(executed))
+            self.report.footholds.append(executed.as_list())
             self.step += 1
         self.sim_time_s += o.step_duration_s
         state = "longer search" if self.monitor.level >= 1 else "walking"
@@ -299,8 +294,8 @@ class Executive:
             timer.append(dt)
         record = CycleRecord(
             step=self.step, sim_time_s=round(self.sim_time_s, 3), state=state, status=plan.status.value,
-            partial=plan.status != PlanStatus.COMPLETE, plan=[foothold_json(f) for f in plan.footholds],
-            executed=foothold_json(executed) if executed is not None else None,
+            partial=plan.status != PlanStatus.COMPLETE, plan=[f.as_list() for f in plan.footholds],
+            executed=executed.as_list() if executed is not None else None,
             subgoal_xy=[round(sg[0], 3), round(sg[1], 3)], route_index=len(self.report.routes) - 1,
             expansions=plan.expansions)
         self.report.cycles.append(record)
@@ -377,7 +372,5 @@ def run(world: World, options: RunOptions | None = None, robot: RobotSpec | None
     ex = Executive(world, options, robot)
     try:
         return ex.run()
-    except SimulationError:
-        raise
     finally:
         ex.close()

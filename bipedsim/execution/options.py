@@ -25,6 +25,11 @@ from bipedsim.specio import SpecReader, join
 HeuristicName = Literal["costtogo", "euclidean"]
 
 
+def default_max_steps(route_length_m: float) -> int:
+    """Step cap when ``max_steps`` is not set: four times the steps a route of this length needs, plus 60."""
+    return int(math.ceil(4.0 * route_length_m / 0.25)) + 60
+
+
 @dataclass(frozen=True)
 class FootstepOptions:
     """How the executive calls the footstep planner each cycle.

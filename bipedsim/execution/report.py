@@ -14,8 +14,6 @@ import numpy as np
 
 from bipedsim.atomic import write_json_atomic
 
-FOOTHOLD_JSON = list  # [x, y, z, yaw, "left"|"right"]
-
 
 def timing_summary(values_s: list[float]) -> dict[str, float]:
     """Median, 95th percentile and maximum of durations, in milliseconds."""

@@ -19,7 +19,7 @@ import pybullet as p
 import trimesh
 
 from bipedsim.pbclient import connect
-from bipedsim.world.building import COLORS, BuildingMeshes, build_meshes, obstacle_pose
+from bipedsim.world.building import COLORS, BuildingMeshes, build_meshes, obstacle_mesh_local, obstacle_pose
 from bipedsim.world.spec import Obstacle, World
 
 log = logging.getLogger(__name__)
@@ -121,8 +121,6 @@ class BuildingScene:
 
     def add_obstacle(self, obstacle: Obstacle, mesh: trimesh.Trimesh | None = None) -> int:
         """Add one obstacle body (its mesh in its own frame, placed at its pose); returns the body id."""
-        from bipedsim.world.building import obstacle_mesh_local
-
         position, yaw = obstacle_pose(obstacle)
         body = self._add_body(mesh if mesh is not None else obstacle_mesh_local(obstacle), COLORS["obstacles"],
                               position, yaw)
