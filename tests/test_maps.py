@@ -14,7 +14,7 @@ from PIL import Image
 
 from bipedsim.cli import main as cli_main
 from bipedsim.errors import MapError, WorldSpecError
-from bipedsim.maps.endpoints import largest_region, pick_far_apart, walkable_cells
+from bipedsim.maps.endpoints import enclosed_free_cells, largest_region, pick_far_apart, walkable_cells
 from bipedsim.maps.floorplan import load_map_grid
 from bipedsim.maps.movingai import check_scenarios, read_movingai_map, read_scenarios
 from bipedsim.maps.occupancy import OccupancyGrid, merge_rectangles, rasterise_rectangles
@@ -317,6 +317,31 @@ def test_endpoints_far_apart_in_walkable_space() -> None:
     assert ends.path_length_m > 60.0 and ends.region_cells == int(walk.sum())
 
 
+def test_levine_endpoints_inside_the_building(tmp_path: Path) -> None:
+    """Levine's grey (216) is free by its thresholds, but neither clear floor nor (outside) enclosed."""
+    d = _data_dir() / "rosmaps"
+    grid = load_map_grid(d / "levine.yaml")
+    img = np.flipud(np.asarray(Image.open(d / "levine.png").convert("L")))  # row 0 = world min y
+    assert not enclosed_free_cells(grid)[0, 0]  # the surroundings fill the map edge: open
+    floor = load_map_grid(d / "levine.yaml", floor_only=True)
+    np.testing.assert_array_equal(~floor.occupied, img > 255 * (1 - 0.098))
+    assert enclosed_free_cells(floor)[img == 255].mean() > 0.99
+    assert not (~floor.occupied & grid.occupied).any()
+    ends = pick_far_apart(floor, 0.3)
+    for xy in (ends.start_xy, ends.goal_xy):
+        ix, iy = grid.cell_of(np.array([xy]))[0]
+        assert img[iy, ix] == 255  # white: inside the mapped building
+    assert ends.path_length_m > 30.0
+    assert cli_main(["import-map", str(d / "levine.yaml"), "--out", str(tmp_path / "levine.yaml")]) == 0
+    world = load_world(tmp_path / "levine.yaml")
+    for pose in (world.start, world.goal):
+        ix, iy = grid.cell_of(np.array([pose.position_xy]))[0]
+        assert img[iy, ix] == 255
+    # the MovingAI rooms open onto the map's border are still enclosed (the border is the map's wall)
+    rooms = load_map_grid(_data_dir() / "movingai" / "room-32-32-4.map")
+    np.testing.assert_array_equal(enclosed_free_cells(rooms), ~rooms.occupied)
+
+
 @pytest.mark.parametrize("name", ROS_MAPS)
 def test_auto_graph_on_imported_ros_maps(tmp_path: Path, name: str) -> None:
     """``graph: auto`` connects the walkable free space of each imported ROS map, with no edge through a wall."""
@@ -335,7 +360,7 @@ def test_auto_graph_on_imported_ros_maps(tmp_path: Path, name: str) -> None:
         assert _segment_clear(grid, graph.vertices[a], graph.vertices[b]), f"edge {a}-{b} crosses a wall"
     g = nx.Graph(list(graph.edges))
     g.add_nodes_from(names)
-    walk = largest_region(walkable_cells(grid, 0.3))
+    walk = largest_region(walkable_cells(grid, 0.3) & enclosed_free_cells(grid))
     inside = [nm for nm, (ix, iy) in zip(names, cells.tolist(), strict=True) if walk[iy, ix]]
     assert inside
     comps = [c for c in nx.connected_components(g) if set(inside) & c]

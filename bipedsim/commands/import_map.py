@@ -117,7 +117,10 @@ def main(args: argparse.Namespace) -> int:
             raise OptionsError(f"--{opt} {value[0]:g},{value[1]:g}: inside a wall cell of the map")
         poses[opt] = ((x, y), math.remainder(yaw, 2 * math.pi))
     if len(poses) < 2:
-        ends = pick_far_apart(grid, BODY_RADIUS_M)
+        floor = grid
+        if kind == "ros_map":  # start and goal on floor the map's sensor saw clearly, never on grey surroundings
+            floor = load_map_grid(src, kind=kind, cell_size_m=args.cell_size, floor_only=True)
+        ends = pick_far_apart(floor, BODY_RADIUS_M)
         poses.setdefault("start", (ends.start_xy, 0.0))
         poses.setdefault("goal", (ends.goal_xy, 0.0))
 

@@ -44,6 +44,37 @@ def walkable_cells(grid: OccupancyGrid, body_radius_m: float) -> np.ndarray:
     return np.asarray(clearance_m > body_radius_m)
 
 
+#: A free region whose boundary is at least this fraction map edge (not wall) is open: the map ends in it
+#: (e.g. unexplored surroundings read as free), so it is no enclosed floor to walk.
+OPEN_EDGE_FRACTION = 0.2
+
+
+def enclosed_free_cells(grid: OccupancyGrid, open_edge_fraction: float = OPEN_EDGE_FRACTION) -> np.ndarray:
+    """Free cells of 4-connected free regions bounded mainly by walls, not by the map's edge.
+
+    The boundary of a free region is counted in cell faces: faces against a wall cell and faces on the map's
+    edge. A region with at least ``open_edge_fraction`` of its faces on the edge is open (UPenn Levine's grey
+    surroundings are free by its thresholds and fill the whole map edge); a building leaking through a few
+    edge cells (Willow, Stata) or a MovingAI map with rooms open to the border stays enclosed.
+
+    Returns:
+        (ny, nx) bool.
+    """
+    occupied = grid.occupied
+    labels, n = ndi.label(~occupied)
+    edge_faces = np.zeros(n + 1, dtype=np.int64)
+    for border in (labels[0], labels[-1], labels[:, 0], labels[:, -1]):
+        edge_faces += np.bincount(border, minlength=n + 1)
+    wall_faces = np.zeros(n + 1, dtype=np.int64)
+    for lab, wall in ((labels[1:], occupied[:-1]), (labels[:-1], occupied[1:]),
+                      (labels[:, 1:], occupied[:, :-1]), (labels[:, :-1], occupied[:, 1:])):
+        wall_faces += np.bincount(lab[wall], minlength=n + 1)
+    faces = np.maximum(edge_faces + wall_faces, 1)
+    enclosed = edge_faces < open_edge_fraction * faces
+    enclosed[0] = False  # label 0: the occupied cells
+    return np.asarray(enclosed[labels])
+
+
 def largest_region(mask: np.ndarray) -> np.ndarray:
     """The largest 4-connected region of ``mask`` (ny, nx) bool (ties: the first in raster order)."""
     labels, n = ndi.label(mask)
@@ -63,14 +94,22 @@ def _bfs_far(adj: sp.csr_matrix, source: int) -> tuple[int, float]:
 def pick_far_apart(grid: OccupancyGrid, body_radius_m: float = 0.3) -> Endpoints:
     """Start and goal far apart in the largest walkable region, by a two-sweep breadth-first search.
 
-    The free cells are eroded by ``body_radius_m``; in the largest 4-connected region left, a BFS from its
-    first cell (raster order) finds the farthest cell A, and a BFS from A the farthest cell B. A is the
-    start and B the goal. Deterministic.
+    The free cells are eroded by ``body_radius_m`` and kept only in enclosed free regions
+    (:func:`enclosed_free_cells`; when no region is enclosed, all of them); in the largest 4-connected region
+    left, a BFS from its first cell (raster order) finds the farthest cell A, and a BFS from A the farthest
+    cell B. A is the start and B the goal. Deterministic.
 
     Raises:
         MapError: no free cell has that much clearance.
     """
-    region = largest_region(walkable_cells(grid, body_radius_m))
+    walkable = walkable_cells(grid, body_radius_m)
+    enclosed = walkable & enclosed_free_cells(grid)
+    if enclosed.any():
+        walkable = enclosed
+    else:
+        log.warning("%s: no enclosed free region; picking start and goal in open free space",
+                    grid.source or "map")
+    region = largest_region(walkable)
     iy, ix = np.nonzero(region)
     if iy.size == 0:
         raise MapError(str(grid.source or "map"), "", f"no free cell with {body_radius_m:g} m clearance "

@@ -30,7 +30,7 @@ def map_kind(path: str | Path) -> MapKind:
 
 
 def load_map_grid(path: str | Path, *, kind: MapKind | None = None, unknown: Literal["wall", "free"] = "wall",
-                  cell_size_m: float | None = None) -> OccupancyGrid:
+                  cell_size_m: float | None = None, floor_only: bool = False) -> OccupancyGrid:
     """Read a map file into an occupancy grid in the world frame.
 
     Args:
@@ -39,6 +39,8 @@ def load_map_grid(path: str | Path, *, kind: MapKind | None = None, unknown: Lit
         unknown: ROS maps: read unknown pixels as ``wall`` (default) or ``free``.
         cell_size_m: MovingAI: metres per cell (None: 1 m). ROS: coarsen to this cell size, which must be an
             integer multiple of the map resolution (a coarse cell is a wall if any of its pixels is).
+        floor_only: ROS: only clearly free pixels are free (see :func:`~bipedsim.maps.rosmap.load_ros_map`);
+            for choosing start and goal. MovingAI maps have no such distinction.
 
     Raises:
         MapError: the map is missing or invalid.
@@ -50,7 +52,7 @@ def load_map_grid(path: str | Path, *, kind: MapKind | None = None, unknown: Lit
     kind = kind or map_kind(path)
     if kind == "movingai":
         return read_movingai_map(path).to_grid(1.0 if cell_size_m is None else cell_size_m)
-    grid = load_ros_map(path, unknown)
+    grid = load_ros_map(path, unknown, floor_only)
     if cell_size_m is None:
         return grid
     ratio = cell_size_m / grid.cell_size_m

@@ -18,6 +18,7 @@ The grid becomes the world frame (see :mod:`bipedsim.maps.occupancy`); the origi
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass
 from pathlib import Path
@@ -145,20 +146,30 @@ def read_ros_map_states(info: RosMapInfo) -> np.ndarray:
     return np.ascontiguousarray(np.flipud(states))
 
 
-def load_ros_map(path: str | Path, unknown: UnknownPolicy = "wall") -> OccupancyGrid:
+#: ``floor_only``: a pixel is clearly free when its occupancy is below this fraction of ``free_thresh``.
+CLEAR_FLOOR_FRACTION = 0.5
+
+
+def load_ros_map(path: str | Path, unknown: UnknownPolicy = "wall", floor_only: bool = False) -> OccupancyGrid:
     """Read a map_server map into an :class:`OccupancyGrid` in the world frame.
 
     Args:
         path: the map's YAML file.
         unknown: ``wall`` (default) or ``free``: how unknown pixels are read.
+        floor_only: mark every pixel as occupied except the clearly free ones (occupancy below
+            ``CLEAR_FLOOR_FRACTION`` x ``free_thresh``): the floor the map's sensor saw, for choosing where a
+            robot may start. UPenn Levine's grey surroundings (occupancy 0.15, just under its free_thresh
+            0.196) are free for map_server but not clear floor.
 
     Raises:
         MapError: the YAML or the image is missing or invalid.
     """
     info = read_ros_map_info(path)
+    if floor_only:
+        info = dataclasses.replace(info, free_thresh=info.free_thresh * CLEAR_FLOOR_FRACTION)
     states = read_ros_map_states(info)
     occupied = states == OCCUPIED
-    if unknown == "wall":
+    if unknown == "wall" or floor_only:
         occupied |= states == UNKNOWN
     log.debug("%s: %dx%d px at %g m, %d occupied", path, states.shape[1], states.shape[0], info.resolution_m,
               int(occupied.sum()))
