@@ -51,6 +51,10 @@ class MapError(SpecError):
     """A floor-plan map (ROS map_server YAML or image, MovingAI ``.map`` or ``.scen``) is missing or invalid."""
 
 
+class ReportError(SpecError):
+    """A run report (``report.json``) is missing, unreadable or lacks what is asked of it."""
+
+
 class OptionsError(InputError):
     """A command-line option or an options/config value is invalid."""
 

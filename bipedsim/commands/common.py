@@ -50,3 +50,22 @@ def out_dir(path: str | None, default: str) -> Path:
     except OSError as exc:
         raise OptionsError(f"--out {d}: cannot create folder ({exc.strerror})") from None
     return d
+
+
+def positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return v
+
+
+def parse_frame_size(text: str) -> tuple[int, int]:
+    """``"WIDTHxHEIGHT"`` -> (width, height) in pixels (multiples of 16 are checked by the video config)."""
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise OptionsError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 1280x720") from None
+    return w, h

@@ -97,6 +97,7 @@ def main(args: argparse.Namespace) -> int:
     options = options_from_args(args)
     directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     recorder = None
+    video = None
     client = None
     observers: list[Any] = []
     frames = 1
@@ -118,12 +119,17 @@ def main(args: argparse.Namespace) -> int:
         except BaseException:
             p.disconnect(client)
             raise
-        observers.append(RunVideo(recorder))
+        video = RunVideo(recorder)
+        observers.append(video)
         frames = config.frames_per_step
     ex = Executive(world, options, frames_per_step=frames, observers=observers, client=client)
     try:
+        if video is not None:
+            video.title(ex)
         report = ex.run()
         report.write(directory / "report.json")
+        if video is not None:
+            video.end(ex, report)
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:

@@ -111,7 +111,8 @@ class Executive:
         self.sim_time_s = 0.0
         self.state = "walking"
         self.report = RunReport(world=world.name, seed=o.seed, options=o.to_dict(), version=__version__,
-                                goal_xy=list(self.goal_xy))
+                                goal_xy=list(self.goal_xy),
+                                world_path=str(world.source) if world.source is not None else "")
         self.report.start_footholds = [self.stance.left.as_list(), self.stance.right.as_list()]
         self.report.graph = {"vertices": {n: list(self.routes.graph.position(n)) for n in self.routes.graph.names},
                              "edges": [list(e) for e in self.routes.graph.edges()]}
@@ -183,11 +184,15 @@ class Executive:
         if isinstance(result, Route):
             self.route = result
             self.report.routes.append(list(result.vertices))
+            self.report.route_waypoints_xy.append([[round(float(x), 4), round(float(y), 4)]
+                                                   for x, y in result.waypoints_xy])
             self.report.route_lengths_m.append(round(result.length_m, 3))
             self.subgoals.reset(result)
             self.monitor.reset()
-            if self._max_steps is None:
-                self._max_steps = default_max_steps(result.length_m)
+            if self.options.max_steps is None:
+                # the cap grows with every new route: the steps so far plus what the new route may need
+                needed = len(self.report.cycles) + default_max_steps(result.length_m)
+                self._max_steps = needed if self._max_steps is None else max(self._max_steps, needed)
         return result
 
     def _fail(self, reason: str) -> None:
@@ -297,7 +302,8 @@ class Executive:
             partial=plan.status != PlanStatus.COMPLETE, plan=[f.as_list() for f in plan.footholds],
             executed=executed.as_list() if executed is not None else None,
             subgoal_xy=[round(sg[0], 3), round(sg[1], 3)], route_index=len(self.report.routes) - 1,
-            expansions=plan.expansions)
+            expansions=plan.expansions,
+            swing_lift_m=self.biped.last_lift_m if executed is not None else None)
         self.report.cycles.append(record)
         for observer in self.observers:
             observer(self, record, poses)

@@ -40,6 +40,8 @@ class CycleRecord:
         subgoal_xy: the subgoal planned towards.
         route_index: index into ``RunReport.routes`` of the route followed.
         expansions: footstep search expansions this cycle.
+        swing_lift_m: the swing foot's lift of the step taken [m] (None: no step; lets a video of the run be
+            re-rendered with the same swing arcs without the sensed map).
     """
 
     step: int
@@ -52,6 +54,7 @@ class CycleRecord:
     subgoal_xy: list[float]
     route_index: int
     expansions: int
+    swing_lift_m: float | None = None
 
 
 @dataclass
@@ -67,6 +70,7 @@ class RunReport:
     footholds: list[list[Any]] = field(default_factory=list)
     start_footholds: list[list[Any]] = field(default_factory=list)
     routes: list[list[str]] = field(default_factory=list)
+    route_waypoints_xy: list[list[list[float]]] = field(default_factory=list)
     route_lengths_m: list[float] = field(default_factory=list)
     replans: int = 0
     blocked_edges: list[list[str]] = field(default_factory=list)
@@ -82,6 +86,7 @@ class RunReport:
     graph: dict[str, Any] = field(default_factory=dict)
     cycles: list[CycleRecord] = field(default_factory=list)
     version: str = ""
+    world_path: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

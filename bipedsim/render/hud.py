@@ -43,7 +43,8 @@ def hud_text(step: int, time_s: float, state: str) -> str:
 
 
 @functools.lru_cache(maxsize=16)
-def _font(size_px: int) -> Font:
+def font(size_px: int) -> Font:
+    """DejaVu Sans (or Pillow's scalable default) at ``size_px`` pixels (cached)."""
     for name in FONT_FILES:
         try:
             return ImageFont.truetype(name, size_px)
@@ -69,12 +70,12 @@ def draw_hud(frame: np.ndarray, text: str, style: HudStyle | None = None) -> np.
     s = style or HudStyle()
     h, w = frame.shape[:2]
     size = max(s.min_font_px, round(h * s.font_fraction))
-    font = _font(size)
+    face = font(size)
     pad = max(2, size // 3)
     band_h = min(h, size + 2 * pad)
     out = frame.copy()
     band = out[h - band_h:].astype(np.float32)
     out[h - band_h:] = (band * (1.0 - s.band_alpha)).astype(np.uint8)
     img = Image.fromarray(out)
-    ImageDraw.Draw(img).text((pad * 2, h - band_h + pad), text, font=font, fill=s.text_rgb)
+    ImageDraw.Draw(img).text((pad * 2, h - band_h + pad), text, font=face, fill=s.text_rgb)
     return np.asarray(img)

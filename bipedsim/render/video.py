@@ -28,7 +28,15 @@ import pybullet as p
 from PIL import Image
 
 from bipedsim.errors import OptionsError, RendererError
-from bipedsim.render.camera import CAMERA_MODES, CameraRig, CameraView, FollowCameraConfig, ray_clearance
+from bipedsim.render.camera import (
+    CAMERA_MODES,
+    CameraRig,
+    CameraView,
+    FollowCameraConfig,
+    overhead_view,
+    ray_clearance,
+)
+from bipedsim.render.cards import CardStyle, draw_card
 from bipedsim.render.hud import HudStyle, draw_hud
 from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState, OverlayStyle
 from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
@@ -57,6 +65,8 @@ class VideoConfig:
         follow: the trailing camera's settings.
         render_scale: render at this fraction of the frame size and scale up (bilinear); 0.5 makes
             TinyRenderer, whose time grows with the pixel count, about 3-4x faster at a softer picture.
+        title_s: how long the title card (world, options) is shown before the run [s]; 0: none.
+        end_s: how long the end card (outcome, steps, path length) is shown after the run [s]; 0: none.
     """
 
     width: int = 1280
@@ -71,6 +81,18 @@ class VideoConfig:
     overhead_zoom_m: float | None = None
     follow: FollowCameraConfig = FollowCameraConfig()
     render_scale: float = 1.0
+    title_s: float = 2.0
+    end_s: float = 2.0
+
+    @property
+    def title_frames(self) -> int:
+        """Frames of the title card."""
+        return round(self.title_s * self.fps)
+
+    @property
+    def end_frames(self) -> int:
+        """Frames of the end card."""
+        return round(self.end_s * self.fps)
 
     def __post_init__(self) -> None:
         for name in ("width", "height"):
@@ -93,6 +115,8 @@ class VideoConfig:
             raise OptionsError(f"render scale {self.render_scale} is out of [0.1, 1]")
         if not self.codec:
             raise OptionsError("video codec must not be empty")
+        if not (0 <= self.title_s <= 60 and 0 <= self.end_s <= 60):
+            raise OptionsError(f"title/end card durations {self.title_s}/{self.end_s} s are out of 0..60 s")
 
 
 def client_bounds_xy(client: int) -> BoundsXY:
@@ -149,6 +173,7 @@ class VideoRecorder:
         bounds_xy: the building's extent for the overhead view (default: every body's extent now).
         overlay_style: sizes and colours of the overlays.
         hud_style: look of the heads-up line.
+        card_style: look of the title and end cards.
         renderer: a renderer opened on ``client`` before the building was loaded (needed for EGL, which does
             not see bodies created before it); None: :meth:`check` opens one (EGL then only when the client
             already has the plugin, else TinyRenderer in ``auto``).
@@ -162,13 +187,14 @@ class VideoRecorder:
 
     def __init__(self, client: int, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY | None = None,
                  overlay_style: OverlayStyle | None = None, hud_style: HudStyle | None = None,
-                 renderer: Renderer | None = None) -> None:
+                 renderer: Renderer | None = None, card_style: CardStyle | None = None) -> None:
         self.client = client
         self.config = config
         self.path = Path(path)
         self.bounds_xy = bounds_xy if bounds_xy is not None else client_bounds_xy(client)
         self.overlay_style = overlay_style
         self.hud_style = hud_style
+        self.card_style = card_style
         self.rig = CameraRig(config.camera, config.width, config.height, self.bounds_xy, follow=config.follow,
                              overhead_zoom_m=config.overhead_zoom_m, clearance=ray_clearance(client))
         self.frames_written = 0
@@ -250,6 +276,33 @@ class VideoRecorder:
             return self.renderer.render(view, width, height)
         small = self.renderer.render(view, max(8, round(width * scale)), max(8, round(height * scale)))
         return np.asarray(Image.fromarray(small).resize((width, height), Image.Resampling.BILINEAR))
+
+    def card(self, state: OverlayState, lines: list[str], seconds: float) -> np.ndarray:
+        """Append a still card: the whole building from above showing ``state``, dimmed, with ``lines`` on it.
+
+        The still is rendered once and repeated for ``round(seconds * fps)`` frames (none for 0); the follow
+        camera's smoothing is left as it was.
+
+        Returns:
+            (height, width, 3) uint8 RGB card.
+        """
+        if self._writer is None or self.overlays is None:
+            self.check()
+        assert self.renderer is not None and self.overlays is not None
+        if self._closed:
+            raise RendererError(f"video {self.path}: the recorder is closed")
+        t0 = time.perf_counter()
+        self.overlays.apply(state)
+        c = self.config
+        still = self._render(overhead_view(self.bounds_xy, c.width / c.height), c.width, c.height)
+        img = draw_card(still, lines, self.card_style)
+        self.render_time_s += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        for _ in range(round(seconds * c.fps)):
+            self._writer.append_data(img)
+            self.frames_written += 1
+        self.encode_time_s += time.perf_counter() - t0
+        return img
 
     def frame(self, state: OverlayState) -> np.ndarray:
         """Render one frame showing ``state`` (the robot already posed) and append it to the video.

@@ -89,6 +89,7 @@ class KinematicBiped:
             to the legs).
         body_id: the robot's PyBullet body id (set on construction).
         footholds: where the feet are planned to stand after the last ``set_stance`` / ``step_poses``.
+        last_lift_m: the swing lift of the latest ``step_poses`` [m] (None before the first step).
     """
 
     client: int
@@ -98,6 +99,7 @@ class KinematicBiped:
     arm_swing_rad_per_m: float = 1.0
     body_id: int = field(init=False, default=-1)
     footholds: dict[str, FootPose] = field(init=False, default_factory=dict)
+    last_lift_m: float | None = field(init=False, default=None)
     _joint_index: dict[str, int] = field(init=False, default_factory=dict)
     _link_index: dict[str, int] = field(init=False, default_factory=dict)
     joint_limits_rad: dict[str, tuple[float, float]] = field(init=False, default_factory=dict)
@@ -197,14 +199,14 @@ class KinematicBiped:
         return side, stance
 
     def swing_trajectory(self, swing_from: Any, swing_to: Any, heightmap: HeightMap | None,
-                         phase: np.ndarray) -> SwingTrajectory:
+                         phase: np.ndarray, lift_m: float | None = None) -> SwingTrajectory:
         """The swing foot's trajectory between two footholds (see :func:`bipedsim.robot.swing.swing_trajectory`)."""
         return swing_trajectory(as_foot_pose(swing_from), as_foot_pose(swing_to), heightmap,
                                 self.robot.step_over_height_m, self.robot.foot_length_m, self.robot.foot_width_m,
-                                phase, self.swing_config)
+                                phase, self.swing_config, lift_m)
 
     def step_poses(self, stance_foot: Any, swing_from: Any, swing_to: Any, heightmap: HeightMap | None = None,
-                   n_frames: int = 12) -> list[BipedPose]:
+                   n_frames: int = 12, lift_m: float | None = None) -> list[BipedPose]:
         """Poses of one step: the swing foot travels from ``swing_from`` to ``swing_to`` over the terrain.
 
         Args:
@@ -216,6 +218,8 @@ class KinematicBiped:
             heightmap: terrain the swing must clear (ground truth or sensed); None for a bare floor.
             n_frames: number of poses; they sit at phases ``(i + 1) / n_frames``, so the last one is the
                 standing pose on the new footholds and the first is one frame after the step's start.
+            lift_m: the swing lift to use instead of the one the height map asks for (replaying a recorded
+                step); ``last_lift_m`` holds the lift of the latest step either way.
 
         Returns:
             ``n_frames`` poses; ``footholds`` is updated to the new stance.
@@ -227,7 +231,8 @@ class KinematicBiped:
         stance_side, stance = self._resolve_stance(stance_foot, to, swing_to)
         swing_side = "right" if stance_side == "left" else "left"
         phase = np.arange(1, n_frames + 1, dtype=np.float64) / n_frames
-        traj = self.swing_trajectory(start, to, heightmap, phase)
+        traj = self.swing_trajectory(start, to, heightmap, phase, lift_m)
+        self.last_lift_m = traj.lift_m
         pelvis_xyz, pelvis_yaw = pelvis_trajectory(stance, stance_side, start, to, traj, self.robot.legs,
                                                    self.pelvis_config)
         poses = []

@@ -186,7 +186,8 @@ def swept_terrain_heights(heightmap: HeightMap | None, swing_from: FootPose, swi
 
 def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: HeightMap | None,
                      step_over_height_m: float, foot_length_m: float, foot_width_m: float,
-                     phase: np.ndarray, cfg: SwingConfig = SwingConfig()) -> SwingTrajectory:
+                     phase: np.ndarray, cfg: SwingConfig = SwingConfig(),
+                     lift_m: float | None = None) -> SwingTrajectory:
     """The swing foot's sole poses at the given phases.
 
     Args:
@@ -197,7 +198,11 @@ def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: Height
         foot_length_m, foot_width_m: sole rectangle [m].
         phase: (n,) phases in [0, 1] to evaluate (phase 1 is exactly ``swing_to``).
         cfg: swing settings.
+        lift_m: use this lift instead of computing it from the terrain (replaying a recorded step); the
+            trajectory is then flagged within step-over height and feasible.
     """
+    if lift_m is not None:
+        return _trajectory(swing_from, swing_to, phase, cfg, float(lift_m), -math.inf, True, True)
     s_check = np.linspace(0.0, 1.0, cfg.samples + 1)
     terrain = swept_terrain_heights(heightmap, swing_from, swing_to, foot_length_m, foot_width_m, s_check, cfg)
     # between two check phases the foot may lie over terrain of either: demand both at each end
@@ -220,13 +225,21 @@ def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: Height
         log.warning("swing from (%.2f, %.2f) to (%.2f, %.2f) clears terrain %.3f m above the higher foot, "
                     "more than the step-over height %.3f m", swing_from.x_m, swing_from.y_m, swing_to.x_m,
                     swing_to.y_m, terrain_max - z_high, step_over_height_m)
+    return _trajectory(swing_from, swing_to, phase, cfg, float(lift), terrain_max, within, feasible)
+
+
+def _trajectory(swing_from: FootPose, swing_to: FootPose, phase: np.ndarray, cfg: SwingConfig, lift_m: float,
+                terrain_max_m: float, within_step_over: bool, feasible: bool) -> SwingTrajectory:
+    """The sole poses at ``phase`` (n,) for a given lift ``lift_m``."""
+    s_check = np.linspace(0.0, 1.0, cfg.samples + 1)
+    z_base = swing_from.z_m + (swing_to.z_m - swing_from.z_m) * travel_progress(s_check, cfg)
     s = np.asarray(phase, dtype=np.float64)
     xy, yaw = horizontal_path(swing_from, swing_to, travel_progress(s, cfg))
-    z = swing_from.z_m + (swing_to.z_m - swing_from.z_m) * travel_progress(s, cfg) + lift * lift_envelope(s, cfg)
+    z = swing_from.z_m + (swing_to.z_m - swing_from.z_m) * travel_progress(s, cfg) + lift_m * lift_envelope(s, cfg)
     pos = np.column_stack([xy, z])
-    apex = float(np.max(z_base + lift * w))
-    return SwingTrajectory(phase=s, position_sole_in_world=pos, yaw_rad=yaw, apex_z_m=apex, lift_m=float(lift),
-                           terrain_max_m=terrain_max, within_step_over=within, feasible=feasible)
+    apex = float(np.max(z_base + lift_m * lift_envelope(s_check, cfg)))
+    return SwingTrajectory(phase=s, position_sole_in_world=pos, yaw_rad=yaw, apex_z_m=apex, lift_m=lift_m,
+                           terrain_max_m=terrain_max_m, within_step_over=within_step_over, feasible=feasible)
 
 
 def max_hip_height(hip_xy: np.ndarray, ankle_xyz: np.ndarray, reach_m: float) -> np.ndarray:

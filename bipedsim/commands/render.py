@@ -1,0 +1,64 @@
+"""``bipedsim render``: re-render the video of a finished run from its report, without planning again."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import logging
+from pathlib import Path
+
+import pybullet as p
+
+from bipedsim.commands.common import parse_frame_size, positive_int
+
+NAME = "render"
+HELP = "Re-render the video of a finished run from its report.json (another camera or size; no replanning)."
+
+log = logging.getLogger(__name__)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("run_dir", metavar="RUN_DIR", help="folder of a bipedsim run (holding report.json), or the file")
+    p.add_argument("--out", default=None, metavar="FILE", help="video to write (default RUN_DIR/render.mp4)")
+    p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
+    p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
+    p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
+    p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")
+    p.add_argument("--frames-per-step", type=positive_int, default=None,
+                   help="video frames per footstep (default: as bipedsim run)")
+
+
+def main(args: argparse.Namespace) -> int:
+    from bipedsim.pbclient import connect
+    from bipedsim.render.progress import Progress
+    from bipedsim.render.renderer import Renderer
+    from bipedsim.render.replay import RecordedRun, RunReplay
+    from bipedsim.render.video import VideoConfig, VideoRecorder
+
+    width, height = parse_frame_size(args.size)
+    config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera, renderer=args.renderer)
+    if args.frames_per_step is not None:
+        config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
+    run = RecordedRun.load(args.run_dir)
+    out = Path(args.out) if args.out else run.path.parent / "render.mp4"
+    client = connect()
+    recorder = None
+    try:
+        renderer = Renderer.open(client, config.renderer)  # before any body: EGL sees only later ones
+        bounds = ((0.0, 0.0), (run.world.size_xy[0], run.world.size_xy[1]))
+        recorder = VideoRecorder(client, config, out, bounds_xy=bounds, renderer=renderer)
+        recorder.check()
+        replay = RunReplay(run, client)
+        with Progress(total_steps=len(run.cycles), label="render") as progress:
+            replay.play(recorder, config.frames_per_step,
+                        on_cycle=lambda done, frames: progress.update(steps=done, frames=frames))
+    finally:
+        if recorder is not None:
+            recorder.close()
+        if p.isConnected(client):
+            p.disconnect(client)
+    assert recorder is not None
+    print(f"{run.world.name}: {len(run.cycles)} cycles, {recorder.frames_written} frames "
+          f"({recorder.frames_written / config.fps:.1f} s at {config.fps} fps), renderer {renderer.name}"
+          f" -> {out}")
+    return 0

@@ -1,0 +1,91 @@
+"""Title and end cards of a run video: a few lines of text on a dimmed still of the whole building.
+
+The title card names the world and summarises the options; the end card gives the outcome, steps, path
+length and replans. Both are drawn with Pillow over an overhead still of the scene (see
+:meth:`bipedsim.render.video.VideoRecorder.card`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from PIL import Image, ImageDraw
+
+from bipedsim.render.hud import font
+
+
+@dataclass(frozen=True)
+class CardStyle:
+    """Look of a card.
+
+    Attributes:
+        heading_fraction: size of the first line's font as a fraction of the frame height.
+        body_fraction: size of the other lines' font as a fraction of the frame height.
+        dim: how much the still behind the text is darkened, 0..1.
+        text_rgb: text colour.
+    """
+
+    heading_fraction: float = 0.065
+    body_fraction: float = 0.036
+    dim: float = 0.55
+    text_rgb: tuple[int, int, int] = (255, 255, 255)
+
+
+def draw_card(frame: np.ndarray, lines: Sequence[str], style: CardStyle | None = None) -> np.ndarray:
+    """Darken ``frame`` and write ``lines`` centred on it, the first as a heading.
+
+    Args:
+        frame: (h, w, 3) uint8 RGB image; not modified.
+        lines: the heading, then body lines (empty strings leave a gap).
+        style: look of the card.
+
+    Returns:
+        (h, w, 3) uint8 RGB image.
+    """
+    s = style or CardStyle()
+    h, w = frame.shape[:2]
+    img = Image.fromarray((frame.astype(np.float32) * (1.0 - s.dim)).astype(np.uint8))
+    draw = ImageDraw.Draw(img)
+    fonts = [font(max(12, round(h * (s.heading_fraction if i == 0 else s.body_fraction))))
+             for i in range(len(lines))]
+    heights = [round(f.size * 1.45) for f in fonts]  # type: ignore[union-attr]
+    y = (h - sum(heights)) / 2
+    for line, face, lh in zip(lines, fonts, heights, strict=True):
+        if line:
+            width = draw.textlength(line, font=face)
+            draw.text(((w - width) / 2, y), line, font=face, fill=s.text_rgb)
+        y += lh
+    return np.asarray(img)
+
+
+def title_lines(world_name: str, options: Mapping[str, Any], description: str = "") -> list[str]:
+    """The title card of a run of ``world_name`` with ``options`` (a :class:`RunOptions` as a dict)."""
+    fs = options.get("footsteps", {})
+    budget = (f"{fs.get('budget_expansions')} expansions" if fs.get("budget_expansions") is not None
+              else f"{fs.get('budget_s', 0):g} s")
+    lines = [world_name]
+    if description:
+        lines.append(description if len(description) <= 90 else description[:87] + "...")
+    lines += ["",
+              f"seed {options.get('seed')} | subgoal {options.get('subgoal', {}).get('method')} | "
+              f"heuristic {fs.get('heuristic')} | footstep budget {budget}",
+              f"sensor range {options.get('sensor', {}).get('range_m', 0):g} m | "
+              f"route linking {options.get('route', {}).get('linking')} | "
+              f"step {options.get('step_duration_s', 0):g} s"]
+    return lines
+
+
+def end_lines(report: Mapping[str, Any]) -> list[str]:
+    """The end card of a finished run (a :class:`RunReport` as a dict)."""
+    outcome = "goal reached" if report.get("reached_goal") else f"failed: {report.get('failure') or 'unknown'}"
+    replans = int(report.get("replans", 0))
+    blocked = report.get("blocked_edges", [])
+    lines = [outcome,
+             f"{report.get('steps', 0)} steps | path {float(report.get('path_length_m', 0.0)):.2f} m | "
+             f"{report.get('sim_time_s', 0):g} s simulated",
+             f"{replans} replan{'s' if replans != 1 else ''}"
+             + (f" | blocked: {', '.join(f'{u}-{v}' for u, v in blocked)}" if blocked else "")]
+    return lines
