@@ -18,7 +18,6 @@ import logging
 import math
 from typing import TYPE_CHECKING, Any
 
-from bipedsim.execution.options import default_max_steps
 from bipedsim.planning.route import NoRoute, edge_key
 from bipedsim.world.events import AppliedEvent, EventPlayer, GoalChange
 
@@ -83,9 +82,6 @@ class DynamicWorld:
             return
         ex.report.replans += 1
         ex._escalation("replan", route=list(result.vertices), why=why)
-        if ex.options.max_steps is None and ex._max_steps is not None:
-            needed = ex._cycles_run() + default_max_steps(result.length_m)
-            ex._max_steps = max(ex._max_steps, needed)
 
     def finish(self, report: RunReport) -> None:
         """Write ``edge_history``: per block edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s."""

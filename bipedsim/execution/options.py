@@ -90,7 +90,11 @@ class MonitorOptions:
 
 @dataclass(frozen=True)
 class RunOptions:
-    """Every setting of a run. ``max_steps=None`` scales the step cap to the first route's length."""
+    """Every setting of a run.
+
+    ``max_steps=None`` scales the step cap to the route length (:func:`default_max_steps`); every new route
+    raises it to the steps so far plus the new route's cap.
+    """
 
     seed: int = 0
     step_duration_s: float = 1.0

@@ -265,8 +265,9 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
         index[side, b, lj, li] = node
         hf, hn, hsize = _heap_push(hf, hn, hsize, nf[node, F_G] + h, node)
         n_seeds += 1
-        if h < best_h or (h == best_h and nf[node, F_G] < best_g):
-            best, best_h, best_g = node, h, nf[node, F_G]
+        # a seed foothold with a valid successor is no dead end: a candidate for the best partial plan
+        if prev != 1 and (nf[prev, F_H] < best_h or (nf[prev, F_H] == best_h and nf[prev, F_G] < best_g)):
+            best, best_h, best_g = prev, nf[prev, F_H], nf[prev, F_G]
         ddx = mx - p[P_GOAL_X]
         ddy = my - p[P_GOAL_Y]
         if ddx * ddx + ddy * ddy <= gtol2:
@@ -293,10 +294,6 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
         if ddx * ddx + ddy * ddy <= gtol2:
             result = node
             break
-        if node != 1:
-            h = nf[node, F_H]
-            if h < best_h or (h == best_h and g < best_g):
-                best, best_h, best_g = node, h, g
         if expansions >= max_expansions:
             break
         if expansions % check_every == 0 and _now() - t0 > p[P_BUDGET_S]:
@@ -307,6 +304,7 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
         li0 = ni[node, I_LI]
         lj0 = ni[node, I_LJ]
         fx, fy, fz = nf[par, F_X], nf[par, F_Y], nf[par, F_Z]
+        has_successor = False
         for t in range(ntrans):
             if node == 1:
                 li, lj, b = root_succ[t, 0], root_succ[t, 1], root_succ[t, 2] % nbins
@@ -318,6 +316,7 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
                 continue
             idx = index[side, b, lj, li]
             if idx >= 0 and nc[idx]:
+                has_successor = True
                 continue
             ok, zn, c = _step(heights, state, swing, fp_off, fp_n, fh_status, fh_z, fh_cost, k, p, li, lj, b,
                               z, fx, fy, fz, False)
@@ -325,10 +324,12 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
                 continue
             gn = g + trans_cost[t] + c
             if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
+                has_successor = True
                 continue
             # the swing check last: it is the dearest test and depends on the parent, not on the cost
             if not swing_clear(swing, fx, fy, k * li + 0.5, k * lj + 0.5, max(fz, zn) + p[P_STEP_OVER]):
                 continue
+            has_successor = True
             if idx >= 0:
                 nf[idx, F_G] = gn
                 ni[idx, I_PARENT] = node
@@ -351,6 +352,12 @@ def footstep_astar(heights: np.ndarray, state: np.ndarray, swing: np.ndarray, fp
             nf[new, F_H] = hn_
             index[side, b, lj, li] = new
             hf, hn, hsize = _heap_push(hf, hn, hsize, gn + hn_, new)
+        # the best partial plan never ends in a dead end (a stance from which no step is feasible): the robot
+        # would stand there for good, e.g. facing a wall with the swing foot on the wall's side
+        if node != 1 and has_successor:
+            h = nf[node, F_H]
+            if h < best_h or (h == best_h and g < best_g):
+                best, best_h, best_g = node, h, g
 
     status = STATUS_PARTIAL
     if incumbent >= 0 and (result < 0 or nf[incumbent, F_G] < nf[result, F_G]):

@@ -25,8 +25,12 @@ Seeding (paper section 3): ``seed`` is the unused remainder of the previous plan
 :meth:`FootstepPlan.remainder`). Its footholds are re-validated, in order, on the new map from the new start
 (each must be a transition of the set from the one before, feasible, within the height limits and with a
 clear swing); the valid prefix enters the open list with its costs, counts as a candidate for the best
-partial plan, and, if it reaches the goal, is kept as an incumbent complete plan returned if the search runs
-out of time first. A replan after one executed step thus starts from the previous plan's work.
+partial plan (all but its last foothold, which counts once expanded), and, if it reaches the goal, is kept
+as an incumbent complete plan returned if the search runs out of time first. A replan after one executed
+step thus starts from the previous plan's work.
+
+Dead ends: a partial plan never ends at a stance from which no step is feasible (e.g. facing a wall with the
+swing foot on the wall's side): the robot would have to stand there for good.
 """
 
 from __future__ import annotations
@@ -398,7 +402,7 @@ class FootstepPlanner:
 
         Returns:
             the plan: COMPLETE (goal reached), PARTIAL (best partial: the expanded state with the lowest
-            heuristic and at least one step), NO_PLAN (no feasible step) or START_INVALID.
+            heuristic, at least one step and a feasible step after it), NO_PLAN (no feasible step) or START_INVALID.
         """
         import time
 

@@ -465,23 +465,35 @@ class RoutePlanner:
         return Route(names, pts, length, float(now_s))
 
     def _links(self, xy: tuple[float, float], regions: list[shapely.Geometry]) -> list[tuple[str, float]]:
+        """The vertices ``xy`` is linked to, with straight-line lengths [m].
+
+        ``los``: the ``k_link`` nearest vertices in line of sight whose link crosses no blocked stretch. The
+        nearest vertex regardless of walls is the fallback only when no vertex at all is in sight: when some
+        are, but every link to them is blocked, the point has no links (a link through a wall would let the
+        route forget the blocks).
+        """
         names = list(self.graph.names)
         pts = self.graph.positions_xy()
         dist = np.hypot(pts[:, 0] - xy[0], pts[:, 1] - xy[1])
-        order = [int(i) for i in np.argsort(dist, kind="stable")
-                 if not _crosses(xy, (pts[i, 0], pts[i, 1]), regions)]
-        if not order:
+        order = [int(i) for i in np.argsort(dist, kind="stable")]
+        clear = [i for i in order if not _crosses(xy, (pts[i, 0], pts[i, 1]), regions)]
+        clear_set = set(clear)
+        if not clear:
             return []
-        nearest = [(names[order[0]], float(dist[order[0]]))]
+        nearest = [(names[clear[0]], float(dist[clear[0]]))]
         if self.config.linking == "nearest":
             return nearest
         visible: list[tuple[str, float]] = []
+        any_visible = False
         for i in order:
-            if self.visibility.visible(xy, pts[i]):
+            if not self.visibility.visible(xy, pts[i]):
+                continue
+            any_visible = True
+            if i in clear_set:
                 visible.append((names[i], float(dist[i])))
                 if len(visible) >= self.config.k_link:
                     break
-        return visible or nearest
+        return visible if any_visible else nearest
 
     def _record_retries(self, names: tuple[str, ...], pts: np.ndarray, now_s: float) -> None:
         polyline = shapely.LineString(pts) if len(pts) >= 2 else None
