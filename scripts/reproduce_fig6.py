@@ -9,7 +9,8 @@ Usage: python scripts/reproduce_fig6.py [--out DIR] [--quick] [--cap-s 300] [--b
 
 Prints a table beside the paper's figures (117 s, 560 ms, 400 ms), writes ``DIR/fig6.png`` (two partial
 plans and the complete path), ``DIR/fig4_costtogo.png`` (the cost-to-go grid) and ``DIR/fig6.json``.
-``--quick`` caps the Euclidean search at 3 s so that a test or CI can run it in seconds.
+``--quick`` caps the Euclidean search at 3 s so that a test or CI can run it in seconds. ``run_fig6`` is also
+experiment 1 of ``scripts/reproduce_paper.py``.
 """
 
 from __future__ import annotations
@@ -76,18 +77,9 @@ def draw_plan(ax: Any, hm: HeightMap, plan: FootstepPlan, goal_xy: tuple[float, 
     ax.set_yticks([])
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="results/fig6")
-    ap.add_argument("--quick", action="store_true", help="cap the Euclidean search at 3 s")
-    ap.add_argument("--cap-s", type=float, default=300.0)
-    ap.add_argument("--budget-s", type=float, default=0.4)
-    args = ap.parse_args()
-    logging.basicConfig(level=logging.WARNING)
-    cap_s = min(args.cap_s, 3.0) if args.quick else args.cap_s
-    out = Path(args.out)
+def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
+    """Run the four plans on ``trap``, write ``out/fig6.png`` and ``out/fig4_costtogo.png``, return the report."""
     out.mkdir(parents=True, exist_ok=True)
-
     world = load_world("trap")
     robot = load_robot("biped")
     with BuildingScene.create(world) as scene:
@@ -113,38 +105,19 @@ def main() -> None:
     rows.append(summarize("costtogo, unlimited", c_full, time.perf_counter() - t, truth, ctg_s))
 
     t = time.perf_counter()
-    e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal), budget_s=args.budget_s)
-    rows.append(summarize(f"euclidean, {args.budget_s:g} s", e_part, time.perf_counter() - t, truth))
+    e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal), budget_s=budget_s)
+    rows.append(summarize(f"euclidean, {budget_s:g} s", e_part, time.perf_counter() - t, truth))
 
     t = time.perf_counter()
     ctg_b = CostToGoPlanner(robot).compute(hm, goal)
     ctg_b_s = time.perf_counter() - t
-    c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b,
-                                              budget_s=max(args.budget_s - ctg_b_s, 1e-3))
-    rows.append(summarize(f"costtogo, {args.budget_s:g} s", c_part, time.perf_counter() - t, truth, ctg_b_s))
-
-    start_true = truth.estimate_m(*start.midpoint_xy)
-    print(f"trap: start {world.start.position_xy} -> goal {goal}; true cost-to-go at start {start_true:.2f} m; "
-          f"Euclidean cap {cap_s:g} s")
-    print(f"{'run':<24}{'status':<10}{'expansions':>12}{'time':>11}{'ctg':>9}{'end':>16}{'end ctg [m]':>13}")
-    for r in rows:
-        print(f"{r['heuristic']:<24}{r['status']:<10}{r['expansions']:>12d}{r['total_s'] * 1e3:>9.0f}ms"
-              f"{r['costtogo_s'] * 1e3:>7.1f}ms  ({r['end_xy'][0]:5.2f},{r['end_xy'][1]:5.2f})"
-              f"{r['end_true_costtogo_m']:>13.2f}")
-    ratio = rows[0]["expansions"] / max(rows[1]["expansions"], 1)
-    print(f"paper: Euclidean {PAPER['euclidean_full_s']:g} s to the full path, cost-to-go "
-          f"{PAPER['costtogo_full_s'] * 1e3:.0f} ms (~{PAPER['euclidean_full_s'] / PAPER['costtogo_full_s']:.0f}x);"
-          f" partial plans in {PAPER['budget_s'] * 1e3:.0f} ms: only the cost-to-go one heads the right way")
-    print(f"here: expansions ratio Euclidean / cost-to-go = {ratio:.0f}x"
-          f"{'' if e_full.reached_goal else ' (Euclidean did not finish within its cap: a lower bound)'}; "
-          f"time ratio {rows[0]['total_s'] / max(rows[1]['total_s'], 1e-9):.0f}x; partial ends at "
-          f"{rows[2]['end_true_costtogo_m']:.2f} m (Euclidean) vs {rows[3]['end_true_costtogo_m']:.2f} m "
-          f"(cost-to-go) from the goal")
+    c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b, budget_s=max(budget_s - ctg_b_s, 1e-3))
+    rows.append(summarize(f"costtogo, {budget_s:g} s", c_part, time.perf_counter() - t, truth, ctg_b_s))
 
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), dpi=110)
-    draw_plan(axes[0], hm, e_part, goal, f"Euclidean, {args.budget_s:g} s: {e_part.status.value}, "
+    draw_plan(axes[0], hm, e_part, goal, f"Euclidean, {budget_s:g} s: {e_part.status.value}, "
               f"{e_part.expansions} exp.")
-    draw_plan(axes[1], hm, c_part, goal, f"cost-to-go, {args.budget_s:g} s: {c_part.status.value}, "
+    draw_plan(axes[1], hm, c_part, goal, f"cost-to-go, {budget_s:g} s: {c_part.status.value}, "
               f"{c_part.expansions} exp.")
     full = c_full if c_full.reached_goal else e_full
     draw_plan(axes[2], hm, full, goal, f"complete path ({'cost-to-go' if full is c_full else 'Euclidean'}): "
@@ -157,12 +130,47 @@ def main() -> None:
     plt.close(fig)
     save_costtogo_png(ctg, out / "fig4_costtogo.png", f"trap: cost-to-go to the goal ({ctg.cell_size_m:g} m "
                       f"cells, {ctg_s * 1e3:.1f} ms)", start.midpoint_xy)
-    report = {"world": "trap", "euclidean_cap_s": cap_s, "budget_s": args.budget_s, "start_true_costtogo_m":
-              start_true, "paper": PAPER, "runs": rows, "expansion_ratio": ratio}
-    with atomic_path(out / "fig6.json") as tmp:
-        Path(tmp).write_text(json.dumps(report, indent=2, default=lambda v: None if v != v else v))
     if not math.isfinite(rows[3]["end_true_costtogo_m"]):
         logging.getLogger(__name__).warning("the cost-to-go partial plan ends off the reachable grid")
+    return {"world": "trap", "start_xy": list(world.start.position_xy), "goal_xy": list(goal),
+            "euclidean_cap_s": cap_s, "budget_s": budget_s,
+            "start_true_costtogo_m": truth.estimate_m(*start.midpoint_xy), "paper": PAPER, "runs": rows,
+            "euclidean_complete": e_full.reached_goal,
+            "expansion_ratio": rows[0]["expansions"] / max(rows[1]["expansions"], 1)}
+
+
+def print_report(report: dict[str, Any]) -> None:
+    rows = report["runs"]
+    print(f"trap: start {tuple(report['start_xy'])} -> goal {tuple(report['goal_xy'])}; true cost-to-go at start "
+          f"{report['start_true_costtogo_m']:.2f} m; Euclidean cap {report['euclidean_cap_s']:g} s")
+    print(f"{'run':<24}{'status':<10}{'expansions':>12}{'time':>11}{'ctg':>9}{'end':>16}{'end ctg [m]':>13}")
+    for r in rows:
+        print(f"{r['heuristic']:<24}{r['status']:<10}{r['expansions']:>12d}{r['total_s'] * 1e3:>9.0f}ms"
+              f"{r['costtogo_s'] * 1e3:>7.1f}ms  ({r['end_xy'][0]:5.2f},{r['end_xy'][1]:5.2f})"
+              f"{r['end_true_costtogo_m']:>13.2f}")
+    print(f"paper: Euclidean {PAPER['euclidean_full_s']:g} s to the full path, cost-to-go "
+          f"{PAPER['costtogo_full_s'] * 1e3:.0f} ms (~{PAPER['euclidean_full_s'] / PAPER['costtogo_full_s']:.0f}x);"
+          f" partial plans in {PAPER['budget_s'] * 1e3:.0f} ms: only the cost-to-go one heads the right way")
+    print(f"here: expansions ratio Euclidean / cost-to-go = {report['expansion_ratio']:.0f}x"
+          f"{'' if report['euclidean_complete'] else ' (Euclidean did not finish within its cap: a lower bound)'}; "
+          f"time ratio {rows[0]['total_s'] / max(rows[1]['total_s'], 1e-9):.0f}x; partial ends at "
+          f"{rows[2]['end_true_costtogo_m']:.2f} m (Euclidean) vs {rows[3]['end_true_costtogo_m']:.2f} m "
+          f"(cost-to-go) from the goal")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="results/fig6")
+    ap.add_argument("--quick", action="store_true", help="cap the Euclidean search at 3 s")
+    ap.add_argument("--cap-s", type=float, default=300.0)
+    ap.add_argument("--budget-s", type=float, default=0.4)
+    args = ap.parse_args()
+    logging.basicConfig(level=logging.WARNING)
+    out = Path(args.out)
+    report = run_fig6(out, min(args.cap_s, 3.0) if args.quick else args.cap_s, args.budget_s)
+    print_report(report)
+    with atomic_path(out / "fig6.json") as tmp:
+        Path(tmp).write_text(json.dumps(report, indent=2, default=lambda v: None if v != v else v))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,92 @@
+"""Full-knowledge footstep plans: the whole ground-truth map, one search from start to goal, no time pressure.
+
+The yardstick of the paper's Figs. 7 and 8: the path a footstep planner finds when it knows the whole
+building and may take as long as it likes, against which an executed three-tier run is measured. The search
+is the low tier's A* on the ground-truth height map with the whole map as its window. With the cost-to-go
+heuristic at ``heuristic_weight=1`` the plans are near-optimal and fast. The planner's ``admissible_weight``
+gives optimal plans with the Euclidean heuristic, and with the cost-to-go grid at ``body_radius_m=0`` wherever
+no step-over band (costed 1.5x per metre by the grid) lies on the way; it costs far more expansions.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Literal
+
+from bipedsim.planning.costtogo import CostToGoConfig, CostToGoPlanner
+from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner, FootstepPlannerConfig, Stance
+from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.robot.spec import RobotSpec, load_robot
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world.spec import World
+
+FullKnowledgeHeuristic = Literal["costtogo", "euclidean"]
+
+#: ``heuristic_weight`` value that asks for the planner's admissible weight (optimal plans).
+ADMISSIBLE = "admissible"
+
+
+@dataclass(frozen=True)
+class FullKnowledgePlan:
+    """A full-knowledge plan and what it cost to make.
+
+    Attributes:
+        plan: the footstep plan (``plan.reached_goal`` tells whether it is complete).
+        heuristic: ``costtogo`` or ``euclidean``.
+        heuristic_weight: the A* weight used (the admissible weight when optimal plans were asked for).
+        admissible: True when the weight was the planner's admissible one (see the module notes).
+        heuristic_s: time to build the heuristic (the cost-to-go grid) [s].
+        planning_s: time of the footstep search [s].
+    """
+
+    plan: FootstepPlan
+    heuristic: FullKnowledgeHeuristic
+    heuristic_weight: float
+    admissible: bool
+    heuristic_s: float
+    planning_s: float
+
+    @property
+    def total_s(self) -> float:
+        """Heuristic plus search time [s] (the ground-truth map is not included)."""
+        return self.heuristic_s + self.planning_s
+
+
+def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpec | None = None, *,
+                             heuristic: FullKnowledgeHeuristic = "costtogo",
+                             heuristic_weight: float | str = 1.0, body_radius_m: float | None = None,
+                             budget_s: float = 120.0, max_expansions: int = 50_000_000) -> FullKnowledgePlan:
+    """Plan footsteps from the world's start to its goal on a ground-truth height map.
+
+    Args:
+        world: the world (its start pose and goal position are used).
+        heightmap: the ground-truth map of the world (e.g. :func:`bipedsim.sensing.ground_truth_heightmap`).
+        robot: the robot (default: the bundled biped).
+        heuristic: ``costtogo`` (the mid tier's grid on the full map) or ``euclidean``.
+        heuristic_weight: the A* weight, or ``"admissible"`` for the planner's admissible weight.
+        body_radius_m: clearance of the cost-to-go grid [m]; None: the robot's (``0`` for optimal plans).
+        budget_s: wall-clock cap of the search [s].
+        max_expansions: expansion cap of the search.
+
+    Returns:
+        The plan (complete, or the best partial plan when a cap was hit) and its timings.
+    """
+    robot = robot or load_robot("biped")
+    goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
+    probe = FootstepPlanner(robot)
+    weight = probe.admissible_weight if heuristic_weight == ADMISSIBLE else float(heuristic_weight)
+    config = FootstepPlannerConfig(budget_s=budget_s, max_expansions=max_expansions, heuristic_weight=weight,
+                                   window_m=None)
+    t0 = time.perf_counter()
+    h: Heuristic
+    if heuristic == "costtogo":
+        h = CostToGoPlanner(robot, CostToGoConfig(body_radius_m=body_radius_m)).compute(heightmap, goal_xy)
+    else:
+        h = EuclideanHeuristic(goal_xy)
+    t1 = time.perf_counter()
+    (x, y), yaw = world.start.position_xy, world.start.yaw_rad
+    start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
+    plan = FootstepPlanner(robot, config).plan(heightmap, start, goal_xy, h)
+    t2 = time.perf_counter()
+    return FullKnowledgePlan(plan, heuristic, weight, heuristic_weight == ADMISSIBLE, t1 - t0, t2 - t1)
