@@ -7,8 +7,6 @@ import dataclasses
 import logging
 from pathlib import Path
 
-import pybullet as p
-
 from bipedsim.commands.common import parse_frame_size, positive_int
 
 NAME = "render"
@@ -31,7 +29,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def main(args: argparse.Namespace) -> int:
     from bipedsim.pbclient import connect
     from bipedsim.render.progress import Progress
-    from bipedsim.render.renderer import Renderer
+    from bipedsim.render.renderer import Renderer, disconnect
     from bipedsim.render.replay import RecordedRun, RunReplay
     from bipedsim.render.video import VideoConfig, VideoRecorder
 
@@ -55,8 +53,7 @@ def main(args: argparse.Namespace) -> int:
     finally:
         if recorder is not None:
             recorder.close()
-        if p.isConnected(client):
-            p.disconnect(client)
+        disconnect(client)
     assert recorder is not None
     print(f"{run.world.name}: {len(run.cycles)} cycles, {recorder.frames_written} frames "
           f"({recorder.frames_written / config.fps:.1f} s at {config.fps} fps), renderer {renderer.name}"

@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import logging
 import time
 from pathlib import Path
 from typing import Any
 
-import pybullet as p
-
-from bipedsim.commands.common import out_dir, positive_float
+from bipedsim.commands.common import out_dir, parse_frame_size, positive_float
 from bipedsim.errors import OptionsError
 
 NAME = "run"
@@ -47,7 +46,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
     p.add_argument("--fps", type=int, default=30, help="video frames per second")
-    p.add_argument("--frames-per-step", type=int, default=8, help="video frames per footstep")
+    p.add_argument("--frames-per-step", type=int, default=None,
+                   help="frames per footstep (default: 8 in the video, 12 in the live window)")
+    p.add_argument("--gui", action="store_true",
+                   help="show the run live in PyBullet's window (needs a display; space pauses, q quits)")
+    p.add_argument("--speed", type=positive_float, default=1.0, metavar="X",
+                   help="live window: play X times faster than real time")
     p.add_argument("--json", action="store_true", help="print the report summary as JSON on stdout")
 
 
@@ -73,14 +77,6 @@ def options_from_args(args: argparse.Namespace) -> Any:
     return options.with_overrides(overrides) if overrides else options
 
 
-def _parse_size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise OptionsError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 1280x720") from None
-    return w, h
-
-
 def summary(report: Any) -> dict[str, Any]:
     keys = ("world", "seed", "reached_goal", "failure", "steps", "path_length_m", "replans", "blocked_edges",
             "expansions", "timing_ms", "sim_time_s", "wall_time_s")
@@ -90,6 +86,7 @@ def summary(report: Any) -> dict[str, Any]:
 
 def main(args: argparse.Namespace) -> int:
     from bipedsim.execution.executive import Executive
+    from bipedsim.render.renderer import disconnect
     from bipedsim.render.topdown import save_topdown_png
     from bipedsim.world.spec import load_world
 
@@ -98,18 +95,32 @@ def main(args: argparse.Namespace) -> int:
     directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     recorder = None
     video = None
+    live = None
+    gui_client = None
     client = None
     observers: list[Any] = []
     frames = 1
+    if args.gui and args.video:
+        raise OptionsError("--gui and --video cannot be combined: record the video later with bipedsim render")
+    if args.gui:
+        from bipedsim.render.gui import LiveWindow, open_gui_client
+        from bipedsim.robot.spec import load_robot
+
+        gui_client = open_gui_client()  # fails at once without a display
+        frames = args.frames_per_step or 12
+        live = LiveWindow(gui_client, world, load_robot(options.robot), options.step_duration_s, frames, args.speed)
+        observers.append(live)
     if args.video:
         from bipedsim.pbclient import connect
         from bipedsim.render.renderer import Renderer
         from bipedsim.render.run_video import RunVideo
         from bipedsim.render.video import VideoConfig, VideoRecorder
 
-        width, height = _parse_size(args.size)
+        width, height = parse_frame_size(args.size)
         config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera,
-                             renderer=args.renderer, frames_per_step=args.frames_per_step)
+                             renderer=args.renderer)
+        if args.frames_per_step is not None:
+            config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
         client = connect()
         try:
             renderer = Renderer.open(client, config.renderer)
@@ -117,7 +128,7 @@ def main(args: argparse.Namespace) -> int:
             recorder = VideoRecorder(client, config, directory / "run.mp4", bounds_xy=bounds, renderer=renderer)
             recorder.check()
         except BaseException:
-            p.disconnect(client)
+            disconnect(client)
             raise
         video = RunVideo(recorder)
         observers.append(video)
@@ -126,7 +137,9 @@ def main(args: argparse.Namespace) -> int:
     try:
         if video is not None:
             video.title(ex)
-        report = ex.run()
+        report = ex.run(stop=(lambda: live.quit) if live is not None else None)
+        if live is not None and live.quit and not report.reached_goal:
+            report.failure = report.failure or "quit"
         report.write(directory / "report.json")
         if video is not None:
             video.end(ex, report)
@@ -136,8 +149,9 @@ def main(args: argparse.Namespace) -> int:
         if recorder is not None:
             recorder.close()
         ex.close()
-        if client is not None and p.isConnected(client):
-            p.disconnect(client)
+        for c in (client, gui_client):
+            if c is not None:
+                disconnect(c)
     if args.json:
         print(json.dumps(summary(report), indent=1))
     else:

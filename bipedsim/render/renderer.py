@@ -104,7 +104,7 @@ def egl_available() -> tuple[bool, str]:
 
 
 @contextlib.contextmanager
-def _quiet_fds() -> Iterator[None]:
+def quiet_fds() -> Iterator[None]:
     """Silence C-level stdout and stderr for the block (PyBullet's plugins print from C)."""
     libc = None
     with contextlib.suppress(OSError):
@@ -128,6 +128,13 @@ def _quiet_fds() -> Iterator[None]:
         os.dup2(saved[1], 2)
         for fd in (*saved, null):
             os.close(fd)
+
+
+def disconnect(client: int) -> None:
+    """Disconnect ``client`` if connected, quietly (the EGL plugin and the GUI print from C as they close)."""
+    if p.isConnected(client):
+        with quiet_fds():
+            p.disconnect(client)
 
 
 def egl_plugin_in(client: int) -> int | None:
@@ -237,7 +244,7 @@ class Renderer:
         if name == "egl":
             path = egl_plugin_path()
             assert path is not None
-            with _quiet_fds():
+            with quiet_fds():
                 plugin_id = p.loadPlugin(path, "_eglRendererPlugin", physicsClientId=client)
             if plugin_id < 0:
                 if choice == "egl":
@@ -253,7 +260,7 @@ class Renderer:
     def render(self, camera: CameraView, width: int, height: int) -> np.ndarray:
         """(height, width, 3) uint8 RGB image of the client through ``camera``."""
         if self.name == "egl":
-            with _quiet_fds():
+            with quiet_fds():
                 return render(self.client, camera, width, height, hardware=True, shadows=self.shadows)
         return render(self.client, camera, width, height, hardware=False, shadows=self.shadows)
 

@@ -52,6 +52,16 @@ def overlay_state(graph: Mapping[str, Any], route_vertices: Sequence[str], route
         robot_xy=robot_xy, robot_yaw_rad=robot_yaw_rad, robot_z_m=robot_z_m, hud_text=text)
 
 
+def executive_state(ex: Any, record: CycleRecord | None, text: str) -> OverlayState:
+    """What a frame of a live run shows now, from the executive ``ex`` (its route, report and stance)."""
+    route = ex.route
+    x, y = ex.midpoint_xy
+    return overlay_state(
+        ex.report.graph, tuple(route.vertices) if route is not None else (),
+        route.waypoints_xy if route is not None else (), ex.report.blocked_edges, record, ex.report.footholds,
+        (x, y), ex.yaw_rad, (ex.stance.left.z_m + ex.stance.right.z_m) / 2, text)
+
+
 class RunVideo:
     """Observer for :class:`bipedsim.execution.executive.Executive` writing every step as video frames.
 
@@ -66,12 +76,7 @@ class RunVideo:
 
     def state(self, ex: Any, record: CycleRecord | None, text: str) -> OverlayState:
         """What a frame shows right now."""
-        route = ex.route
-        x, y = ex.midpoint_xy
-        return overlay_state(
-            ex.report.graph, tuple(route.vertices) if route is not None else (),
-            route.waypoints_xy if route is not None else (), ex.report.blocked_edges, record, ex.report.footholds,
-            (x, y), ex.yaw_rad, (ex.stance.left.z_m + ex.stance.right.z_m) / 2, text)
+        return executive_state(ex, record, text)
 
     def title(self, ex: Any) -> None:
         """The title card: the world, its first route and the options (plans the first route if needed)."""

@@ -253,8 +253,10 @@ class KinematicBiped:
         """Set the URDF to ``pose`` (base pose and joint angles); rays and cameras see it at once."""
         p.resetBasePositionAndOrientation(self.body_id, pose.position_pelvis_in_world.tolist(),
                                           _quat_yaw(pose.yaw_pelvis_rad), physicsClientId=self.client)
-        for name, q in pose.joint_angles_rad.items():
-            p.resetJointState(self.body_id, self._joint_index[name], q, physicsClientId=self.client)
+        angles = pose.joint_angles_rad
+        if angles:  # one call for all joints (a GUI client pays a round trip per call)
+            p.resetJointStatesMultiDof(self.body_id, [self._joint_index[n] for n in angles],
+                                       [[q] for q in angles.values()], physicsClientId=self.client)
 
     def joint_angles_rad(self) -> dict[str, float]:
         """Current angle of every revolute joint, read back from PyBullet [rad]."""
