@@ -1,9 +1,10 @@
-"""The MovingAI scenario runner: selection, bad files, worlds per scenario, interrupted and resumed tables, a real run."""
+"""The MovingAI scenario runner: selection, bad files, worlds per scenario, interrupted and resumed tables, runs."""
 
 from __future__ import annotations
 
 import csv
 import json
+import math
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -17,7 +18,7 @@ from bipedsim.experiments.scenario_results import COLUMNS
 from bipedsim.experiments.scenarios import ScenarioRun, run_scenarios, select_scenarios
 from bipedsim.experiments.sweep_engines import Outcome
 from bipedsim.experiments.sweep_spec import RunSpec
-from bipedsim.maps.movingai import read_movingai_map
+from bipedsim.maps.movingai import read_movingai_map, read_scenarios
 from bipedsim.maps.scenario_world import ScenarioMap
 
 # 8 x 6 cells: two rooms joined by a one-cell door in column 4 (rows 2), open to the right room's top.
@@ -62,6 +63,27 @@ def test_selection_ids_and_worlds(files: tuple[Path, Path]) -> None:
     assert world.goal.position_xy == (3.25, 0.75)
     assert world.graph.auto and world.size_xy == (4.0, 3.0)
     assert sum(w.thickness_m * w.length_m for w in world.walls) == pytest.approx(0.25 * MAP.count("@"))
+
+
+def _data_dir() -> Path:
+    for d in (Path(__file__).resolve().parents[2] / "shared" / "data", Path("/work/shared/data")):
+        if d.is_dir():
+            return d
+    pytest.skip("shared/data with the real maps is not available")
+
+
+def test_octile_lengths_match_the_benchmark_and_start_faces_the_path() -> None:
+    d = _data_dir() / "movingai"
+    for stem in ("room-32-32-4", "room-64-64-8", "maze-32-32-2"):
+        smap = ScenarioMap(read_movingai_map(d / f"{stem}.map"))
+        for sc in read_scenarios(d / f"{stem}-random-1.scen")[::25]:
+            assert smap.shortest_length_cells(sc) == pytest.approx(sc.optimal_length, abs=1e-6)
+    rooms = ScenarioMap(read_movingai_map(d / "room-32-32-4.map"))
+    sc = next(s for s in read_scenarios(d / "room-32-32-4-random-1.scen") if s.line == 10)
+    # start (6, 25) in a 3x3 room whose only door is at (4, 26): face the door (down-left), not the goal (up-right)
+    assert math.degrees(rooms.start_heading_rad(sc)) == pytest.approx(-135.0)
+    world = rooms.world(sc)
+    assert world.start.yaw_rad == pytest.approx(math.radians(-135.0)) and world.start.position_xy == (6.5, 6.5)
 
 
 @pytest.mark.parametrize(("edit", "words"), [
