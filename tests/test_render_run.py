@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import imageio
@@ -93,3 +98,68 @@ def test_render_bad_cycle_record_exits_2(short_run: Path, tmp_path: Path, capsys
     (tmp_path / "report.json").write_text(json.dumps(report))
     assert main(["render", str(tmp_path)]) == 2
     assert "cycles[2]" in capsys.readouterr().err
+
+
+def test_background_video_equals_the_in_process_recorder(short_run: Path, tmp_path: Path) -> None:
+    from bipedsim.execution.executive import Executive
+    from bipedsim.execution.options import RunOptions
+    from bipedsim.pbclient import connect
+    from bipedsim.render.renderer import Renderer, disconnect
+    from bipedsim.render.run_video import RunVideo
+    from bipedsim.render.video import VideoConfig, VideoRecorder
+    from bipedsim.world.spec import load_world
+
+    world = load_world("blocked_hallway")
+    config = VideoConfig(width=160, height=128, fps=FPS, renderer="tiny", frames_per_step=FRAMES_PER_STEP)
+    client = connect()
+    renderer = Renderer.open(client, "tiny")
+    recorder = VideoRecorder(client, config, tmp_path / "inline.mp4", bounds_xy=((0, 0), world.size_xy),
+                             renderer=renderer)
+    recorder.check()
+    video = RunVideo(recorder)
+    options = RunOptions().with_overrides({"max_steps": 4, "footsteps.budget_expansions": 5000})
+    ex = Executive(world, options, frames_per_step=FRAMES_PER_STEP, observers=[video], client=client)
+    try:
+        video.title(ex)
+        report = ex.run()
+        video.end(ex, report)
+    finally:
+        recorder.close()
+        ex.close()
+        disconnect(client)
+    inline, background = read(tmp_path / "inline.mp4"), read(short_run / "run.mp4")
+    assert len(inline) == len(background)
+    assert max(mean_abs_diff(a, b) for a, b in zip(inline, background, strict=True)) < 1.0
+
+
+def test_failing_encoder_exits_2_before_planning(tmp_path: Path) -> None:
+    env = {**os.environ, "IMAGEIO_FFMPEG_EXE": str(tmp_path / "no-ffmpeg")}
+    out = tmp_path / "run"
+    res = subprocess.run([sys.executable, "-m", "bipedsim", "run", "blocked_hallway", "--out", str(out), *VIDEO],
+                         env=env, capture_output=True, text=True, timeout=180)
+    assert res.returncode == 2, res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "encoder" in lines[0], res.stderr
+    assert not (out / "report.json").exists()
+
+
+def test_interrupted_video_run_leaves_a_playable_mp4(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    proc = subprocess.Popen([sys.executable, "-m", "bipedsim", "run", "office", "--out", str(out), *VIDEO],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not (out / "run.mp4").exists() and time.monotonic() < deadline:  # the encoder is open
+            time.sleep(0.2)
+        time.sleep(4.0)  # walking by now (office takes far longer)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert "Traceback" not in err
+    assert proc.returncode == 1
+    report = json.loads((out / "report.json").read_text())
+    assert report["failure"] == "interrupted"
+    frames = read(out / "run.mp4")
+    assert len(frames) >= 2 * FPS + FRAMES_PER_STEP

@@ -46,10 +46,9 @@ def main(args: argparse.Namespace) -> int:
         bounds = ((0.0, 0.0), (run.world.size_xy[0], run.world.size_xy[1]))
         recorder = VideoRecorder(client, config, out, bounds_xy=bounds, renderer=renderer)
         recorder.check()
-        replay = RunReplay(run, client)
+        replay = RunReplay(run.world, run.report, client, str(run.path))
         with Progress(total_steps=len(run.cycles), label="render") as progress:
-            replay.play(recorder, config.frames_per_step,
-                        on_cycle=lambda done, frames: progress.update(steps=done, frames=frames))
+            replay.play(run, recorder, on_cycle=lambda done, frames: progress.update(steps=done, frames=frames))
     finally:
         if recorder is not None:
             recorder.close()

@@ -93,11 +93,9 @@ def main(args: argparse.Namespace) -> int:
     world = load_world(args.world)
     options = options_from_args(args)
     directory = out_dir(args.out, f"runs/{world.name}-{time.strftime('%Y%m%d-%H%M%S')}")
-    recorder = None
-    video = None
+    video: Any = None
     live = None
     gui_client = None
-    client = None
     observers: list[Any] = []
     frames = 1
     if args.gui and args.video:
@@ -111,31 +109,21 @@ def main(args: argparse.Namespace) -> int:
         live = LiveWindow(gui_client, world, load_robot(options.robot), options.step_duration_s, frames, args.speed)
         observers.append(live)
     if args.video:
-        from bipedsim.pbclient import connect
-        from bipedsim.render.renderer import Renderer
-        from bipedsim.render.run_video import RunVideo
-        from bipedsim.render.video import VideoConfig, VideoRecorder
+        from bipedsim.render.background import BackgroundVideo
+        from bipedsim.render.video import VideoConfig
 
         width, height = parse_frame_size(args.size)
         config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera,
                              renderer=args.renderer)
         if args.frames_per_step is not None:
             config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
-        client = connect()
-        try:
-            renderer = Renderer.open(client, config.renderer)
-            bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
-            recorder = VideoRecorder(client, config, directory / "run.mp4", bounds_xy=bounds, renderer=renderer)
-            recorder.check()
-        except BaseException:
-            disconnect(client)
-            raise
-        video = RunVideo(recorder)
-        observers.append(video)
-        frames = config.frames_per_step
-    ex = Executive(world, options, frames_per_step=frames, observers=observers, client=client)
+        bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
+        video = BackgroundVideo(world, config, directory / "run.mp4", bounds)  # renders in a second process
+    ex = Executive(world, options, frames_per_step=frames, observers=observers)
     try:
         if video is not None:
+            video.start(ex)  # RendererError (exit 2) here, before any planning, if encoder or renderer fail
+            ex.observers.append(video)
             video.title(ex)
         report = ex.run(stop=(lambda: live.quit) if live is not None else None)
         if live is not None and live.quit and not report.reached_goal:
@@ -146,12 +134,11 @@ def main(args: argparse.Namespace) -> int:
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:
-        if recorder is not None:
-            recorder.close()
+        if video is not None:
+            video.close()
         ex.close()
-        for c in (client, gui_client):
-            if c is not None:
-                disconnect(c)
+        if gui_client is not None:
+            disconnect(gui_client)
     if args.json:
         print(json.dumps(summary(report), indent=1))
     else:
@@ -162,7 +149,7 @@ def main(args: argparse.Namespace) -> int:
               f"cycle median {t['cycle']['median']:.1f} ms; {report.wall_time_s:.1f} s wall for "
               f"{report.sim_time_s:.0f} s simulated")
         outputs = [Path(directory) / "report.json", Path(directory) / "topdown.png"]
-        if recorder is not None:
+        if video is not None:
             outputs.append(Path(directory) / "run.mp4")
         print("outputs: " + ", ".join(str(o) for o in outputs))
     return report.exit_status

@@ -115,41 +115,59 @@ def _yaw(left: Foothold, right: Foothold) -> float:
 
 
 class RunReplay:
-    """A recorded run re-enacted in a PyBullet client: the scene, the biped and the report's per-cycle data.
+    """A run re-enacted in a PyBullet client from its report: the scene, the biped and the per-cycle data.
 
     Create it after the renderer and the recorder (:meth:`VideoRecorder.check`) are open on ``client``, as
-    the live run does, so the scene's bodies are created in the same order.
+    the live run does, so the scene's bodies are created in the same order. A finished run is written by
+    :meth:`play`; a run still going is fed piece by piece (:meth:`extend`, :meth:`title`, :meth:`cycle`,
+    :meth:`end`), as :mod:`bipedsim.render.background` does.
 
     Args:
-        run: the recorded run.
+        world: the world of the run.
+        report: the report as a dict; ``graph``, ``start_footholds`` and ``options`` are read now, and
+            ``routes``, ``route_waypoints_xy`` and ``escalations`` give what is known so far.
         client: the PyBullet client to build the scene in.
+        source: where the report came from (for log messages).
     """
 
-    def __init__(self, run: RecordedRun, client: int) -> None:
-        self.run = run
-        r = run.report
-        self.scene = BuildingScene.create(run.world, client)
-        robot = load_robot(r["options"].get("robot", "biped"))
+    def __init__(self, world: World, report: dict[str, Any], client: int, source: str = "report") -> None:
+        self.world = world
+        self.graph = report["graph"]
+        self.options = report["options"]
+        self.goal_xy = report.get("goal_xy")
+        self.scene = BuildingScene.create(world, client)
+        robot = load_robot(self.options.get("robot", "biped"))
         self.biped = KinematicBiped(self.scene.client, robot)
-        self.feet = {"left": _foothold(r["start_footholds"][0]), "right": _foothold(r["start_footholds"][1])}
+        self.feet = {"left": _foothold(report["start_footholds"][0]),
+                     "right": _foothold(report["start_footholds"][1])}
         self.biped.set_stance(self.feet["left"], self.feet["right"])
-        self.events = EventPlayer(run.world.events, self.scene)
+        self.events = EventPlayer(world.events, self.scene)
         self.footholds: list[list[Any]] = []
-        self._blocks = [(float(e["sim_time_s"]), e["edge"]) for e in r.get("escalations", [])
-                        if e.get("kind") == "block_edge"]
-        self._waypoints = r.get("route_waypoints_xy") or []
-        if not self._waypoints:
-            log.info("%s has no route_waypoints_xy (an older report): start/goal links drawn approximately",
-                     run.path)
+        self.routes: list[list[str]] = []
+        self.waypoints: list[list[Any]] = []
+        self.blocks: list[tuple[float, list[str]]] = []
+        self._previous_s = 0.0
+        self.extend(report.get("routes", []), report.get("route_waypoints_xy") or [], report.get("escalations", []))
+        if self.routes and not self.waypoints:
+            log.info("%s has no route_waypoints_xy (an older report): start/goal links drawn approximately", source)
+
+    def extend(self, routes: list[list[str]], waypoints_xy: list[list[Any]], escalations: list[dict[str, Any]]
+               ) -> None:
+        """Add routes (vertex names, and their waypoints when known) and escalations made since the last call."""
+        self.routes.extend(list(r) for r in routes)
+        self.waypoints.extend(waypoints_xy)
+        self.blocks.extend((float(e["sim_time_s"]), list(e["edge"])) for e in escalations
+                           if e.get("kind") == "block_edge")
 
     def _route(self, index: int) -> tuple[list[str], list[Any]]:
-        r = self.run.report
-        names = list(r["routes"][index])
-        if index < len(self._waypoints):
-            return names, list(self._waypoints[index])
-        vertices = dict(r["graph"]["vertices"])
+        if not self.routes:
+            return [], []
+        names = list(self.routes[index])
+        if index < len(self.waypoints):
+            return names, list(self.waypoints[index])
+        vertices = dict(self.graph["vertices"])
         vertices.setdefault("start", list(self.midpoint_xy))
-        vertices.setdefault("goal", r.get("goal_xy") or list(self.midpoint_xy))
+        vertices.setdefault("goal", self.goal_xy or list(self.midpoint_xy))
         return names, [vertices[n] for n in names]
 
     @property
@@ -164,45 +182,54 @@ class RunReplay:
         names, waypoints = self._route(route_index)
         if blocked_until_s is None:
             blocked_until_s = record.sim_time_s if record is not None else -1.0
-        blocked = [edge for t, edge in self._blocks if t <= blocked_until_s + 1e-6]
+        blocked = [edge for t, edge in self.blocks if t <= blocked_until_s + 1e-6]
         left, right = self.feet["left"], self.feet["right"]
-        return overlay_state(self.run.report["graph"], names, waypoints, blocked, record, self.footholds,
-                             self.midpoint_xy, _yaw(left, right), (left.z_m + right.z_m) / 2, text)
+        return overlay_state(self.graph, names, waypoints, blocked, record, self.footholds, self.midpoint_xy,
+                             _yaw(left, right), (left.z_m + right.z_m) / 2, text)
 
-    def play(self, recorder: VideoRecorder, frames_per_step: int,
+    def title(self, recorder: VideoRecorder) -> None:
+        """The title card: the world, its first route and the options."""
+        lines = title_lines(self.world.name, self.options, self.world.description)
+        recorder.card(self.state(None, 0, ""), lines, recorder.config.title_s)
+
+    def cycle(self, recorder: VideoRecorder, record: CycleRecord) -> None:
+        """The frames of one cycle: world events due at its start, then the step (or the held stance)."""
+        self.events.apply_due(self._previous_s)  # the live run applies due events at the start of each cycle
+        self._previous_s = record.sim_time_s
+        text = hud_text(record.step, record.sim_time_s, record.state)
+        n = recorder.config.frames_per_step
+        poses = []
+        if record.executed is not None:
+            to = _foothold(record.executed)
+            stance = self.feet["right" if to.side == "left" else "left"]
+            poses = self.biped.step_poses(stance, self.feet[to.side], to, None, n, lift_m=record.swing_lift_m)
+            self.biped.apply(poses[-1])
+            self.feet[to.side] = to
+            self.footholds.append(list(record.executed))
+        if not poses:
+            for _ in range(n):
+                recorder.frame(self.state(record, record.route_index, text))
+        for pose in poses:
+            self.biped.apply(pose)
+            recorder.frame(self.state(record, record.route_index, text))
+
+    def end(self, recorder: VideoRecorder, report: dict[str, Any]) -> None:
+        """The end card: outcome, steps, path length and replans of the finished ``report``."""
+        last = max(0, len(self.routes) - 1)
+        recorder.card(self.state(None, last, "", math.inf), end_lines(report), recorder.config.end_s)
+
+    def play(self, run: RecordedRun, recorder: VideoRecorder,
              on_cycle: Callable[[int, int], None] | None = None) -> None:
-        """Write the title card, every cycle's frames and the end card to ``recorder``.
+        """Write the title card, every cycle's frames and the end card of ``run`` to ``recorder``.
 
         Args:
+            run: the recorded run this replay was made from.
             recorder: an open, checked recorder on this replay's client.
-            frames_per_step: frames per cycle (the biped's poses along its step).
             on_cycle: called after each cycle with (cycles done, frames written), e.g. for a progress bar.
         """
-        run = self.run
-        title = title_lines(run.world.name, run.report["options"], run.world.description)
-        recorder.card(self.state(None, 0, ""), title, recorder.config.title_s)
-        previous_s = 0.0
+        self.title(recorder)
         for i, record in enumerate(run.cycles):
-            self.events.apply_due(previous_s)  # the live run applies due events at the start of each cycle
-            previous_s = record.sim_time_s
-            text = hud_text(record.step, record.sim_time_s, record.state)
-            poses = []
-            if record.executed is not None:
-                to = _foothold(record.executed)
-                side = to.side
-                stance = self.feet["right" if side == "left" else "left"]
-                poses = self.biped.step_poses(stance, self.feet[side], to, None, frames_per_step,
-                                              lift_m=record.swing_lift_m)
-                self.biped.apply(poses[-1])
-                self.feet[side] = to
-                self.footholds.append(list(record.executed))
-            if not poses:
-                for _ in range(frames_per_step):
-                    recorder.frame(self.state(record, record.route_index, text))
-            for pose in poses:
-                self.biped.apply(pose)
-                recorder.frame(self.state(record, record.route_index, text))
+            self.cycle(recorder, record)
             if on_cycle is not None:
                 on_cycle(i + 1, recorder.frames_written)
-        last = max(0, len(run.report["routes"]) - 1)
-        recorder.card(self.state(None, last, "", math.inf), end_lines(run.report), recorder.config.end_s)
+        self.end(recorder, run.report)

@@ -1,0 +1,213 @@
+"""Recording a run's video in a second process, so rendering overlaps planning instead of adding to it.
+
+:class:`BackgroundVideo` is an executive observer like :class:`bipedsim.render.run_video.RunVideo`, but it
+only sends each cycle's record (plus the routes and escalations that are new) to a render process. That
+process re-enacts the run exactly as ``bipedsim render`` does (:class:`bipedsim.render.replay.RunReplay`: its
+own scene, biped and overlays, the recorded swing lifts) and streams the frames to the encoder; the frames
+equal those of the in-process recorder. PyBullet holds the GIL, so threads would not overlap: a process does.
+
+The render process ignores Ctrl-C (the terminal sends it to both processes): the executive stops, writes its
+report and the end card, and :meth:`BackgroundVideo.close` lets the process finish the frames it was sent,
+so an interrupted run still leaves a playable video. Failures to start (encoder, renderer) are raised by
+:meth:`BackgroundVideo.start` before any planning.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing as mp
+import os
+import queue
+import signal
+import traceback
+from pathlib import Path
+from typing import Any
+
+from bipedsim.errors import RendererError
+from bipedsim.execution.report import CycleRecord
+from bipedsim.render.video import BoundsXY, VideoConfig
+from bipedsim.robot.biped import BipedPose
+from bipedsim.world.spec import World
+
+log = logging.getLogger(__name__)
+
+#: Seconds to wait for the render process to open its renderer and encoder.
+START_TIMEOUT_S = 120.0
+#: Seconds the render process waits for a message before checking that the run's process still lives.
+POLL_S = 1.0
+
+
+def _render_process(world: World, header: dict[str, Any], config: VideoConfig, path: str, bounds_xy: BoundsXY,
+                    inbox: Any, outbox: Any) -> None:
+    """The render process: open renderer and recorder, report ready, then draw what the inbox says."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    import bipedsim  # noqa: F401  (imports pybullet quietly)
+    from bipedsim.pbclient import connect
+    from bipedsim.render.renderer import Renderer, disconnect
+    from bipedsim.render.replay import RunReplay
+    from bipedsim.render.video import VideoRecorder
+
+    parent = os.getppid()
+    client = connect()
+    recorder = None
+    try:
+        try:
+            renderer = Renderer.open(client, config.renderer)
+            recorder = VideoRecorder(client, config, path, bounds_xy=bounds_xy, renderer=renderer)
+            recorder.check()
+        except RendererError as exc:
+            outbox.put(("error", str(exc)))
+            return
+        replay = RunReplay(world, header, client, "the run")
+        outbox.put(("ready", renderer.name))
+        while True:
+            try:
+                msg = inbox.get(timeout=POLL_S)
+            except queue.Empty:
+                if os.getppid() != parent:  # the run's process is gone
+                    break
+                continue
+            kind = msg[0]
+            if kind == "close":
+                break
+            routes, waypoints, escalations = msg[1]
+            replay.extend(routes, waypoints, escalations)
+            if kind == "title":
+                replay.title(recorder)
+            elif kind == "cycle":
+                replay.cycle(recorder, msg[2])
+            elif kind == "end":
+                replay.end(recorder, msg[2])
+    except Exception as exc:  # noqa: BLE001 - reported to the run's process, which raises it
+        outbox.put(("failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
+    finally:
+        if recorder is not None:
+            recorder.close()
+            outbox.put(("done", recorder.frames_written, recorder.render_time_s, recorder.encode_time_s))
+        disconnect(client)
+
+
+class BackgroundVideo:
+    """Executive observer handing each cycle to a render process that writes the video.
+
+    Args:
+        world: the world of the run.
+        config: the video settings.
+        path: the mp4 to write.
+        bounds_xy: the building's extent for the overhead view.
+
+    Attributes:
+        renderer_name: ``"egl"`` or ``"tiny"`` once started.
+        frames_written, render_time_s, encode_time_s: the render process's totals, once closed.
+    """
+
+    def __init__(self, world: World, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY) -> None:
+        self.world = world
+        self.config = config
+        self.path = Path(path)
+        self.bounds_xy = bounds_xy
+        self.renderer_name = ""
+        self.frames_written = 0
+        self.render_time_s = 0.0
+        self.encode_time_s = 0.0
+        ctx = mp.get_context("spawn")  # a fresh interpreter: no PyBullet state shared with this one
+        self._ctx = ctx
+        self._inbox: Any = ctx.Queue()
+        self._outbox: Any = ctx.Queue()
+        self._proc: Any = None
+        self._sent = (0, 0)  # routes and escalations sent so far
+
+    def start(self, ex: Any) -> None:
+        """Start the render process for the executive ``ex`` and wait until it can render and encode.
+
+        Raises:
+            RendererError: the encoder or the renderer is missing or failing (before any planning).
+        """
+        r = ex.report
+        header = {"graph": r.graph, "options": r.options, "start_footholds": r.start_footholds,
+                  "goal_xy": r.goal_xy}
+        self._proc = self._ctx.Process(
+            target=_render_process, name="bipedsim-video",
+            args=(self.world, header, self.config, str(self.path), self.bounds_xy, self._inbox, self._outbox),
+            daemon=True)
+        self._proc.start()
+        try:
+            msg = self._outbox.get(timeout=START_TIMEOUT_S)
+        except queue.Empty:
+            self._stop()
+            raise RendererError(f"video {self.path}: the render process did not start") from None
+        if msg[0] != "ready":
+            self._stop()
+            raise RendererError(msg[1].splitlines()[0] if msg[0] == "failed" else msg[1])
+        self.renderer_name = msg[1]
+
+    def _news(self, ex: Any) -> tuple[list[Any], list[Any], list[Any]]:
+        r = ex.report
+        n_routes, n_esc = self._sent
+        news = (r.routes[n_routes:], r.route_waypoints_xy[n_routes:], r.escalations[n_esc:])
+        self._sent = (len(r.routes), len(r.escalations))
+        return news
+
+    def _send(self, *msg: Any) -> None:
+        self._check_alive()
+        self._inbox.put(msg)
+
+    def _check_alive(self) -> None:
+        if self._proc is None:
+            raise RendererError(f"video {self.path}: the render process was not started")
+        try:
+            msg = self._outbox.get_nowait()
+        except queue.Empty:
+            return
+        self._stop()
+        raise RendererError(f"video {self.path}: the render process failed: {msg[1] if len(msg) > 1 else msg}")
+
+    def title(self, ex: Any) -> None:
+        """The title card (plans the first route if needed)."""
+        if ex.route is None:
+            ex.start()
+        self._send("title", self._news(ex))
+
+    def __call__(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
+        self._send("cycle", self._news(ex), record)
+
+    def end(self, ex: Any, report: Any) -> None:
+        """The end card of the finished ``report``."""
+        d = report.to_dict()
+        d.pop("cycles", None)
+        self._send("end", self._news(ex), d)
+
+    def close(self) -> None:
+        """Let the render process finish every frame it was sent and close the video; idempotent."""
+        if self._proc is None:
+            return
+        proc, self._proc = self._proc, None
+        failure = None
+        try:
+            self._inbox.put(("close",))
+            while True:
+                try:
+                    msg = self._outbox.get(timeout=POLL_S)
+                except queue.Empty:
+                    if not proc.is_alive():
+                        break
+                    continue
+                if msg[0] == "failed":
+                    failure = msg[1]
+                elif msg[0] == "done":
+                    _, self.frames_written, self.render_time_s, self.encode_time_s = msg
+                    break
+        except KeyboardInterrupt:
+            log.warning("video %s: stopped before the render process finished", self.path)
+            proc.terminate()
+        proc.join(timeout=30)
+        if failure is not None:
+            log.error("video %s: the render process failed: %s", self.path, failure)
+        log.info("video %s: %d frames, render %.1f s, encode %.1f s (render process)", self.path,
+                 self.frames_written, self.render_time_s, self.encode_time_s)
+
+    def _stop(self) -> None:
+        if self._proc is not None:
+            self._proc.terminate()
+            self._proc.join(timeout=10)
+            self._proc = None
