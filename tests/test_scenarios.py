@@ -205,3 +205,12 @@ def test_real_scenarios_with_two_jobs(files: tuple[Path, Path], tmp_path: Path,
     assert main(["scenarios", str(scen), "--map", str(amap), "--min-optimal", "2", "--budget-expansions", "5000",
                  "--out", str(out)]) == 0
     assert "2 already done, 0 run" in capsys.readouterr().out
+
+
+def test_progress_line() -> None:
+    from bipedsim.commands.scenarios import ScenarioProgress
+
+    bar = ScenarioProgress(4)
+    bar({"reached_goal": "true"}, 1, 4)
+    bar({"reached_goal": "false"}, 2, 4)
+    assert bar.line() == f"scenarios [{'#' * 15}{'.' * 15}] 2/4  reached 1"
