@@ -49,6 +49,8 @@ def test_live_video_frame_count_and_cards(short_run: Path) -> None:
     frames = read(short_run / "run.mp4")
     title = end = 2 * FPS
     assert len(frames) == title + len(cycles) * FRAMES_PER_STEP + end
+    info = json.loads((short_run / "run.json").read_text())
+    assert (info["frames"], info["title_frames"], info["renderer"]) == (len(frames), title, "tiny")
     assert all(float(f.std()) > 5.0 for f in frames)  # not blank
     # the cards are stills (up to the encoder's noise); the walk in between moves
     assert mean_abs_diff(frames[0], frames[title - 1]) < 1.0

@@ -21,6 +21,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
+    p.add_argument("--render-scale", type=float, default=None, metavar="F",
+                   help="render at this fraction of the frame size and scale up (faster, softer; default 1)")
     p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")
     p.add_argument("--frames-per-step", type=positive_int, default=None,
                    help="video frames per footstep (default: as bipedsim run)")
@@ -31,12 +33,14 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import Renderer, disconnect
     from bipedsim.render.replay import RecordedRun, RunReplay
-    from bipedsim.render.video import VideoConfig, VideoRecorder
+    from bipedsim.render.video import VideoConfig, VideoRecorder, write_video_info
 
     width, height = parse_frame_size(args.size)
     config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera, renderer=args.renderer)
     if args.frames_per_step is not None:
         config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
+    if args.render_scale is not None:
+        config = dataclasses.replace(config, render_scale=args.render_scale)
     run = RecordedRun.load(args.run_dir)
     out = Path(args.out) if args.out else run.path.parent / "render.mp4"
     client = connect()
@@ -54,6 +58,8 @@ def main(args: argparse.Namespace) -> int:
             recorder.close()
         disconnect(client)
     assert recorder is not None
+    write_video_info(out, config, recorder.frames_written, renderer.name, recorder.render_time_s,
+                     recorder.encode_time_s)
     print(f"{run.world.name}: {len(run.cycles)} cycles, {recorder.frames_written} frames "
           f"({recorder.frames_written / config.fps:.1f} s at {config.fps} fps), renderer {renderer.name}"
           f" -> {out}")

@@ -25,7 +25,7 @@ from typing import Any
 
 from bipedsim.errors import RendererError
 from bipedsim.execution.report import CycleRecord
-from bipedsim.render.video import BoundsXY, VideoConfig
+from bipedsim.render.video import BoundsXY, VideoConfig, write_video_info
 from bipedsim.robot.biped import BipedPose
 from bipedsim.world.spec import World
 
@@ -203,6 +203,9 @@ class BackgroundVideo:
         proc.join(timeout=30)
         if failure is not None:
             log.error("video %s: the render process failed: %s", self.path, failure)
+        if self.frames_written:
+            write_video_info(self.path, self.config, self.frames_written, self.renderer_name, self.render_time_s,
+                             self.encode_time_s)
         log.info("video %s: %d frames, render %.1f s, encode %.1f s (render process)", self.path,
                  self.frames_written, self.render_time_s, self.encode_time_s)
 

@@ -44,6 +44,7 @@ from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
 log = logging.getLogger(__name__)
 
 BoundsXY = tuple[tuple[float, float], tuple[float, float]]
+X264_PRESETS = ("ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow")
 
 
 @dataclass(frozen=True)
@@ -65,6 +66,8 @@ class VideoConfig:
         follow: the trailing camera's settings.
         render_scale: render at this fraction of the frame size and scale up (bilinear); 0.5 makes
             TinyRenderer, whose time grows with the pixel count, about 3-4x faster at a softer picture.
+        preset: the x264 speed preset (``ultrafast`` .. ``veryslow``; faster presets take less CPU from the
+            planner for a somewhat larger file at the same quality); only used with ``libx264``.
         title_s: how long the title card (world, options) is shown before the run [s]; 0: none.
         end_s: how long the end card (outcome, steps, path length) is shown after the run [s]; 0: none.
     """
@@ -81,6 +84,7 @@ class VideoConfig:
     overhead_zoom_m: float | None = None
     follow: FollowCameraConfig = FollowCameraConfig()
     render_scale: float = 1.0
+    preset: str = "veryfast"
     title_s: float = 2.0
     end_s: float = 2.0
 
@@ -115,6 +119,8 @@ class VideoConfig:
             raise OptionsError(f"render scale {self.render_scale} is out of [0.1, 1]")
         if not self.codec:
             raise OptionsError("video codec must not be empty")
+        if self.preset not in X264_PRESETS:
+            raise OptionsError(f"x264 preset {self.preset!r} is not one of {', '.join(X264_PRESETS)}")
         if not (0 <= self.title_s <= 60 and 0 <= self.end_s <= 60):
             raise OptionsError(f"title/end card durations {self.title_s}/{self.end_s} s are out of 0..60 s")
 
@@ -133,6 +139,26 @@ def client_bounds_xy(client: int) -> BoundsXY:
     if not np.all(np.isfinite(lo)) or np.any(hi - lo <= 0):
         return (-5.0, -5.0), (5.0, 5.0)
     return (float(lo[0]), float(lo[1])), (float(hi[0]), float(hi[1]))
+
+
+def write_video_info(video_path: str | Path, config: VideoConfig, frames: int, renderer: str,
+                     render_s: float, encode_s: float) -> Path:
+    """Write ``<video>.json`` beside a video (atomically): its settings and frame layout, for tools that pick
+    frames by cycle (frame of cycle ``i`` (0-based), pose ``k``: ``title_frames + i * frames_per_step + k``).
+
+    Returns:
+        The JSON file's path.
+    """
+    from dataclasses import asdict
+
+    from bipedsim.atomic import write_json_atomic
+
+    info = {"video": Path(video_path).name, "frames": frames, "renderer": renderer,
+            "title_frames": config.title_frames, "end_frames": config.end_frames,
+            "render_s": round(render_s, 3), "encode_s": round(encode_s, 3), "config": asdict(config)}
+    target = Path(video_path).with_suffix(".json")
+    write_json_atomic(target, info)
+    return target
 
 
 def check_encoder(codec: str) -> None:
@@ -237,7 +263,8 @@ class VideoRecorder:
             self._writer = imageio.get_writer(
                 str(self.path), format="FFMPEG", mode="I", fps=self.config.fps, codec=self.config.codec,
                 quality=self.config.quality, macro_block_size=16, pixelformat="yuv420p",
-                ffmpeg_log_level="error")
+                ffmpeg_log_level="error",
+                output_params=["-preset", self.config.preset] if self.config.codec == "libx264" else None)
         except (OSError, ValueError, RuntimeError) as exc:
             renderer.close()
             self.renderer = None
