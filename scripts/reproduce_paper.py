@@ -53,6 +53,7 @@ from bipedsim.experiments.sweep import load_records, run_sweep  # noqa: E402
 from bipedsim.experiments.sweep_engines import LocalEngine  # noqa: E402
 from bipedsim.experiments.sweep_spec import RunSpec, SweepSpec, run_id  # noqa: E402
 from bipedsim.planning.full_knowledge import ADMISSIBLE, FullKnowledgePlan, plan_with_full_knowledge  # noqa: E402
+from bipedsim.planning.visibility import WallVisibility  # noqa: E402
 from bipedsim.robot.spec import load_robot  # noqa: E402
 from bipedsim.sensing.ground_truth import ground_truth_heightmap  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
@@ -342,7 +343,7 @@ class Section:
 
 
 def exp1(out: Path, quick: bool) -> Section:
-    rep = run_fig6(out, 3.0 if quick else FIG6_CAP_S, FIG6_BUDGET_S)
+    rep = run_fig6(out, 1.0 if quick else FIG6_CAP_S, FIG6_BUDGET_S)
     r = rep["runs"]
     e_full, c_full, e_part, c_part = r
     speedup = e_full["total_s"] / max(c_full["total_s"], 1e-9)
@@ -422,16 +423,23 @@ def exp3(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     fig, axes = plt.subplots(2, math.ceil(len(pairs) / 2), figsize=(4.2 * math.ceil(len(pairs) / 2), 8.4),
                              squeeze=False)
     ratios: dict[str, list[float]] = {"nearest": [], "los": []}
+    failures: list[str] = []
     for i, (label, _, _) in enumerate(pairs):
         world = s.worlds[f"office_sparse{i}"]
         fk = fks[i] = truth.plan(world, "office")
-        row: list[Any] = [label, fk.plan.path_length_m]
+        vis = WallVisibility.from_world(world)
+        sees = ["yes" if vis.visible_from(p, np.array(list(world.graph.vertices.values()))).any() else "no"
+                for p in (world.start.position_xy, world.goal.position_xy)]
+        row: list[Any] = [label, " / ".join(sees), fk.plan.path_length_m]
         for method in ("nearest", "los"):
             r = reps[f"exp3/{i}/{method}"]
             link = f"{r['routes'][0][1]} / {r['routes'][0][-2]}" if r and r["routes"] else "-"
             q = ratio(r["path_length_m"] if r and r["reached_goal"] else None, fk.plan.path_length_m)
             ratios[method].append(q)
             row += [link, outcome(r), r["path_length_m"] if r else None, q]
+            if r is not None and not r["reached_goal"]:
+                failures.append(f"{label} ({method}): {r['failure']} after blocking "
+                                f"{', '.join('-'.join(e) for e in r['blocked_edges']) or 'nothing'}")
         rows.append(row)
         ax = axes[i // axes.shape[1], i % axes.shape[1]]
         r0 = reps[f"exp3/{i}/nearest"]
@@ -446,21 +454,34 @@ def exp3(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     for j in range(len(pairs), axes.size):
         axes.flat[j].axis("off")
     axes.flat[0].legend(loc="lower left", fontsize=7)
-    fig.suptitle("office, sparse-graph corner: full knowledge vs nearest-vertex and line-of-sight linking "
-                 "(paper Fig. 8)", fontsize=10)
+    fig.suptitle("office, sparse-graph corner (paper Fig. 8)", fontsize=10)
     save(fig, out / "fig8_sparse.png")
     med = {m: float(np.nanmedian(v)) if not all(math.isnan(x) for x in v) else math.nan for m, v in ratios.items()}
     fails = {m: sum(1 for x in v if math.isnan(x)) for m, v in ratios.items()}
     lines = [f"Paper: {PAPER['fig8']}. `office` north-east corner: no vertex inside the rooms, hall vertices "
              "5-10 m apart. Ratios are executed length / full-knowledge (weight 1) length; start/goal links are the "
              "vertices the first route joined.", ""]
-    lines += table(["pair", "full knowledge [m]", "nearest: links", "nearest: outcome", "nearest: length [m]",
+    lines += table(["pair", "start / goal see a vertex", "full knowledge [m]", "nearest: links", "nearest: outcome",
+                    "nearest: length [m]",
                     "nearest: ratio", "los: links", "los: outcome", "los: length [m]", "los: ratio"], rows)
-    lines += [f"Median ratio: nearest-vertex {fmt(med['nearest'], 3)} ({fails['nearest']} failed), line-of-sight "
-              f"{fmt(med['los'], 3)} ({fails['los']} failed).", "", "![Fig. 8](fig8_sparse.png)", ""]
+    lines += [f"Median ratio over the runs that arrived: nearest-vertex {fmt(med['nearest'], 3)} "
+              f"({fails['nearest']} of {len(pairs)} failed), line-of-sight {fmt(med['los'], 3)} ({fails['los']} of "
+              f"{len(pairs)} failed).", ""]
+    if failures:
+        lines += ["**Worse than the paper:** where the paper's runs only took detours, ours fail. Where a start or "
+                  "goal sees no vertex, line-of-sight linking falls back to the nearest vertex, through a wall, "
+                  "exactly as the paper's rule; the robot gets stuck on the near side of that wall, the monitor blocks "
+                  "that link (and the next fallback) and the route tier has no route left (`no_route`). Failed "
+                  "runs: "
+                  + "; ".join(failures) + ".", ""]
+    lines += ["![Fig. 8](fig8_sparse.png)", ""]
     worst = max((x for x in ratios["los"] if not math.isnan(x)), default=math.nan)
-    verdict = ("line-of-sight linking at least as good" if med["los"] <= med["nearest"] + 1e-9 and
-               fails["los"] <= fails["nearest"] else "worse: line-of-sight linking does not beat nearest here")
+    if fails["los"] or fails["nearest"]:
+        verdict = (f"worse: {fails['nearest']} (nearest) and {fails['los']} (line-of-sight) of {len(pairs)} pairs "
+                   "fail with no_route")
+    else:
+        verdict = ("line-of-sight linking at least as good" if med["los"] <= med["nearest"] + 1e-9
+                   else "worse: line-of-sight linking does not beat nearest here")
     head = ["Fig. 8 office, sparse corner", "near-optimal except wrong start/goal vertex",
             f"median ratio nearest {fmt(med['nearest'], 3)}, line-of-sight {fmt(med['los'], 3)} (worst "
             f"{fmt(worst, 3)})", verdict]
@@ -475,13 +496,13 @@ def exp4(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     for label, key in (("vertex", "exp4/vertex"), ("carrot", "exp4/carrot")):
         r = reps[key]
         if r is None:
-            rows.append([label, "error"] + ["-"] * 9)
+            rows.append([label, "error"] + ["-"] * 10)
             continue
         u = pm.obstacle_use(world, r, robot.max_step_up_m, robot.step_over_height_m)
         rows.append([label, outcome(r), r["route_lengths_m"][0], r["path_length_m"],
                      ratio(r["path_length_m"], fk.plan.path_length_m), u.on_route, u.on_route_too_high,
                      f"{u.stepped_onto} ({u.steps_onto} steps)", f"{u.stepped_over} ({u.steps_over} steps)",
-                     u.walked_around, u.footholds_inside_tall])
+                     u.walked_around, u.footholds_inside_tall, u.swings_through_tall])
     fk_use = pm.obstacle_use(world, {"start_footholds": [fk.plan.start.left.as_list(), fk.plan.start.right.as_list()],
                                      "footholds": [f.as_list() for f in fk.plan.footholds],
                                      "routes": reps["exp4/vertex"]["routes"][:1] if reps["exp4/vertex"] else [["goal"]],
@@ -491,13 +512,13 @@ def exp4(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     rows.append(["full knowledge", fk.plan.status.value, "-", fk.plan.path_length_m, 1.0, fk_use.on_route,
                  fk_use.on_route_too_high, f"{fk_use.stepped_onto} ({fk_use.steps_onto} steps)",
                  f"{fk_use.stepped_over} ({fk_use.steps_over} steps)", fk_use.walked_around,
-                 fk_use.footholds_inside_tall])
+                 fk_use.footholds_inside_tall, fk_use.swings_through_tall])
     lines = [f"Paper: {PAPER['fig9']}. `cluttered`, corner to corner; {len(world.obstacles)} obstacles, none known "
              "to the route graph. An obstacle is on the graph route when its footprint lies within the body radius "
              "(0.25 m) of it; too high = taller than both the step-up and the step-over limits.", ""]
     lines += table(["run", "outcome", "graph route [m]", "walked [m]", "ratio to full knowledge",
                     "obstacles on graph route", "of which too high", "stepped onto", "stepped over", "walked around",
-                    "footholds inside tall obstacles"], rows)
+                    "footholds inside tall obstacles", "swings through tall obstacles"], rows)
     lines += ["![Fig. 9](fig9_cluttered.png)", ""]
     r = reps["exp4/vertex"]
     fig, ax = plt.subplots(figsize=(10, 7))
@@ -517,10 +538,21 @@ def exp4(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
                  "tall brown", fontsize=9)
     save(fig, out / "fig9_cluttered.png")
     u0 = pm.obstacle_use(world, r, robot.max_step_up_m, robot.step_over_height_m) if r else None
-    ok = r is not None and r["reached_goal"] and u0 is not None and u0.footholds_inside_tall == 0
+    safe = (r is not None and r["reached_goal"] and u0 is not None and u0.footholds_inside_tall == 0
+            and u0.swings_through_tall == 0)
+    if not safe:
+        verdict = "worse: see section 4"
+    elif u0 is not None and u0.stepped_onto + u0.stepped_over == 0:
+        verdict = "differs: walks around every obstacle, steps onto or over none"
+        lines += ["**Differs from the paper:** the executed run (and here the carrot run too) walks around every "
+                  "obstacle, low ones included; it never steps onto or over one, although the halls leave room "
+                  "to go around and the full-knowledge plan does step onto one. The paper's run stepped onto "
+                  "obstacles.", ""]
+    else:
+        verdict = "same behaviour"
     head = ["Fig. 9 cluttered", "steps around and onto obstacles",
             f"{outcome(r)}; stepped onto {u0.stepped_onto}, over {u0.stepped_over}, around {u0.walked_around} of "
-            f"{u0.on_route} route obstacles" if u0 else "error", "same behaviour" if ok else "worse: see section 4"]
+            f"{u0.on_route} route obstacles" if u0 else "error", verdict]
     return Section("4. Obstacles on the route (Fig. 9)", lines, head), fk
 
 
@@ -620,7 +652,7 @@ def exp7(s: Setup, reps: dict[str, Any], fk2: FullKnowledgePlan, fk3: dict[int, 
                     "footstep median [ms]", "footstep p95 [ms]"], rows)
     lines += table(["subgoal", "median length ratio", "median planning [ms/cycle]", "failures"],
                    [[m, v[0], v[1], f"{v[2]} of {len(setups)}"] for m, v in summary.items()])
-    better = min(summary, key=lambda m: (summary[m][2], summary[m][0]))
+    better = min(summary, key=lambda m: (summary[m][2], math.inf if math.isnan(summary[m][0]) else summary[m][0]))
     head = ["Subgoals vertex vs carrot", "(no figure)",
             f"median ratio {fmt(summary['vertex'][0], 3)} vs {fmt(summary['carrot'][0], 3)}, failures "
             f"{summary['vertex'][2]} vs {summary['carrot'][2]}", f"{better} better here"]
@@ -634,6 +666,8 @@ def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
         fk = truth.plan(world, f"hall_{length:g}m")
         r = reps[f"exp8/{length:g}"]
         rows.append([f"{length:g}", outcome(r), r["steps"] if r else None, r["path_length_m"] if r else None,
+                     r["timing_ms"]["costtogo"]["median"] if r else None,
+                     r["timing_ms"]["footstep"]["median"] if r else None,
                      planning_ms(r) if r else None, r["timing_ms"]["cycle"]["median"] if r else None,
                      r["wall_time_s"] if r else None, fk.plan.status.value, fk.plan.steps, fk.plan.expansions,
                      fk.total_s])
@@ -645,7 +679,8 @@ def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
              f"{wv.HALL_BAY_M:g} m, a low box and a pillar per bay). Executed runs plan each cycle on the sensed map "
              f"({BUDGET_EXPANSIONS} expansions at most); the full-knowledge planner (weight 1, cost-to-go "
              "heuristic on the ground-truth map, its time included) plans the whole traverse at once.", ""]
-    lines += table(["traverse [m]", "executed", "steps", "walked [m]", "planning median [ms/cycle]",
+    lines += table(["traverse [m]", "executed", "steps", "walked [m]", "cost-to-go median [ms]",
+                    "footstep median [ms]", "planning median [ms/cycle]",
                     "cycle median [ms]", "run wall time [s]", "full knowledge", "steps", "expansions",
                     "full-knowledge time [s]"], rows)
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -666,8 +701,12 @@ def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
     lines += [f"From {xs[0]:g} m to {xs[-1]:g} m the per-cycle planning time changes {fmt(growth)}x, the "
               f"full-knowledge planning time {fmt(fk_growth)}x.", "", "![scale](fig_scale.png)", ""]
     fk_long = fkt[-1]
-    note = ("our full-knowledge planner stays fast on these halls (a straight hall is easy for the cost-to-go "
-            "heuristic), so the paper's minutes are not reproduced" if fk_long < 30 else "same trend")
+    if growth > 2.0:
+        note = f"worse: per-cycle planning grows {fmt(growth, 1)}x with the traverse"
+    elif fk_growth > 4.0 * max(growth, 1.0):
+        note = "same trend" + ("" if fk_long >= 60 else " (our full plans take seconds, not minutes)")
+    else:
+        note = "differs: the full plan does not grow much faster than per-cycle planning"
     head = ["Scale (section 5)", "step-cycle times at any distance; full plans take minutes",
             f"{fmt(cyc[0] * 1e3, 1)} -> {fmt(cyc[-1] * 1e3, 1)} ms/cycle; full plan {fkt[0]:.2f} -> "
             f"{fk_long:.2f} s", note]

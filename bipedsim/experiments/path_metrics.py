@@ -75,10 +75,11 @@ class ObstacleUse:
         on_route_too_high: of those, the ones too high to step onto or over (they must be walked around).
         stepped_onto: obstacles (anywhere) the robot put a foot on top of.
         steps_onto: footholds on top of obstacles.
-        stepped_over: obstacles a swing crossed without landing on them.
-        steps_over: swings crossing an obstacle's footprint without landing on it.
+        stepped_over: obstacles no higher than the step-over limit that a swing crossed without landing on them.
+        steps_over: swings crossing such an obstacle's footprint.
         walked_around: route obstacles neither stepped onto nor over.
         footholds_inside_tall: footholds inside the footprint of an obstacle too high to stand on (must be 0).
+        swings_through_tall: swings crossing the footprint of an obstacle too high to step over (must be 0).
     """
 
     on_route: int
@@ -89,6 +90,7 @@ class ObstacleUse:
     steps_over: int
     walked_around: int
     footholds_inside_tall: int
+    swings_through_tall: int
 
 
 def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, step_over_height_m: float,
@@ -108,7 +110,7 @@ def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, ste
     shapes = [obstacle_footprint(o) for o in world.obstacles]
     onto_steps = [0] * len(shapes)
     over_steps = [0] * len(shapes)
-    inside_tall = 0
+    inside_tall = through_tall = 0
     for f in report["footholds"]:
         prev = feet[f[4]]
         feet[f[4]] = f
@@ -120,7 +122,10 @@ def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, ste
                 elif o.top_z_m > max_step_up_m:
                     inside_tall += 1
             elif swing.intersects(shape) and not shape.contains(Point(prev[0], prev[1])):
-                over_steps[i] += 1
+                if o.top_z_m <= step_over_height_m + ON_TOP_TOLERANCE_M:
+                    over_steps[i] += 1
+                else:
+                    through_tall += 1
     on_route = [i for i, s in enumerate(shapes) if shapely.distance(route, s) <= clearance_m]
     too_high = [i for i in on_route
                 if world.obstacles[i].top_z_m > max(max_step_up_m, step_over_height_m)]
@@ -128,7 +133,8 @@ def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, ste
     return ObstacleUse(on_route=len(on_route), on_route_too_high=len(too_high),
                        stepped_onto=sum(1 for n in onto_steps if n), steps_onto=sum(onto_steps),
                        stepped_over=sum(1 for n in over_steps if n), steps_over=sum(over_steps),
-                       walked_around=len(around), footholds_inside_tall=inside_tall)
+                       walked_around=len(around), footholds_inside_tall=inside_tall,
+                       swings_through_tall=through_tall)
 
 
 def replan_steps(report: dict[str, Any]) -> list[int]:

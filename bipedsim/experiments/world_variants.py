@@ -24,7 +24,7 @@ from bipedsim.world.spec import World, load_world
 HALL_WIDTH_M = 3.0
 #: Distance between the cross walls (each with a centred door) of a generated hall [m].
 HALL_BAY_M = 10.0
-#: Door width in a cross wall [m].
+#: Door width in a cross wall [m]; the door's centre is half a door off the hall's centre line.
 HALL_DOOR_M = 1.2
 
 
@@ -96,9 +96,11 @@ def with_known_blockage(doc: dict[str, Any], name: str, obstacle_ids: Iterable[s
 def long_hall(length_m: float) -> dict[str, Any]:
     """A straight hall building for a traverse of ``length_m`` metres from start to goal.
 
-    The hall is :data:`HALL_WIDTH_M` wide; every :data:`HALL_BAY_M` a cross wall with a centred door divides
-    it into bays, each with a low box to step over or onto and a tall pillar to walk around. The route graph
-    has a vertex in every door and at both ends. The start is 1 m from the west end, the goal 1 m from the east.
+    The hall is :data:`HALL_WIDTH_M` wide; every :data:`HALL_BAY_M` a cross wall divides it into bays, its door
+    off centre, alternately south and north (so no straight line runs from start to goal, and the route
+    follows the door vertices), each bay with a low box to step over or onto and a tall pillar to walk around.
+    The route graph has a vertex in every door and at both ends. The start is 1 m from the west end, the goal
+    1 m from the east.
 
     Raises:
         OptionsError: ``length_m`` below 2 m.
@@ -112,8 +114,9 @@ def long_hall(length_m: float) -> dict[str, Any]:
     obstacles: list[dict[str, Any]] = []
     doors = [x for x in _frange(1.0 + HALL_BAY_M, sx - 1.0) if sx - 1.0 - x > 1.0]
     for i, x in enumerate(doors):
-        walls += [[[x, 0.0], [x, cy - HALL_DOOR_M / 2]], [[x, cy + HALL_DOOR_M / 2], [x, sy]]]
-        vertices[f"door{i}"] = [x, cy]
+        dy = cy + (HALL_DOOR_M / 2 if i % 2 else -HALL_DOOR_M / 2)
+        walls += [[[x, 0.0], [x, dy - HALL_DOOR_M / 2]], [[x, dy + HALL_DOOR_M / 2], [x, sy]]]
+        vertices[f"door{i}"] = [x, dy]
     vertices["east"] = [sx - 1.0, cy]
     names = list(vertices)
     for k, x0 in enumerate([1.0, *doors]):
