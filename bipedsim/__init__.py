@@ -16,13 +16,35 @@ from bipedsim.world.spec import World, load_world  # noqa: E402
 
 __all__ = [
     "BipedsimError",
+    "Executive",
     "InputError",
+    "RunOptions",
+    "RunReport",
     "SpecError",
     "World",
     "WorldSpecError",
+    "load_options",
     "load_world",
+    "run",
 ]
 
 __version__ = "0.1.0"
+
+#: Imported on first use (they pull in the planners, so ``import bipedsim`` stays quick).
+_LAZY = {
+    "Executive": "bipedsim.execution.executive",
+    "run": "bipedsim.execution.executive",
+    "RunOptions": "bipedsim.execution.options",
+    "load_options": "bipedsim.execution.options",
+    "RunReport": "bipedsim.execution.report",
+}
+
+
+def __getattr__(name: str) -> object:
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'bipedsim' has no attribute {name!r}")
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())

@@ -3,20 +3,28 @@
 from __future__ import annotations
 
 import json
+import math
+import os
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
+import world_runs as world_runs_module
 
 from bipedsim.execution.executive import Executive
 from bipedsim.execution.options import RunOptions
 from bipedsim.execution.report import RunReport
-from bipedsim.planning.footsteps import Foothold, foothold_is_feasible, swing_is_clear
-from bipedsim.sensing.ground_truth import ground_truth_heightmap
+from bipedsim.resources import bundled_worlds
 from bipedsim.world.spec import load_world
 
-DETERMINISTIC = {"footsteps.budget_expansions": 20000}
+DETERMINISTIC = world_runs_module.DETERMINISTIC
+
+#: The world built to be unreachable (a goal room without a door).
+UNREACHABLE = "sealed_room"
+#: Longest runs first, so that two processes finish at about the same time.
+LONGEST_FIRST = ["double_blocked", "blocked_hallway", "office", "moving_goal", "temporary_blockage"]
 
 
 def run_world(name: str, **overrides: object) -> tuple[RunReport, Executive]:
@@ -27,59 +35,79 @@ def run_world(name: str, **overrides: object) -> tuple[RunReport, Executive]:
 
 
 @pytest.fixture(scope="module")
-def terrain_run() -> tuple[RunReport, Executive]:
-    report, ex = run_world("terrain")
-    yield report, ex
-    ex.close()
+def world_runs() -> dict[str, dict[str, Any]]:
+    """Every bundled world run once with default options in deterministic mode, checked on the ground truth."""
+    names = sorted(bundled_worlds(), key=lambda n: (LONGEST_FIRST.index(n) if n in LONGEST_FIRST else 99, n))
+    return world_runs_module.run_many(names, workers=min(2, os.cpu_count() or 1))
 
 
-def test_terrain_run_reaches_goal(terrain_run: tuple[RunReport, Executive]) -> None:
-    report, _ = terrain_run
-    assert report.reached_goal and report.failure is None
-    assert report.steps == len(report.footholds) > 30
-    zs = [f[2] for f in report.footholds]
-    assert max(zs) > 0.3 - 0.01, "climbed the stairs"
-    assert report.path_length_m > 14.0
-    for key in ("sense", "costtogo", "footstep", "cycle"):
-        assert set(report.timing_ms[key]) == {"median", "p95", "max"}
-    assert report.options["footsteps"]["budget_expansions"] == 20000
+@pytest.mark.parametrize("name", bundled_worlds())
+def test_every_bundled_world_reaches_the_goal_except_the_sealed_room(
+        world_runs: dict[str, dict[str, Any]], name: str) -> None:
+    r = world_runs[name]["report"]
+    if name == UNREACHABLE:
+        assert not r["reached_goal"] and r["failure"] == "no_route"
+        assert r["steps"] < 200 and r["blocked_edges"]
+    else:
+        assert r["reached_goal"] and r["failure"] is None, (r["failure"], r["steps"], r["blocked_edges"])
+        assert r["steps"] == len(r["footholds"]) > 10
 
 
+@pytest.mark.parametrize("name", bundled_worlds())
 def test_every_executed_foothold_and_swing_is_valid_on_ground_truth(
-        terrain_run: tuple[RunReport, Executive]) -> None:
-    report, ex = terrain_run
-    truth = ground_truth_heightmap(ex.scene, ex.map.cell_size_m)
-    feet = {f[4]: Foothold(*f[:4], f[4]) for f in report.start_footholds}
-    for f in report.footholds:
-        new = Foothold(f[0], f[1], f[2], f[3], f[4])
-        assert foothold_is_feasible(truth, new, ex.robot, ex.footsteps.tcfg), f
-        assert swing_is_clear(truth, feet[new.side], new, ex.robot), f
-        feet[new.side] = new
+        world_runs: dict[str, dict[str, Any]], name: str) -> None:
+    run = world_runs[name]
+    assert run["report"]["footholds"] or name == UNREACHABLE
+    assert run["violations"] == []
 
 
-def test_urdf_feet_stand_on_the_last_footholds(terrain_run: tuple[RunReport, Executive]) -> None:
-    report, ex = terrain_run
-    last = {f[4]: f for f in report.footholds}
-    for side, f in last.items():
-        xyz, yaw = ex.biped.foot_pose_in_world(side)
-        assert abs(xyz[0] - f[0]) < 0.01 and abs(xyz[1] - f[1]) < 0.01 and abs(xyz[2] - f[2]) < 0.01
+@pytest.mark.parametrize("name", bundled_worlds())
+def test_urdf_feet_stand_on_the_last_footholds(world_runs: dict[str, dict[str, Any]], name: str) -> None:
+    for dxy_m, dz_m, dyaw_rad in world_runs[name]["foot_errors"]:
+        assert dxy_m < 0.01 and dz_m < 0.01 and dyaw_rad < math.radians(2)
 
 
-def test_blocked_hallway_replans_and_reaches_goal() -> None:
-    report, ex = run_world("blocked_hallway")
-    ex.close()
-    assert report.reached_goal
-    assert report.replans >= 1 and report.blocked_edges
-    kinds = [e["kind"] for e in report.escalations]
+def test_terrain_run_climbs_the_stairs(world_runs: dict[str, dict[str, Any]]) -> None:
+    r = world_runs["terrain"]["report"]
+    zs = [f[2] for f in r["footholds"]]
+    assert max(zs) > 0.3 - 0.01, "climbed the stairs"
+    assert r["path_length_m"] > 14.0
+    for key in ("sense", "costtogo", "footstep", "cycle"):
+        assert set(r["timing_ms"][key]) == {"median", "p95", "max"}
+    assert r["options"]["footsteps"]["budget_expansions"] == 20000
+
+
+def test_blocked_hallway_replans_and_reaches_goal(world_runs: dict[str, dict[str, Any]]) -> None:
+    r = world_runs["blocked_hallway"]["report"]
+    assert r["reached_goal"]
+    assert r["replans"] >= 1 and r["blocked_edges"]
+    kinds = [e["kind"] for e in r["escalations"]]
     assert kinds.index("longer_search") < kinds.index("block_edge") < kinds.index("replan")
-    assert len(report.routes) >= 2 and report.routes[0] != report.routes[-1]
+    assert len(r["routes"]) >= 2 and r["routes"][0] != r["routes"][-1]
 
 
-def test_sealed_room_ends_with_no_route_in_bounded_steps() -> None:
-    report, ex = run_world("sealed_room")
-    ex.close()
-    assert not report.reached_goal and report.failure == "no_route"
-    assert report.steps < 200 and report.blocked_edges
+def test_double_blocked_blocks_two_halls_and_backtracks(world_runs: dict[str, dict[str, Any]]) -> None:
+    r = world_runs["double_blocked"]["report"]
+    assert r["reached_goal"]
+    assert len(r["blocked_edges"]) >= 2 and r["replans"] >= 2
+    # backtracking: the robot comes back to a vertex of the final route it had left long before
+    mids = _midpoints(r)
+    vertices = r["graph"]["vertices"]
+    revisited = []
+    for name in r["routes"][-1][1:-1]:
+        near = [i for i, m in enumerate(mids) if math.dist(m, vertices[name]) < 1.5]
+        if any(b - a > 50 for a, b in zip(near, near[1:], strict=False)):  # left it, and came back
+            revisited.append(name)
+    assert revisited, r["routes"]
+
+
+def _midpoints(report: dict[str, Any]) -> list[tuple[float, float]]:
+    feet = {f[4]: f for f in report["start_footholds"]}
+    out = []
+    for f in report["footholds"]:
+        feet[f[4]] = f
+        out.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
+    return out
 
 
 def test_same_seed_same_report() -> None:

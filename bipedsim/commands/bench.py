@@ -1,4 +1,9 @@
-"""``bipedsim bench``: time whole runs (no video) and print per-cycle medians; ``--json`` for machines."""
+"""``bipedsim bench``: time whole runs (no video) and print per-cycle medians; ``--json`` for machines.
+
+After the named worlds the bench also runs the first of them repeated twice along x
+(:func:`bipedsim.world.tiling.repeat_along_x`), a building twice as long: its per-cycle figures should match
+the short building's, since every cycle plans only around the robot.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,7 @@ import argparse
 import json
 import os
 import platform
+from typing import Any
 
 from bipedsim.commands.run import add_run_options, options_from_args
 
@@ -17,37 +23,48 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("worlds", nargs="*", default=["office", "blocked_hallway"],
                    help="worlds to run (default: office blocked_hallway)")
     add_run_options(p)
+    p.add_argument("--no-long", action="store_true",
+                   help="skip the run on the first world repeated twice along x (a building twice as long)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def main(args: argparse.Namespace) -> int:
+def _row(world: Any, options: Any) -> dict[str, Any]:
     from bipedsim.execution.executive import Executive
+
+    ex = Executive(world, options)
+    try:
+        r = ex.run()
+    finally:
+        ex.close()
+    t = r.timing_ms
+    return {"world": world.name, "reached_goal": r.reached_goal, "failure": r.failure, "steps": r.steps,
+            "route_length_m": r.route_lengths_m[0] if r.route_lengths_m else None,
+            "path_length_m": r.path_length_m, "sense_ms": t["sense"]["median"],
+            "costtogo_ms": t["costtogo"]["median"], "footstep_ms": t["footstep"]["median"],
+            "footstep_p95_ms": t["footstep"]["p95"], "cycle_ms": t["cycle"]["median"],
+            "wall_s": r.wall_time_s, "sim_s": r.sim_time_s,
+            "real_time_factor": round(r.sim_time_s / max(r.wall_time_s, 1e-9), 2)}
+
+
+def main(args: argparse.Namespace) -> int:
     from bipedsim.world.spec import load_world
+    from bipedsim.world.tiling import repeat_along_x
 
     options = options_from_args(args)
-    rows = []
-    for name in args.worlds:
-        world = load_world(name)
-        ex = Executive(world, options)
-        try:
-            r = ex.run()
-        finally:
-            ex.close()
-        t = r.timing_ms
-        rows.append({"world": world.name, "reached_goal": r.reached_goal, "failure": r.failure, "steps": r.steps,
-                     "path_length_m": r.path_length_m, "sense_ms": t["sense"]["median"],
-                     "costtogo_ms": t["costtogo"]["median"], "footstep_ms": t["footstep"]["median"],
-                     "footstep_p95_ms": t["footstep"]["p95"], "cycle_ms": t["cycle"]["median"],
-                     "wall_s": r.wall_time_s, "sim_s": r.sim_time_s,
-                     "real_time_factor": round(r.sim_time_s / max(r.wall_time_s, 1e-9), 2)})
+    worlds = [load_world(name) for name in args.worlds]
+    if worlds and not args.no_long:
+        worlds.append(repeat_along_x(worlds[0], 2))
+    rows = [_row(world, options) for world in worlds]
     out = {"platform": platform.platform(), "cpus": os.cpu_count(), "runs": rows}
     if args.json:
         print(json.dumps(out, indent=1))
         return 0
     print(f"machine: {out['platform']}, {out['cpus']} CPUs (medians per cycle, ms)")
-    print(f"{'world':<18}{'ok':<5}{'steps':>6}{'sense':>8}{'ctg':>8}{'foot':>8}{'foot95':>8}{'cycle':>8}{'x real':>8}")
+    print(f"{'world':<18}{'ok':<5}{'route':>7}{'steps':>6}{'sense':>8}{'ctg':>8}{'foot':>8}{'foot95':>8}"
+          f"{'cycle':>8}{'x real':>8}")
     for row in rows:
-        print(f"{row['world']:<18}{'yes' if row['reached_goal'] else 'no':<5}{row['steps']:>6}{row['sense_ms']:>8.1f}"
-              f"{row['costtogo_ms']:>8.1f}{row['footstep_ms']:>8.1f}{row['footstep_p95_ms']:>8.1f}"
-              f"{row['cycle_ms']:>8.1f}{row['real_time_factor']:>8.1f}")
+        route = f"{row['route_length_m']:.0f}m" if row["route_length_m"] is not None else "-"
+        print(f"{row['world']:<18}{'yes' if row['reached_goal'] else 'no':<5}{route:>7}{row['steps']:>6}"
+              f"{row['sense_ms']:>8.1f}{row['costtogo_ms']:>8.1f}{row['footstep_ms']:>8.1f}"
+              f"{row['footstep_p95_ms']:>8.1f}{row['cycle_ms']:>8.1f}{row['real_time_factor']:>8.1f}")
     return 0

@@ -246,13 +246,16 @@ class Executive:
         t2 = time.perf_counter()
         # low tier: a receding-horizon goal when the subgoal lies beyond the horizon
         target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
+        weight = o.footsteps.heuristic_weight
         if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
             local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m, self.map)
             # a local goal at the robot's feet (the sensed frontier is right here) would stop it: then search
-            # towards the subgoal itself and take the best partial plan
+            # towards the subgoal itself, greedier, and take the best partial plan
             if local is not None and math.dist(local, self.midpoint_xy) > 0.6:
                 target, tolerance = local, 0.4
-        self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance)
+            else:
+                weight = o.footsteps.far_heuristic_weight
+        self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance, heuristic_weight=weight)
         factor = self.monitor.budget_factor
         budget_exp = o.footsteps.budget_expansions
         seed = self.plan.remainder() if self.plan is not None else None

@@ -42,7 +42,12 @@ class FootstepOptions:
         horizon_m: the search goal is a point this far ahead along the cost-to-go descent when the subgoal is
             farther [m] (receding horizon: every cycle replans anyway).
         goal_tolerance_m: tolerance of the final goal for the feet midpoint [m].
-        heuristic_weight: weight of the heuristic in the A* priority (1 = plain A*).
+        heuristic_weight: weight of the heuristic in the A* priority (1 = plain A*). Above 1 the search,
+            seeded with the previous plan, only extends that plan from its end (its deepest state always has
+            the lowest priority), so the walk keeps every lateral detour of earlier plans and zigzags.
+        far_heuristic_weight: the weight when the search aims at a subgoal beyond the horizon (the sensed
+            frontier is at the robot's feet, so there is no local goal): only a partial plan can come back,
+            and a greedier search reaches farther within the budget.
     """
 
     heuristic: HeuristicName = "costtogo"
@@ -51,7 +56,8 @@ class FootstepOptions:
     window_m: float = 6.0
     horizon_m: float = 2.0
     goal_tolerance_m: float = 0.25
-    heuristic_weight: float = 1.5
+    heuristic_weight: float = 1.0
+    far_heuristic_weight: float = 1.5
 
     def __post_init__(self) -> None:
         if self.heuristic not in ("costtogo", "euclidean"):
@@ -61,8 +67,9 @@ class FootstepOptions:
                 raise OptionsError(f"footsteps.{name} must be positive, got {getattr(self, name)}")
         if self.budget_expansions is not None and self.budget_expansions < 1:
             raise OptionsError(f"footsteps.budget_expansions must be at least 1, got {self.budget_expansions}")
-        if self.heuristic_weight < 1.0:
-            raise OptionsError(f"footsteps.heuristic_weight must be >= 1, got {self.heuristic_weight}")
+        for name in ("heuristic_weight", "far_heuristic_weight"):
+            if not getattr(self, name) >= 1.0:
+                raise OptionsError(f"footsteps.{name} must be >= 1, got {getattr(self, name)}")
 
 
 @dataclass(frozen=True)
