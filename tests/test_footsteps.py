@@ -323,3 +323,20 @@ def test_foothold_rules(robot: RobotSpec) -> None:
     assert swing_is_clear(hm, low, high, robot, cfg)
     add_box(hm, 0.4, 0.0, 0.45, 1.0, 0.3)           # a wall between them
     assert not swing_is_clear(hm, low, high, robot, cfg)
+
+
+@pytest.mark.parametrize("yaw_deg", [-45, -15, 0, 30, 60])
+def test_partial_plans_never_end_in_a_dead_end(robot: RobotSpec, yaw_deg: int) -> None:
+    """Facing a wall it cannot pass, the best partial plan still ends where some step is feasible."""
+    hm = flat_map((3.0, 2.0))
+    add_box(hm, 1.5, 0.0, 1.6, 2.0, 1.0)  # a wall across the whole floor; the goal lies behind it
+    goal, back = (2.5, 1.0), (0.2, 1.0)
+    start = Stance.initial(0.6, 1.0, math.radians(yaw_deg), robot.stance_width_m, hm)
+    for budget in (50, 200, 1000, 5000):
+        plan = FootstepPlanner(robot).plan(hm, start, goal, EuclideanHeuristic(goal), max_expansions=budget)
+        assert plan.status is PlanStatus.PARTIAL and plan.footholds
+        end = start
+        for f in plan.footholds:
+            end = end.after(f)
+        onward = FootstepPlanner(robot).plan(hm, end, back, EuclideanHeuristic(back), max_expansions=200)
+        assert onward.status is not PlanStatus.NO_PLAN, f"budget {budget}: the plan ends in a dead end"

@@ -195,3 +195,22 @@ def test_every_bundled_world_has_a_route(name: str) -> None:
     r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
     assert isinstance(r, Route)
     assert r.length_m >= math.dist(world.start.position_xy, world.goal.position_xy) - 1e-9
+
+
+def test_blocked_links_are_not_replaced_by_a_link_through_a_wall() -> None:
+    """Both vertices in sight of the start are blocked off: no route, rather than a link through the wall."""
+    vertices = {"a": (1.0, 1.0), "b": (9.0, 1.0), "c": (5.0, 4.0), "d": (9.0, 4.0)}
+    world = _world([((0.0, 2.5), (10.0, 2.5))], (10.0, 5.0), vertices, [("a", "b"), ("c", "d")],
+                   (5.0, 1.0), (9.5, 4.5))
+    planner = RoutePlanner(world)
+    start, goal = world.start.position_xy, world.goal.position_xy
+    assert isinstance(planner.plan(start, goal), NoRoute)  # the wall splits the graph
+    planner.block_edge(START, "a", 1.0, at_xy=start)
+    planner.block_edge(START, "b", 1.0, at_xy=start)
+    result = planner.plan(start, goal, 2.0)
+    assert isinstance(result, NoRoute), result.vertices
+    # with nothing in sight at all, the nearest vertex is still the fallback
+    boxed = _world([((0.0, 2.5), (10.0, 2.5)), ((3.0, 0.0), (3.0, 2.5)), ((7.0, 0.0), (7.0, 2.5))], (10.0, 5.0),
+                   vertices, [("a", "b"), ("c", "d")], (5.0, 1.0), (9.5, 4.5))
+    route = RoutePlanner(boxed).plan((5.0, 1.0), (9.5, 4.5))
+    assert isinstance(route, Route) and route.vertices[:2] == (START, "c")
