@@ -6,6 +6,7 @@ The public API is re-exported here; the ``bipedsim`` command uses nothing else.
 from __future__ import annotations
 
 import logging
+from typing import TYPE_CHECKING
 
 from bipedsim.pbclient import import_quietly
 
@@ -13,6 +14,11 @@ import_quietly()
 
 from bipedsim.errors import BipedsimError, InputError, SpecError, WorldSpecError  # noqa: E402
 from bipedsim.world.spec import World, load_world  # noqa: E402
+
+if TYPE_CHECKING:
+    from bipedsim.execution.executive import Executive, run
+    from bipedsim.execution.options import RunOptions, load_options
+    from bipedsim.execution.report import RunReport
 
 __all__ = [
     "BipedsimError",
