@@ -22,7 +22,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
     p.add_argument("--render-scale", type=float, default=None, metavar="F",
-                   help="render at this fraction of the frame size and scale up (faster, softer; default 1)")
+                   help="render at this fraction of the frame size and scale up (default 0.5; 1 = sharp, slower)")
     p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")
     p.add_argument("--frames-per-step", type=positive_int, default=None,
                    help="video frames per footstep (default: as bipedsim run)")

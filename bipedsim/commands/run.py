@@ -46,10 +46,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
     p.add_argument("--render-scale", type=float, default=None, metavar="F",
-                   help="render at this fraction of the frame size and scale up (faster, softer; default 1)")
+                   help="render at this fraction of the frame size and scale up (default 0.5; 1 = sharp, slower)")
     p.add_argument("--fps", type=int, default=30, help="video frames per second")
     p.add_argument("--frames-per-step", type=int, default=None,
-                   help="frames per footstep (default: 8 in the video, 12 in the live window)")
+                   help="frames per footstep (default: 4 in the video, 12 in the live window)")
     p.add_argument("--gui", action="store_true",
                    help="show the run live in PyBullet's window (needs a display; space pauses, q quits)")
     p.add_argument("--speed", type=positive_float, default=1.0, metavar="X",

@@ -20,6 +20,8 @@ CAMERA_MODES = ("follow", "overhead", "both")
 
 #: Picture-in-picture sizes and placements are rounded to this many pixels (H.264 macro blocks).
 PIXEL_ALIGN = 16
+#: The follow camera keeps a line of sight to this height above the robot's base [m].
+SIGHT_HEIGHT_M = 1.0
 
 
 @dataclass(frozen=True)
@@ -109,8 +111,8 @@ class FollowCamera:
 
     The first :meth:`update` snaps to the robot; later ones move a fraction ``1 - exp(-dt / tau)`` of the
     way towards it, so steps and turns become smooth camera motion. With a ``clearance`` function, a wall
-    between the robot and the camera (tested by a ray at eye height) pulls the camera in at once; it backs
-    out again smoothly.
+    between the robot and the camera (tested by a ray from 1 m above the robot's base to the eye) pulls the
+    camera in at once; it backs out again smoothly.
     """
 
     def __init__(self, config: FollowCameraConfig | None = None, clearance: Clearance | None = None) -> None:
@@ -145,8 +147,10 @@ class FollowCamera:
         eye_z = self._base_z_m + c.height_m
         wanted = c.distance_m
         if self.clearance is not None:
+            # line of sight from the robot's chest to where the eye would be: a wall lower than the eye but
+            # between the two (the robot just past a door or along a wall) must not fill the view
             far = (tx - c.distance_m * cy, ty - c.distance_m * sy, eye_z)
-            free = self.clearance((tx, ty, eye_z), far)
+            free = self.clearance((tx, ty, self._base_z_m + SIGHT_HEIGHT_M), far)
             wanted = max(c.min_distance_m, free * c.distance_m - 0.25)
         # In at once (never look through a wall), out smoothly.
         self._distance_m = wanted if wanted < self._distance_m or snap else (

@@ -57,15 +57,18 @@ class VideoConfig:
         camera: ``follow`` (trailing the robot), ``overhead`` (the whole building, or a zoomed region
             around the robot with ``overhead_zoom_m``) or ``both`` (follow with an overhead inset).
         renderer: ``egl``, ``tiny`` or ``auto``.
-        frames_per_step: frames the executive renders per footstep (swing arc and pelvis motion).
+        frames_per_step: frames rendered per footstep (swing arc and pelvis motion); the default 4 shows
+            the foot rising, at its apex and coming down.
         codec: ffmpeg video codec.
         quality: imageio's 0..10 quality scale (10 = best, largest).
         shadows: cast shadows (about 1.7x the render time on TinyRenderer).
         overhead_zoom_m: half size of the square region shown by the overhead view around the robot
             (None: the whole building).
         follow: the trailing camera's settings.
-        render_scale: render at this fraction of the frame size and scale up (bilinear); 0.5 makes
-            TinyRenderer, whose time grows with the pixel count, about 3-4x faster at a softer picture.
+        render_scale: render at this fraction of the frame size and scale up (bilinear); 0.5 (the default,
+            which keeps a ``blocked_hallway`` video run within 3x the run's wall time on 2 cores) renders a
+            quarter of the pixels, about 2x faster with EGL and 3-4x with TinyRenderer, at a softer picture;
+            1 for full sharpness.
         preset: the x264 speed preset (``ultrafast`` .. ``veryslow``; faster presets take less CPU from the
             planner for a somewhat larger file at the same quality); only used with ``libx264``.
         title_s: how long the title card (world, options) is shown before the run [s]; 0: none.
@@ -77,13 +80,13 @@ class VideoConfig:
     fps: int = 30
     camera: str = "follow"
     renderer: str = "auto"
-    frames_per_step: int = 8
+    frames_per_step: int = 4
     codec: str = "libx264"
     quality: float = 7.0
     shadows: bool = False
     overhead_zoom_m: float | None = None
     follow: FollowCameraConfig = FollowCameraConfig()
-    render_scale: float = 1.0
+    render_scale: float = 0.5
     preset: str = "veryfast"
     title_s: float = 2.0
     end_s: float = 2.0
