@@ -194,6 +194,11 @@ def test_scenarios_read_and_match_their_maps(tmp_path: Path) -> None:
         scen = read_scenarios(d / f"{stem}-random-1.scen")
         assert len(scen) == count
         check_scenarios(scen, read_movingai_map(d / f"{stem}.map"), d / f"{stem}-random-1.scen")
+    for scen_path in sorted(d.glob("*.scen")):  # every scenario file in the data fits its map
+        scen = read_scenarios(scen_path)
+        map_name = Path(scen[0].map_name).name
+        assert scen and all(Path(x.map_name).name == map_name for x in scen)
+        check_scenarios(scen, read_movingai_map(d / map_name), scen_path)
     first = read_scenarios(d / "room-32-32-4-random-1.scen")[0]
     assert (first.bucket, first.start_cell, first.goal_cell) == (5, (21, 14), (9, 0))
     assert first.optimal_length == pytest.approx(23.65685425)
