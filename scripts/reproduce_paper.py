@@ -83,6 +83,8 @@ SPARSE_PAIRS = [
     ("SE3 -> NE0", (37.6, 4.0), (23.4, 20.0)),
 ]
 HALL_LENGTHS_M = [10.0, 20.0, 40.0, 80.0]
+#: Scale control: the first steps of every hall cross the same terrain, so their timings compare map sizes alone.
+SCALE_FIRST_STEPS = 40
 #: Sensor variants (one setting changed from the defaults: range 4 m, 1 degree, no noise).
 SENSOR_VARIANTS: list[tuple[str, str, float, Any]] = [
     ("range [m]", "sensor.range_m", 4.0, [2.0, 8.0]),
@@ -160,6 +162,7 @@ def build_setup(quick: bool, work: Path) -> Setup:
     for length in hall_lengths(quick):
         hall = wv.long_hall(length)
         s.run(f"exp8/{length:g}", s.world(hall["name"], hall))
+        s.run(f"exp8/{length:g}/first", hall["name"], {"max_steps": SCALE_FIRST_STEPS})
     for world, base_key in (("office_dense", "exp2/vertex"), ("cluttered", "exp4/vertex")):
         for _, key, _, values in sensor_variants(quick):
             for v in values:
@@ -660,19 +663,21 @@ def exp7(s: Setup, reps: dict[str, Any], fk2: FullKnowledgePlan, fk3: dict[int, 
 
 
 def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
-    rows, xs, cyc, fkt, wall = [], [], [], [], []
+    rows, xs, cyc, first, fkt, wall = [], [], [], [], [], []
     for length in hall_lengths(s.quick):
         world = s.worlds[f"hall_{length:g}m"]
         fk = truth.plan(world, f"hall_{length:g}m")
-        r = reps[f"exp8/{length:g}"]
+        r, r0 = reps[f"exp8/{length:g}"], reps[f"exp8/{length:g}/first"]
         rows.append([f"{length:g}", outcome(r), r["steps"] if r else None, r["path_length_m"] if r else None,
                      r["timing_ms"]["costtogo"]["median"] if r else None,
                      r["timing_ms"]["footstep"]["median"] if r else None,
-                     planning_ms(r) if r else None, r["timing_ms"]["cycle"]["median"] if r else None,
+                     planning_ms(r) if r else None, planning_ms(r0) if r0 else None,
+                     r["timing_ms"]["cycle"]["median"] if r else None,
                      r["wall_time_s"] if r else None, fk.plan.status.value, fk.plan.steps, fk.plan.expansions,
                      fk.total_s])
         xs.append(length)
         cyc.append(planning_ms(r) / 1e3 if r else math.nan)
+        first.append(planning_ms(r0) / 1e3 if r0 else math.nan)
         wall.append(r["wall_time_s"] if r else math.nan)
         fkt.append(fk.total_s)
     lines = [f"Paper: {PAPER['scale']}. Generated straight halls ({wv.HALL_WIDTH_M:g} m wide, a door every "
@@ -681,10 +686,12 @@ def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
              "heuristic on the ground-truth map, its time included) plans the whole traverse at once.", ""]
     lines += table(["traverse [m]", "executed", "steps", "walked [m]", "cost-to-go median [ms]",
                     "footstep median [ms]", "planning median [ms/cycle]",
+                    f"first {SCALE_FIRST_STEPS} steps: planning median [ms/cycle]",
                     "cycle median [ms]", "run wall time [s]", "full knowledge", "steps", "expansions",
                     "full-knowledge time [s]"], rows)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(xs, cyc, "o-", label="executed: planning per cycle (median)")
+    ax.plot(xs, first, "o--", label=f"executed: planning per cycle, first {SCALE_FIRST_STEPS} steps")
     ax.plot(xs, wall, "s-", label="executed: whole run (wall clock)")
     ax.plot(xs, fkt, "^-", label="full knowledge: one plan")
     ax.set_xscale("log")
@@ -697,19 +704,28 @@ def exp8(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> Section:
     ax.set_title("Scale: step-cycle planning vs planning the whole traverse", fontsize=10)
     save(fig, out / "fig_scale.png", dpi=100)
     growth = cyc[-1] / cyc[0] if len(cyc) > 1 and cyc[0] else math.nan
+    growth_first = first[-1] / first[0] if len(first) > 1 and first[0] else math.nan
     fk_growth = fkt[-1] / fkt[0] if len(fkt) > 1 and fkt[0] else math.nan
-    lines += [f"From {xs[0]:g} m to {xs[-1]:g} m the per-cycle planning time changes {fmt(growth)}x, the "
-              f"full-knowledge planning time {fmt(fk_growth)}x.", "", "![scale](fig_scale.png)", ""]
+    lines += [f"From {xs[0]:g} m to {xs[-1]:g} m the per-cycle planning time changes {fmt(growth)}x over the whole "
+              f"runs and {fmt(growth_first)}x over the first {SCALE_FIRST_STEPS} steps (the same terrain in every "
+              f"hall, so only the map size differs); the full-knowledge planning time changes {fmt(fk_growth)}x. "
+              "Whole-run timings also differ by what else loaded the shared cores while each run went.", "",
+              "![scale](fig_scale.png)", ""]
     fk_long = fkt[-1]
-    if growth > 2.0:
-        note = f"worse: per-cycle planning grows {fmt(growth, 1)}x with the traverse"
+    if growth_first > 1.5:
+        note = f"worse: per-cycle planning grows {fmt(growth_first, 1)}x with the map on the same terrain"
     elif fk_growth > 4.0 * max(growth, 1.0):
-        note = "same trend" + ("" if fk_long >= 60 else " (our full plans take seconds, not minutes)")
+        note = "same trend" + ("" if fk_long >= 60 else " (but our full plans take seconds, not minutes)")
     else:
         note = "differs: the full plan does not grow much faster than per-cycle planning"
+    if growth_first > 1.5 or fk_long < 60:
+        lines += [f"**Worse than or different from the paper:** {note}." if growth_first > 1.5 else
+                  f"**Differs from the paper:** the full-knowledge plan of the {xs[-1]:g} m hall takes "
+                  f"{fk_long:.1f} s, not minutes (these halls are easy for the cost-to-go heuristic, and the "
+                  "machine is faster).", ""]
     head = ["Scale (section 5)", "step-cycle times at any distance; full plans take minutes",
-            f"{fmt(cyc[0] * 1e3, 1)} -> {fmt(cyc[-1] * 1e3, 1)} ms/cycle; full plan {fkt[0]:.2f} -> "
-            f"{fk_long:.2f} s", note]
+            f"{fmt(cyc[0] * 1e3, 1)} -> {fmt(cyc[-1] * 1e3, 1)} ms/cycle ({fmt(first[0] * 1e3, 1)} -> "
+            f"{fmt(first[-1] * 1e3, 1)} on the same first steps); full plan {fkt[0]:.2f} -> {fk_long:.2f} s", note]
     return Section("8. Scale", lines, head)
 
 
@@ -736,7 +752,7 @@ def exp9(out: Path, s: Setup, reps: dict[str, Any], fks: dict[str, FullKnowledge
                ("replans", lambda r: float(r["replans"]) if r else math.nan),
                ("planning [ms/cycle]", lambda r: planning_ms(r) if r else math.nan)]
     fig, axes = plt.subplots(len(metrics), len(variants), figsize=(3.6 * len(variants), 2.3 * len(metrics)),
-                             squeeze=False)
+                             squeeze=False, sharex="col")
     for j, (label, _, _, _) in enumerate(variants):
         for world, marker in (("office_dense", "o-"), ("cluttered", "s-")):
             pts = sorted(series[(world, label)], key=lambda p: p[0])
