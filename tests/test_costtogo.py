@@ -140,6 +140,18 @@ def test_long_low_thin_obstacle_is_crossed(robot: RobotSpec) -> None:
     assert not ctg_wide.impassable.any()
 
 
+def test_low_bar_seen_only_from_the_side_is_crossed_and_a_tall_face_is_not(robot: RobotSpec) -> None:
+    """SIDE cells (a face hit from the side) block when seen higher than the step-over height, not below."""
+    cfg = CostToGoConfig(cell_size_m=0.1)
+    for face_m, crossed in ((0.08, True), (0.6, False)):
+        hm = flat_map(3.0, 2.0)
+        put_box(hm, 1.5, 0.0, 1.56, 2.0, face_m)
+        xs, _ = hm.cell_centers()
+        hm.state[:, (xs >= 1.5) & (xs < 1.52)] = SIDE  # the front face column of the bar
+        e = CostToGoPlanner(robot, cfg).compute(hm, (2.55, 1.05)).estimate_m(0.55, 1.05)
+        assert math.isfinite(e) == crossed, face_m
+
+
 def test_unreachable_goal_gives_inf(robot: RobotSpec) -> None:
     hm = flat_map(4.0, 4.0)
     for box in ((2.0, 2.0, 3.0, 2.1), (2.0, 2.9, 3.0, 3.0), (2.0, 2.0, 2.1, 3.0), (2.9, 2.0, 3.0, 3.0)):

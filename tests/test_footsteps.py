@@ -26,7 +26,7 @@ from bipedsim.planning.footsteps import (
 from bipedsim.planning.heuristic import EuclideanHeuristic
 from bipedsim.planning.terrain import TerrainConfig, eval_foothold, swing_clear
 from bipedsim.robot.spec import RobotSpec, load_robot
-from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 
 
 @pytest.fixture(scope="module")
@@ -340,3 +340,16 @@ def test_partial_plans_never_end_in_a_dead_end(robot: RobotSpec, yaw_deg: int) -
             end = end.after(f)
         onward = FootstepPlanner(robot).plan(hm, end, back, EuclideanHeuristic(back), max_expansions=200)
         assert onward.status is not PlanStatus.NO_PLAN, f"budget {budget}: the plan ends in a dead end"
+
+
+def test_swing_over_a_low_face_seen_from_the_side(robot: RobotSpec) -> None:
+    """With ``low_side_height_m`` a SIDE cell seen no higher than that is no wall for the swing; a tall one is."""
+    left = Foothold(0.3, 0.5, 0.0, 0.0, "left")
+    ahead = Foothold(0.7, 0.5, 0.0, 0.0, "left")
+    for face_m, clear in ((0.08, True), (0.5, False)):
+        hm = flat_map((1.0, 1.0))
+        add_box(hm, 0.48, 0.0, 0.52, 1.0, face_m)
+        hm.state[:, 24:26] = SIDE
+        low = TerrainConfig(unknown_swing_height_m=0.096, low_side_height_m=robot.step_over_height_m)
+        assert swing_is_clear(hm, left, ahead, robot, low) == clear, face_m
+        assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig())  # by default SIDE is a wall

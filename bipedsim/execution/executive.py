@@ -96,8 +96,10 @@ class Executive:
             heuristic_weight=o.footsteps.heuristic_weight, window_m=o.footsteps.window_m)
         # Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would
         # otherwise block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts
-        # as a little below the step-over height. Footholds still never stand on unknown cells.
-        terrain = TerrainConfig(unknown_swing_height_m=0.8 * self.robot.step_over_height_m)
+        # as a little below the step-over height. Footholds still never stand on unknown cells. Likewise the
+        # front face of a low bar, seen only from the side, is a low obstacle, not a wall.
+        terrain = TerrainConfig(unknown_swing_height_m=0.8 * self.robot.step_over_height_m,
+                                low_side_height_m=self.robot.step_over_height_m)
         self.footsteps = FootstepPlanner(self.robot, self._footstep_config, terrain)
         self.monitor = ProgressMonitor(o.monitor)
         self.biped = KinematicBiped(self.client, self.robot)

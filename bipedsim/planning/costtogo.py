@@ -12,9 +12,12 @@ Terrain rules, at the height map's own resolution (fine cells):
       raised square of side ``straddle_width_m`` plus one cell (a square opening); the default straddle width
       is the longest forward step minus the foot length: the widest obstacle the swing foot can clear.
     * ``straddle`` (passable at a cost): narrow and relief <= ``step_over_height``.
-    * ``blocked``: SIDE cells (only a vertical face was seen: a wall or tall box), narrow cells too high to
-      step over, and wide cells with relief > ``max_step_up`` (too high to step onto). Everything else,
-      including low wide obstacles (platforms, stairs), is floor.
+    * ``blocked``: SIDE cells (only a vertical face was seen: a wall or tall box) whose height, a lower
+      bound, stands more than ``step_over_height`` above the local floor or that have no floor near, narrow
+      cells too high to step over, and wide cells with relief > ``max_step_up`` (too high to step onto).
+      A lower SIDE cell is ruled like a surface of that height: the head's fan hits any face in range up
+      high, so a face seen only up to a few centimetres is a low obstacle's (the front of a bar to step
+      over, a platform's edge). Everything else, including low wide obstacles (platforms, stairs), is floor.
 
 Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * impassable: a blocked fine cell centre within the clearance radius

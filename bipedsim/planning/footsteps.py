@@ -299,7 +299,7 @@ def swing_is_clear(heightmap: HeightMap, start: Foothold, end: Foothold, robot: 
     if ix1 <= ix0 or iy1 <= iy0:
         return False
     grid = swing_grid(heightmap.heights_m[iy0:iy1, ix0:ix1], heightmap.state[iy0:iy1, ix0:ix1], r, c,
-                      cfg.unknown_swing_height_m)
+                      cfg.unknown_swing_height_m, cfg.low_side_height_m)
     limit = max(start.z_m, end.z_m) + robot.step_over_height_m
     return bool(swing_clear(grid, ax - ix0, ay - iy0, bx - ix0, by - iy0, limit))
 

@@ -17,7 +17,8 @@ Swing clearance: the swing foot's centre moves on the straight segment from its 
 samples one map cell apart, the highest terrain within ``swing_radius_m`` (a disc) must stay at most
 ``robot.step_over_height_m`` above the higher of the two footholds. UNKNOWN cells count as
 ``unknown_swing_height_m`` (infinite by default: never swing through what has not been seen), SIDE cells as
-walls.
+walls, except those seen no higher than ``low_side_height_m`` (when set), which count as their own height or
+as an unknown cell, whichever is higher: the front face of a low bar, seen from the side, is not a wall.
 
 Per window, :class:`TerrainModel` holds the map cells of the window, the swing grid (the disc max-filter of
 the heights, ``scipy.ndimage.maximum_filter``) and lazily filled per-yaw-bin foothold grids (feasibility,
@@ -61,6 +62,8 @@ class TerrainConfig:
         height_change_weight: step cost per metre of height change between stance and new foot.
         swing_radius_m: half-width of the swept swing corridor [m]; None = half the foot width + one cell.
         unknown_swing_height_m: height assumed for unknown cells in the swing check [m] (inf: blocked).
+        low_side_height_m: SIDE cells seen no higher than this are low faces, not walls, in the swing check
+            [m]; None: every SIDE cell is a wall.
     """
 
     yaw_bins: int = 16
@@ -73,6 +76,7 @@ class TerrainConfig:
     height_change_weight: float = 1.0
     swing_radius_m: float | None = None
     unknown_swing_height_m: float = math.inf
+    low_side_height_m: float | None = None
 
     def __post_init__(self) -> None:
         if self.yaw_bins < 1 or self.lattice_cells < 1:
@@ -135,7 +139,7 @@ def disc_footprint(radius_m: float, cell_size_m: float) -> np.ndarray:
 
 
 def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_size_m: float,
-               unknown_height_m: float) -> np.ndarray:
+               unknown_height_m: float, low_side_height_m: float | None = None) -> np.ndarray:
     """Highest terrain within ``radius_m`` of every cell.
 
     Args:
@@ -144,13 +148,21 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
         radius_m: disc radius [m].
         cell_size_m: cell size [m].
         unknown_height_m: height of unknown cells (inf is stored as :data:`WALL_HEIGHT_M`).
+        low_side_height_m: SIDE cells at most this high count as ``max(height, unknown_height_m)``; the
+            others, and all SIDE cells when None, as walls.
 
     Returns:
         (ny, nx) float32 max-filtered heights.
     """
     h = heights_m.astype(np.float32, copy=True)
-    h[state == SIDE] = WALL_HEIGHT_M
-    h[state == UNKNOWN] = min(unknown_height_m, WALL_HEIGHT_M)
+    unknown = min(unknown_height_m, WALL_HEIGHT_M)
+    side = state == SIDE
+    if low_side_height_m is not None:
+        low = side & (h <= low_side_height_m)
+        h[low] = np.maximum(h[low], unknown)
+        side &= ~low
+    h[side] = WALL_HEIGHT_M
+    h[state == UNKNOWN] = unknown
     return ndimage.maximum_filter(h, footprint=disc_footprint(radius_m, cell_size_m), mode="nearest")
 
 
@@ -311,7 +323,8 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
     c = hm.cell_size_m
     heights = np.ascontiguousarray(hm.heights_m[iy0:iy1, ix0:ix1], dtype=np.float32)
     state = np.ascontiguousarray(hm.state[iy0:iy1, ix0:ix1], dtype=np.uint8)
-    swing = swing_grid(heights, state, config.swing_radius_for(robot, c), c, config.unknown_swing_height_m)
+    swing = swing_grid(heights, state, config.swing_radius_for(robot, c), c, config.unknown_swing_height_m,
+                       config.low_side_height_m)
     fp_off, fp_n = footprint_offsets(robot, config, c)
     k = config.lattice_cells
     nlx = (ix1 - ix0 + k - 1) // k
