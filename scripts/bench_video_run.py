@@ -6,7 +6,10 @@ machine affects both alike. The render process's totals (frames, render and enco
 run's log. Prints one line per run, then medians and the ratio video / no video.
 
 Usage: python scripts/bench_video_run.py [--world blocked_hallway] [--repeats 1] [--max-steps N]
-                                         [--video-args "--frames-per-step 8"]
+                                         [--run-args "--budget-expansions 20000"] [--video-args "--size 640x480"]
+
+With the default wall-clock footstep budget the two runs may take different paths when the machine is loaded;
+``--run-args "--budget-expansions N"`` makes them the same run.
 """
 
 from __future__ import annotations
@@ -43,9 +46,10 @@ def main() -> None:
     ap.add_argument("--world", default="blocked_hallway")
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--max-steps", type=int, default=None, help="cap the runs (a quick estimate)")
+    ap.add_argument("--run-args", default="", help="options of both runs, e.g. '--budget-expansions 20000'")
     ap.add_argument("--video-args", default="", help="extra options of the video run, e.g. '--size 640x480'")
     args = ap.parse_args()
-    base = ["--max-steps", str(args.max_steps)] if args.max_steps else []
+    base = (["--max-steps", str(args.max_steps)] if args.max_steps else []) + shlex.split(args.run_args)
     configs = {"no video": base, "video": [*base, "--video", *shlex.split(args.video_args)]}
     walls: dict[str, list[float]] = {k: [] for k in configs}
     with tempfile.TemporaryDirectory(prefix="bench-video-") as tmp:

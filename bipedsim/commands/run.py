@@ -88,6 +88,7 @@ def summary(report: Any) -> dict[str, Any]:
 
 def main(args: argparse.Namespace) -> int:
     from bipedsim.execution.executive import Executive
+    from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import disconnect
     from bipedsim.render.topdown import save_topdown_png
     from bipedsim.world.spec import load_world
@@ -124,6 +125,9 @@ def main(args: argparse.Namespace) -> int:
         bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
         video = BackgroundVideo(world, config, directory / "run.mp4", bounds)  # renders in a second process
     ex = Executive(world, options, frames_per_step=frames, observers=observers)
+    progress = Progress(label=world.name, show_frames=video is not None)  # drawn only on a terminal
+    ex.observers.append(lambda _ex, record, _poses: progress.update(
+        steps=record.step, frames=video.frames_sent if video is not None else None))
     try:
         if video is not None:
             video.start(ex)  # RendererError (exit 2) here, before any planning, if encoder or renderer fail
@@ -138,6 +142,7 @@ def main(args: argparse.Namespace) -> int:
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:
+        progress.close()
         if video is not None:
             video.close()
         ex.close()

@@ -8,7 +8,8 @@ equal those of the in-process recorder. PyBullet holds the GIL, so threads would
 
 The render process ignores Ctrl-C (the terminal sends it to both processes): the executive stops, writes its
 report and the end card, and :meth:`BackgroundVideo.close` lets the process finish the frames it was sent,
-so an interrupted run still leaves a playable video. Failures to start (encoder, renderer) are raised by
+so an interrupted run still leaves a playable video. A second Ctrl-C while it catches up terminates it; on
+SIGTERM it stops after the current frame and still closes the mp4. Failures to start (encoder, renderer) are raised by
 :meth:`BackgroundVideo.start` before any planning.
 """
 
@@ -37,10 +38,15 @@ START_TIMEOUT_S = 120.0
 POLL_S = 1.0
 
 
+def _exit_on_term(signum: int, frame: Any) -> None:
+    raise SystemExit(0)
+
+
 def _render_process(world: World, header: dict[str, Any], config: VideoConfig, path: str, bounds_xy: BoundsXY,
                     inbox: Any, outbox: Any) -> None:
     """The render process: open renderer and recorder, report ready, then draw what the inbox says."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _exit_on_term)  # stop at once, but still finish the mp4 (``finally`` below)
     import bipedsim  # noqa: F401  (imports pybullet quietly)
     from bipedsim.pbclient import connect
     from bipedsim.render.renderer import Renderer, disconnect
@@ -98,6 +104,7 @@ class BackgroundVideo:
 
     Attributes:
         renderer_name: ``"egl"`` or ``"tiny"`` once started.
+        frames_sent: frames asked of the render process so far.
         frames_written, render_time_s, encode_time_s: the render process's totals, once closed.
     """
 
@@ -116,6 +123,7 @@ class BackgroundVideo:
         self._outbox: Any = ctx.Queue()
         self._proc: Any = None
         self._sent = (0, 0)  # routes and escalations sent so far
+        self.frames_sent = 0
 
     def start(self, ex: Any) -> None:
         """Start the render process for the executive ``ex`` and wait until it can render and encode.
@@ -167,15 +175,18 @@ class BackgroundVideo:
         if ex.route is None:
             ex.start()
         self._send("title", self._news(ex))
+        self.frames_sent += self.config.title_frames
 
     def __call__(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
         self._send("cycle", self._news(ex), record)
+        self.frames_sent += self.config.frames_per_step
 
     def end(self, ex: Any, report: Any) -> None:
         """The end card of the finished ``report``."""
         d = report.to_dict()
         d.pop("cycles", None)
         self._send("end", self._news(ex), d)
+        self.frames_sent += self.config.end_frames
 
     def close(self) -> None:
         """Let the render process finish every frame it was sent and close the video; idempotent."""
@@ -197,7 +208,7 @@ class BackgroundVideo:
                 elif msg[0] == "done":
                     _, self.frames_written, self.render_time_s, self.encode_time_s = msg
                     break
-        except KeyboardInterrupt:
+        except KeyboardInterrupt:  # a second Ctrl-C: stop now; the process closes the mp4 where it is
             log.warning("video %s: stopped before the render process finished", self.path)
             proc.terminate()
         proc.join(timeout=30)

@@ -15,16 +15,19 @@ class Progress:
         label: a word before the bar.
         stream: where to draw (stderr by default); nothing is written unless it is a terminal.
         interval_s: least time between redraws.
+        width: bar width in characters.
+        show_frames: also show the frame count.
     """
 
     def __init__(self, total_steps: int | None = None, label: str = "run", stream: TextIO | None = None,
-                 interval_s: float = 0.2, width: int = 30) -> None:
+                 interval_s: float = 0.2, width: int = 30, show_frames: bool = True) -> None:
         self.stream = stream if stream is not None else sys.stderr
         self.enabled = bool(getattr(self.stream, "isatty", lambda: False)())
         self.total_steps = total_steps
         self.label = label
         self.interval_s = interval_s
         self.width = width
+        self.show_frames = show_frames
         self.steps = 0
         self.frames = 0
         self._last_draw = -float("inf")
@@ -38,7 +41,7 @@ class Progress:
             bar = f"[{'#' * n}{'.' * (self.width - n)}] step {self.steps}/{self.total_steps}"
         else:
             bar = f"step {self.steps}"
-        return f"{self.label} {bar}  frames {self.frames}"
+        return f"{self.label} {bar}  frames {self.frames}" if self.show_frames else f"{self.label} {bar}"
 
     def update(self, steps: int | None = None, frames: int | None = None, force: bool = False) -> None:
         """Set the counts and redraw when due."""

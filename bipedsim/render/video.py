@@ -69,8 +69,9 @@ class VideoConfig:
             which keeps a ``blocked_hallway`` video run within 3x the run's wall time on 2 cores) renders a
             quarter of the pixels, about 2x faster with EGL and 3-4x with TinyRenderer, at a softer picture;
             1 for full sharpness.
-        preset: the x264 speed preset (``ultrafast`` .. ``veryslow``; faster presets take less CPU from the
-            planner for a somewhat larger file at the same quality); only used with ``libx264``.
+        preset: the x264 speed preset (``ultrafast`` .. ``veryslow``); the default ``ultrafast`` takes about
+            5 ms of CPU per 1280x720 frame against 12 ms for ``veryfast``, for a file about 3x larger (about
+            2 Mbit/s); only used with ``libx264``.
         title_s: how long the title card (world, options) is shown before the run [s]; 0: none.
         end_s: how long the end card (outcome, steps, path length) is shown after the run [s]; 0: none.
     """
@@ -87,7 +88,7 @@ class VideoConfig:
     overhead_zoom_m: float | None = None
     follow: FollowCameraConfig = FollowCameraConfig()
     render_scale: float = 0.5
-    preset: str = "veryfast"
+    preset: str = "ultrafast"
     title_s: float = 2.0
     end_s: float = 2.0
 
