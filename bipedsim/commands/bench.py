@@ -2,7 +2,8 @@
 
 After the named worlds the bench also runs the first of them repeated twice along x
 (:func:`bipedsim.world.tiling.repeat_along_x`), a building twice as long: its per-cycle figures should match
-the short building's, since every cycle plans only around the robot.
+the short building's, since every cycle plans only around the robot. The real-time factor is given against
+wall-clock time and against the process's CPU time.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import argparse
 import json
 import os
 import platform
+import time
 from typing import Any
 
 from bipedsim.commands.run import add_run_options, options_from_args
@@ -31,19 +33,22 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def _row(world: Any, options: Any) -> dict[str, Any]:
     from bipedsim.execution.executive import Executive
 
+    cpu0 = time.process_time()
     ex = Executive(world, options)
     try:
         r = ex.run()
     finally:
         ex.close()
+    cpu_s = time.process_time() - cpu0
     t = r.timing_ms
     return {"world": world.name, "reached_goal": r.reached_goal, "failure": r.failure, "steps": r.steps,
             "route_length_m": r.route_lengths_m[0] if r.route_lengths_m else None,
             "path_length_m": r.path_length_m, "sense_ms": t["sense"]["median"],
             "costtogo_ms": t["costtogo"]["median"], "footstep_ms": t["footstep"]["median"],
             "footstep_p95_ms": t["footstep"]["p95"], "cycle_ms": t["cycle"]["median"],
-            "wall_s": r.wall_time_s, "sim_s": r.sim_time_s,
-            "real_time_factor": round(r.sim_time_s / max(r.wall_time_s, 1e-9), 2)}
+            "wall_s": r.wall_time_s, "cpu_s": round(cpu_s, 3), "sim_s": r.sim_time_s,
+            "real_time_factor": round(r.sim_time_s / max(r.wall_time_s, 1e-9), 2),
+            "cpu_real_time_factor": round(r.sim_time_s / max(cpu_s, 1e-9), 2)}
 
 
 def main(args: argparse.Namespace) -> int:
@@ -61,10 +66,13 @@ def main(args: argparse.Namespace) -> int:
         return 0
     print(f"machine: {out['platform']}, {out['cpus']} CPUs (medians per cycle, ms)")
     print(f"{'world':<18}{'ok':<5}{'route':>7}{'steps':>6}{'sense':>8}{'ctg':>8}{'foot':>8}{'foot95':>8}"
-          f"{'cycle':>8}{'x real':>8}")
+          f"{'cycle':>8}{'x real':>8}{'x cpu':>8}")
     for row in rows:
         route = f"{row['route_length_m']:.0f}m" if row["route_length_m"] is not None else "-"
         print(f"{row['world']:<18}{'yes' if row['reached_goal'] else 'no':<5}{route:>7}{row['steps']:>6}"
               f"{row['sense_ms']:>8.1f}{row['costtogo_ms']:>8.1f}{row['footstep_ms']:>8.1f}"
-              f"{row['footstep_p95_ms']:>8.1f}{row['cycle_ms']:>8.1f}{row['real_time_factor']:>8.1f}")
+              f"{row['footstep_p95_ms']:>8.1f}{row['cycle_ms']:>8.1f}{row['real_time_factor']:>8.1f}"
+              f"{row['cpu_real_time_factor']:>8.1f}")
+    print("x real: simulated / wall-clock time; x cpu: simulated / this process's CPU time (what a machine shared "
+          "with other work still gives)")
     return 0
