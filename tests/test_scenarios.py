@@ -18,7 +18,7 @@ from bipedsim.experiments.scenario_results import COLUMNS
 from bipedsim.experiments.scenarios import ScenarioRun, run_scenarios, select_scenarios
 from bipedsim.experiments.sweep_engines import Outcome
 from bipedsim.experiments.sweep_spec import RunSpec
-from bipedsim.maps.movingai import read_movingai_map, read_scenarios
+from bipedsim.maps.movingai import Scenario, read_movingai_map, read_scenarios
 from bipedsim.maps.scenario_world import ScenarioMap
 
 # 8 x 6 cells: two rooms joined by a one-cell door in column 4 (rows 2), open to the right room's top.
@@ -80,10 +80,23 @@ def test_octile_lengths_match_the_benchmark_and_start_faces_the_path() -> None:
             assert smap.shortest_length_cells(sc) == pytest.approx(sc.optimal_length, abs=1e-6)
     rooms = ScenarioMap(read_movingai_map(d / "room-32-32-4.map"))
     sc = next(s for s in read_scenarios(d / "room-32-32-4-random-1.scen") if s.line == 10)
-    # start (6, 25) in a 3x3 room whose only door is at (4, 26): face the door (down-left), not the goal (up-right)
-    assert math.degrees(rooms.start_heading_rad(sc)) == pytest.approx(-135.0)
+    # start (6, 25) in a 3x3 room whose only door is at (4, 26): face the cell beyond the door, (3, 26), 3 moves
+    # down the path (world: 3 left, 1 down), not the goal (up-right)
+    door_rad = math.atan2(-1.0, -3.0)
+    assert rooms.start_heading_rad(sc) == pytest.approx(door_rad)
     world = rooms.world(sc)
-    assert world.start.yaw_rad == pytest.approx(math.radians(-135.0)) and world.start.position_xy == (6.5, 6.5)
+    assert world.start.yaw_rad == pytest.approx(door_rad) and world.start.position_xy == (6.5, 6.5)
+
+
+def test_start_heading_in_every_direction(files: tuple[Path, Path]) -> None:
+    """The heading follows the shortest path whichever way it leaves the start (the graph is symmetric)."""
+    _, amap = files
+    smap = ScenarioMap(read_movingai_map(amap))
+    for start, goal, expected_deg in (((6, 4), (1, 1), 135.0), ((1, 1), (3, 1), 0.0), ((3, 1), (1, 1), 180.0),
+                                      ((1, 4), (1, 1), 90.0), ((1, 1), (1, 4), -90.0)):
+        sc = Scenario(0, "small.map", (8, 6), start, goal, 0.0, 2)
+        heading = math.degrees(smap.start_heading_rad(sc))
+        assert heading == pytest.approx(expected_deg, abs=20.0), (start, goal, heading)
 
 
 @pytest.mark.parametrize(("edit", "words"), [

@@ -25,7 +25,7 @@ HEADING_LOOKAHEAD_CELLS = 3
 
 
 def octile_graph(blocked: np.ndarray) -> sp.csr_matrix:
-    """The free cells of ``blocked`` (h, w) bool as an undirected graph: (h*w, h*w), index ``row * w + col``.
+    """The free cells of ``blocked`` (h, w) bool as a symmetric graph: (h*w, h*w), index ``row * w + col``.
 
     Straight moves cost 1, diagonal moves sqrt(2) and need both orthogonal neighbours free (no corner cutting),
     the rule of the MovingAI scenarios' optimal lengths.
@@ -46,8 +46,9 @@ def octile_graph(blocked: np.ndarray) -> sp.csr_matrix:
         rows.append(index[a][ok])
         cols.append(index[b][ok])
         costs.append(np.full(int(ok.sum()), math.hypot(dx, dy)))
-    r, c = np.concatenate(rows), np.concatenate(cols)
-    return sp.csr_matrix((np.concatenate(costs), (r, c)), shape=(h * w, h * w))
+    r, c, cost = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
+    both = (np.concatenate([cost, cost]), (np.concatenate([r, c]), np.concatenate([c, r])))
+    return sp.csr_matrix(both, shape=(h * w, h * w))
 
 
 class ScenarioMap:
