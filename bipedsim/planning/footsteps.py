@@ -440,7 +440,7 @@ class FootstepPlanner:
         seeds = self._seed_array(model, seed, start)
 
         p = np.zeros(fs.N_PARAMS, np.float64)
-        p[fs.P_SUPPORT_TOL] = tcfg.support_tol_m
+        p[fs.P_SUPPORT_TOL] = model.support_tol_m
         p[fs.P_MIN_SUPPORT] = tcfg.min_support_fraction
         p[fs.P_MAX_UNKNOWN] = tcfg.max_unknown_fraction
         p[fs.P_W_SUPPORT] = tcfg.support_weight

@@ -10,7 +10,10 @@ Location cost (paper section 3.4, "location cost"), from the map cells whose cen
     * the foothold height ``z`` is the highest cell under the sole (the sole rests on it);
     * support = fraction of cells within ``support_tol_m`` of ``z``; below ``min_support_fraction`` ->
       infeasible (the sole would overhang an edge); this also bounds the slope under the sole to about
-      ``support_tol_m`` over the sole length;
+      ``support_tol_m`` over the sole length. On a map sensed with range noise the tolerance widens by
+      ``NOISE_SUPPORT_SIGMAS`` times the window's height standard deviation (a high quantile of the cells'
+      fused variances, :meth:`HeightMap.height_std_m`), so noisy flat floor is still flat; exact maps and the
+      ground truth have zero variance and keep ``support_tol_m``;
     * cost = ``support_weight * (1 - support) + roughness_weight * (z - mean height under the sole)``.
 
 Swing clearance: the swing foot's centre moves on the straight segment from its old to its new foothold; at
@@ -45,6 +48,13 @@ FH_BAD = np.int8(2)
 
 #: Height used for walls (SIDE cells) and, by default, unknown cells in the swing grid [m].
 WALL_HEIGHT_M = 1.0e6
+#: The support tolerance widens by this many standard deviations of the sensed heights.
+NOISE_SUPPORT_SIGMAS = 3.0
+
+
+def noise_support_tol_m(hm: HeightMap, config: TerrainConfig, box: tuple[int, int, int, int] | None = None) -> float:
+    """The support tolerance for the cells ``box`` of ``hm`` (see the module docstring) [m]."""
+    return config.support_tol_m + NOISE_SUPPORT_SIGMAS * hm.height_std_m(box)
 
 
 @dataclass(frozen=True)
@@ -252,6 +262,7 @@ class TerrainModel:
         fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
         fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m].
         fh_cost: (yaw_bins, nly, nlx) float32 location costs.
+        support_tol_m: support tolerance of this window, widened for sensing noise [m].
         key: what the model was built from (map identity, version, box); equal key -> reuse.
     """
 
@@ -268,6 +279,7 @@ class TerrainModel:
     fh_z: np.ndarray
     fh_cost: np.ndarray
     key: tuple[object, ...]
+    support_tol_m: float = 0.0
 
     @property
     def lattice_shape(self) -> tuple[int, int]:
@@ -334,7 +346,7 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
         box=clipped, origin_xy=(hm.origin_xy[0] + ix0 * c, hm.origin_xy[1] + iy0 * c), cell_size_m=c, k=k,
         heights=heights, state=state, swing=swing, fp_off=fp_off, fp_n=fp_n,
         fh_status=np.zeros(shape, np.int8), fh_z=np.zeros(shape, np.float32),
-        fh_cost=np.zeros(shape, np.float32), key=key)
+        fh_cost=np.zeros(shape, np.float32), key=key, support_tol_m=noise_support_tol_m(hm, config, clipped))
 
 
 def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
@@ -342,7 +354,7 @@ def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: 
     """Evaluate a sole centred in the map cell holding ``(x_m, y_m)`` at the yaw bin nearest ``yaw_rad``.
 
     Returns:
-        (feasible, z_m, location cost) exactly as the search computes them on the whole map.
+        (feasible, z_m, location cost) as the search computes them, with the whole map as the window.
     """
     c = hm.cell_size_m
     cx = int(math.floor((x_m - hm.origin_xy[0]) / c))
@@ -350,11 +362,11 @@ def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: 
     fp_off, fp_n = footprint_offsets(robot, config, c)
     ok, z, cost = eval_foothold(np.ascontiguousarray(hm.heights_m, dtype=np.float32),
                                 np.ascontiguousarray(hm.state, dtype=np.uint8), cx, cy,
-                                config.yaw_bin(yaw_rad), fp_off, fp_n, config.support_tol_m,
+                                config.yaw_bin(yaw_rad), fp_off, fp_n, noise_support_tol_m(hm, config),
                                 config.min_support_fraction, config.max_unknown_fraction,
                                 config.support_weight, config.roughness_weight)
     return bool(ok), float(z), float(cost)
 
 
 __all__ = ["SURFACE", "TerrainConfig", "TerrainModel", "build_terrain_model", "eval_foothold", "evaluate_pose",
-           "footprint_offsets", "swing_clear", "swing_grid"]
+           "footprint_offsets", "noise_support_tol_m", "swing_clear", "swing_grid"]

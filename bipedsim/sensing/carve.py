@@ -14,11 +14,13 @@ from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
 
 #: A ray must pass this far below a cell's stored height to carve it [m] (absorbs edge cells and noise).
 CARVE_MARGIN_M = 0.03
+#: ... plus this many standard deviations of the cell's height estimate (noisy sensing).
+CARVE_SIGMAS = 3.0
 
 
 @numba.njit(cache=True, nogil=True)
-def _carve(heights: np.ndarray, state: np.ndarray, x0: float, y0: float, cell: float, origins: np.ndarray,
-           points: np.ndarray, margin: float) -> int:
+def _carve(heights: np.ndarray, state: np.ndarray, variance: np.ndarray, x0: float, y0: float, cell: float,
+           origins: np.ndarray, points: np.ndarray, margin: float, sigmas: float) -> int:
     ny, nx = heights.shape
     step = 0.7 * cell
     carved = 0
@@ -38,9 +40,10 @@ def _carve(heights: np.ndarray, state: np.ndarray, x0: float, y0: float, cell: f
             iy = int(np.floor((oy + t * dy - y0) / cell))
             if ix < 0 or iy < 0 or ix >= nx or iy >= ny:
                 continue
-            if state[iy, ix] != 0 and heights[iy, ix] > oz + t * dz + margin:
+            if state[iy, ix] != 0 and heights[iy, ix] > oz + t * dz + margin + sigmas * np.sqrt(variance[iy, ix]):
                 state[iy, ix] = 0
                 heights[iy, ix] = 0.0
+                variance[iy, ix] = 0.0
                 carved += 1
     return carved
 
@@ -62,8 +65,8 @@ def carve_free_space(heightmap: HeightMap, origins_xyz: np.ndarray, points_xyz: 
     org = np.ascontiguousarray(np.broadcast_to(origins_xyz, pts.shape), dtype=np.float64)
     if len(pts) == 0:
         return 0
-    carved = _carve(heightmap.heights_m, heightmap.state, heightmap.origin_xy[0], heightmap.origin_xy[1],
-                    heightmap.cell_size_m, org, pts, margin_m)
+    carved = _carve(heightmap.heights_m, heightmap.state, heightmap.variance_m2, heightmap.origin_xy[0],
+                    heightmap.origin_xy[1], heightmap.cell_size_m, org, pts, margin_m, CARVE_SIGMAS)
     assert UNKNOWN == 0
     if carved:
         heightmap.version += 1

@@ -9,11 +9,18 @@ States:
     SIDE: only a near-vertical face was hit (a wall or tall box seen from the side); ``heights_m`` is a lower
         bound of the true height.
 
-Fusion rule (documented in the README): a scan touches the cells its hits fall in. In each touched cell
-the new height is the maximum of that scan's hits in the cell, and the state is SURFACE when the highest hit
-came from an upward-facing surface, SIDE otherwise. The latest scan wins: cells it does not touch keep
-what they had, and cells it touches are overwritten, so an obstacle that has gone is cleared once its
-cells are seen again.
+Fusion rule (documented in the README): a scan touches the cells its hits fall in. Each hit carries a height
+variance (zero for an exact sensor). In each touched cell the scan's estimate is the mean of its *upper cluster*:
+the hits within ``CLUSTER_SIGMAS`` standard deviations of the highest hit (with exact ranges, the highest hit
+itself, so a cell straddling an edge takes the upper surface); its variance is the cluster's mean variance over
+its size. The state is SURFACE when an upward-facing hit is in the upper cluster, SIDE otherwise (SIDE heights
+stay the highest hit: a lower bound). The scan's estimate then meets what the cell held:
+    * consistent (both SURFACE and within ``GATE_SIGMAS`` of their combined standard deviation): the
+      minimum-variance (inverse-variance weighted) mean of the two, with the reduced variance; repeated noisy
+      hits of the same floor converge on it;
+    * otherwise the latest scan wins: cells it touches are overwritten, so an obstacle that has gone is cleared
+      once its cells are seen again. Cells it does not touch keep what they had.
+With an exact sensor every variance is zero and this is "highest hit, latest scan wins".
 """
 
 from __future__ import annotations
@@ -26,6 +33,13 @@ UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
 SIDE = np.uint8(2)
 
+#: Hits within this many standard deviations of a cell's highest hit form its upper cluster.
+CLUSTER_SIGMAS = 3.0
+#: A scan's cell estimate within this many combined standard deviations of the stored one is fused with it.
+GATE_SIGMAS = 3.0
+#: Heights closer than this are equal [m] (exact sensors).
+HEIGHT_EPS_M = 1e-6
+
 
 @dataclass
 class HeightMap:
@@ -36,6 +50,7 @@ class HeightMap:
         cell_size_m: edge length of a cell [m].
         heights_m: (ny, nx) float32 heights above the floor [m]; 0 where unknown.
         state: (ny, nx) uint8, one of UNKNOWN, SURFACE, SIDE.
+        variance_m2: (ny, nx) float32 variance of each cell's height estimate [m^2]; 0 for exact sensing.
         version: incremented by every change, so consumers can cache per version.
         changed_box: (ix0, iy0, ix1, iy1) half-open cell box the last change touched, or None.
     """
@@ -46,6 +61,11 @@ class HeightMap:
     state: np.ndarray
     version: int = 0
     changed_box: tuple[int, int, int, int] | None = None
+    variance_m2: np.ndarray = None  # type: ignore[assignment]  # zeros when not given
+
+    def __post_init__(self) -> None:
+        if self.variance_m2 is None:
+            self.variance_m2 = np.zeros(self.heights_m.shape, np.float32)
 
     @classmethod
     def empty(cls, size_xy: tuple[float, float], cell_size_m: float,
@@ -78,7 +98,16 @@ class HeightMap:
 
     def copy(self) -> HeightMap:
         return HeightMap(self.origin_xy, self.cell_size_m, self.heights_m.copy(), self.state.copy(),
-                         self.version, self.changed_box)
+                         self.version, self.changed_box, self.variance_m2.copy())
+
+    def height_std_m(self, box: tuple[int, int, int, int] | None = None, quantile: float = 0.9) -> float:
+        """A high quantile of the height standard deviation over the SURFACE cells of ``box`` (0 if none) [m]."""
+        ny, nx = self.shape
+        ix0, iy0, ix1, iy1 = box if box is not None else (0, 0, nx, ny)
+        var = self.variance_m2[iy0:iy1, ix0:ix1][self.state[iy0:iy1, ix0:ix1] == SURFACE]
+        if len(var) == 0 or not var.any():
+            return 0.0
+        return float(np.sqrt(np.quantile(var, quantile)))
 
     def cell_index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2); may be out of range."""
@@ -105,13 +134,14 @@ class HeightMap:
         out[ok] = np.where(self.state[iy[ok], ix[ok]] == SURFACE, self.heights_m[iy[ok], ix[ok]], np.nan)
         return out
 
-    def fuse(self, points_xyz: np.ndarray, from_above: np.ndarray) -> int:
+    def fuse(self, points_xyz: np.ndarray, from_above: np.ndarray, variance_m2: np.ndarray | float = 0.0) -> int:
         """Fuse one scan's hits into the map (rule in the module docstring).
 
         Args:
             points_xyz: (n, 3) float hit points in the world frame; for side hits, already moved half a cell
                 into the surface so they fall in the cell behind the face.
             from_above: (n,) bool, True where the hit surface faces up.
+            variance_m2: (n,) float or scalar variance of each hit's height [m^2].
 
         Returns:
             number of cells the scan touched.
@@ -121,7 +151,8 @@ class HeightMap:
             return 0
         ix, iy = self.cell_index(pts[:, :2])
         ok = self.in_bounds(ix, iy)
-        ix, iy, z, up = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok]
+        var_all = np.broadcast_to(np.asarray(variance_m2, dtype=np.float64), (len(pts),))
+        ix, iy, z, up, var = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
         if len(ix) == 0:
             return 0
         ny, nx = self.shape
@@ -129,10 +160,28 @@ class HeightMap:
         cells, inverse = np.unique(flat, return_inverse=True)
         zmax = np.full(len(cells), -np.inf)
         np.maximum.at(zmax, inverse, z)
-        top = np.full(len(cells), -np.inf)
-        np.maximum.at(top, inverse, np.where(up, z, -np.inf))
-        state = np.where(top >= zmax - 1e-6, SURFACE, SIDE).astype(np.uint8)
-        self.heights_m.ravel()[cells] = np.maximum(zmax, 0.0).astype(np.float32)
+        # upper cluster: hits within CLUSTER_SIGMAS of the highest hit of their cell
+        var_max = np.zeros(len(cells))
+        np.maximum.at(var_max, inverse, var)
+        gate = CLUSTER_SIGMAS * np.sqrt(2.0 * var_max) + HEIGHT_EPS_M
+        upper = z >= (zmax - gate)[inverse]
+        n_up = np.bincount(inverse[upper], minlength=len(cells)).astype(np.float64)
+        z_new = np.bincount(inverse[upper], weights=z[upper], minlength=len(cells)) / n_up
+        var_new = np.bincount(inverse[upper], weights=var[upper], minlength=len(cells)) / (n_up * n_up)
+        top = np.bincount(inverse[upper & up], minlength=len(cells)) > 0
+        state = np.where(top, SURFACE, SIDE).astype(np.uint8)
+        z_new = np.where(top, z_new, zmax)  # a SIDE height stays a lower bound
+        # meet the stored estimate: min-variance fusion when consistent, otherwise the latest scan wins
+        z_old = self.heights_m.ravel()[cells].astype(np.float64)
+        var_old = self.variance_m2.ravel()[cells].astype(np.float64)
+        var_sum = var_old + var_new
+        fuse = ((self.state.ravel()[cells] == SURFACE) & top & (var_sum > 0)
+                & (np.abs(z_new - z_old) <= GATE_SIGMAS * np.sqrt(var_sum) + HEIGHT_EPS_M))
+        safe = np.where(fuse, var_sum, 1.0)
+        z_out = np.where(fuse, (z_old * var_new + z_new * var_old) / safe, z_new)
+        var_out = np.where(fuse, var_old * var_new / safe, var_new)
+        self.heights_m.ravel()[cells] = np.maximum(z_out, 0.0).astype(np.float32)
+        self.variance_m2.ravel()[cells] = var_out.astype(np.float32)
         self.state.ravel()[cells] = state
         cy, cx = np.divmod(cells, nx)
         self.version += 1
@@ -146,8 +195,9 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
 
     Rays a degree apart land a few centimetres apart a couple of metres away, so a 2 cm map has holes between
     hits even on open floor. A hole is filled only when at least ``min_neighbours`` of its 8 neighbours are
-    SURFACE and their heights agree within ``flat_tol_m``; it takes their mean. Holes at height edges stay
-    UNKNOWN. Each pass fills holes one cell deep.
+    SURFACE and their heights agree within ``flat_tol_m`` widened by ``CLUSTER_SIGMAS`` of their largest height
+    standard deviation (noisy floor is still flat); it takes their mean and mean variance. Holes at height
+    edges stay UNKNOWN. Each pass fills holes one cell deep.
 
     Args:
         hm: the map, updated in place.
@@ -166,6 +216,8 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
         return 0
     h = hm.heights_m[iy0:iy1, ix0:ix1]
     s = hm.state[iy0:iy1, ix0:ix1]
+    var = hm.variance_m2[iy0:iy1, ix0:ix1]
+    noisy = bool(var.any())
     kernel = np.ones((3, 3), bool)
     kernel[1, 1] = False
     filled = 0
@@ -176,10 +228,18 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
         lo = ndimage.minimum_filter(np.where(known, h, np.inf), footprint=kernel, mode="constant", cval=np.inf)
         total = ndimage.convolve(np.where(known, h, 0.0).astype(np.float64), kernel.astype(np.float64),
                                  mode="constant")
-        hole = (s == UNKNOWN) & (n >= min_neighbours) & (hi - lo <= flat_tol_m)
+        tol: np.ndarray | float = flat_tol_m
+        if noisy:
+            var_hi = ndimage.maximum_filter(np.where(known, var, 0.0), footprint=kernel, mode="constant")
+            tol = flat_tol_m + CLUSTER_SIGMAS * np.sqrt(var_hi)
+        hole = (s == UNKNOWN) & (n >= min_neighbours) & (hi - lo <= tol)
         if not hole.any():
             break
         h[hole] = (total[hole] / n[hole]).astype(np.float32)
+        if noisy:
+            var_total = ndimage.convolve(np.where(known, var, 0.0).astype(np.float64), kernel.astype(np.float64),
+                                         mode="constant")
+            var[hole] = (var_total[hole] / n[hole]).astype(np.float32)
         s[hole] = SURFACE
         filled += int(hole.sum())
     if filled:

@@ -13,6 +13,8 @@ from bipedsim.sensing.rays import cast_rays
 
 #: Hits whose surface normal has at least this z component count as seen from above.
 UP_NORMAL_Z = 0.7
+#: Side hits move this many range-noise standard deviations further into the face they hit.
+SIDE_PUSH_SIGMAS = 2.0
 
 
 @dataclass(frozen=True)
@@ -74,12 +76,22 @@ class Scan:
         points_xyz: (m, 3) float hit points of the rays that returned [m].
         from_above: (m,) bool, True where the hit surface faces up.
         rays_cast: number of rays cast (hits or not).
+        range_std_m: standard deviation of the range noise of every hit [m] (0 = exact).
     """
 
     origin_xyz: np.ndarray
     points_xyz: np.ndarray
     from_above: np.ndarray
     rays_cast: int
+    range_std_m: float = 0.0
+
+    def height_variance_m2(self) -> np.ndarray:
+        """(m,) variance of each hit's height [m^2]: the range noise projected on the ray's vertical part."""
+        if self.range_std_m <= 0 or len(self.points_xyz) == 0:
+            return np.zeros(len(self.points_xyz))
+        d = self.points_xyz - self.origin_xyz
+        dz = d[:, 2] / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+        return (self.range_std_m * dz) ** 2
 
 
 class RaycastSensor:
@@ -129,7 +141,8 @@ class RaycastSensor:
         pts = origin + dirs[keep] * dist[keep, None]
         normal = hits.normal[keep]
         up = normal[:, 2] >= UP_NORMAL_Z
-        return Scan(origin_xyz=origin, points_xyz=pts, from_above=up, rays_cast=len(dirs))
+        return Scan(origin_xyz=origin, points_xyz=pts, from_above=up, rays_cast=len(dirs),
+                    range_std_m=c.noise_std_m)
 
     def sense_into(self, heightmap: HeightMap, x_m: float, y_m: float, yaw_rad: float,
                    ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> Scan:
@@ -143,8 +156,10 @@ def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: 
     """Fuse ``scan`` into ``heightmap``.
 
     With ``carve``, cells that rays flew beneath are cleared first (see :mod:`bipedsim.sensing.carve`); then
-    side hits move half a cell away from the sensor, into the face, and all hits are fused; with
-    ``fill_holes``, sampling holes amid flat known floor are filled (:func:`fill_small_holes`).
+    side hits move half a cell away from the sensor, into the face (plus ``SIDE_PUSH_SIGMAS`` of the range
+    noise, so a noisy hit short of a face does not mark the floor in front of it), and all hits are fused with
+    their height variances; with ``fill_holes``, sampling holes amid flat known floor are filled
+    (:func:`fill_small_holes`).
     """
     if carve:
         carve_free_space(heightmap, scan.origin_xyz, scan.points_xyz)
@@ -153,8 +168,9 @@ def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: 
     if side.any():
         d = pts[side, :2] - scan.origin_xyz[:2]
         norm = np.linalg.norm(d, axis=1, keepdims=True)
-        pts[side, :2] += d / np.maximum(norm, 1e-9) * (0.5 * heightmap.cell_size_m)
-    touched = heightmap.fuse(pts, scan.from_above)
+        push_m = 0.5 * heightmap.cell_size_m + SIDE_PUSH_SIGMAS * scan.range_std_m
+        pts[side, :2] += d / np.maximum(norm, 1e-9) * push_m
+    touched = heightmap.fuse(pts, scan.from_above, scan.height_variance_m2())
     if fill_holes and heightmap.changed_box is not None:
         fill_small_holes(heightmap, heightmap.changed_box)
     return touched
