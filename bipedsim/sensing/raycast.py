@@ -10,11 +10,14 @@ import numpy as np
 from bipedsim.sensing.carve import carve_free_space
 from bipedsim.sensing.heightmap import HeightMap, fill_small_holes
 from bipedsim.sensing.rays import cast_rays
+from bipedsim.sensing.sparse_fill import fill_sparse_holes
 
 #: Hits whose surface normal has at least this z component count as seen from above.
 UP_NORMAL_Z = 0.7
 #: Side hits move this many range-noise standard deviations further into the face they hit.
 SIDE_PUSH_SIGMAS = 2.0
+#: Automatic gap-filling radius, in ray spacings at the sensor height.
+GAP_FILL_SPACINGS = 1.5
 
 
 @dataclass(frozen=True)
@@ -31,6 +34,9 @@ class SensorConfig:
         range_m: maximum ray length [m].
         noise_std_m: standard deviation of Gaussian range noise [m] (0 = exact).
         dropout: probability that a ray returns nothing.
+        gap_fill_radius_m: half-size of the square searched for hits around a gap between sparse rays on flat
+            floor (:mod:`bipedsim.sensing.sparse_fill`) [m]; None = ``GAP_FILL_SPACINGS`` ray spacings at the
+            sensor height, used from two map cells up (finer sensing leaves only one-cell holes); 0 = off.
         num_threads: PyBullet raycast threads (0 = all cores).
     """
 
@@ -43,6 +49,7 @@ class SensorConfig:
     range_m: float = 4.0
     noise_std_m: float = 0.0
     dropout: float = 0.0
+    gap_fill_radius_m: float | None = None
     num_threads: int = 0
 
     def __post_init__(self) -> None:
@@ -55,6 +62,15 @@ class SensorConfig:
             raise OptionsError(f"sensor.noise_std_m must not be negative, got {self.noise_std_m}")
         if not 0.0 <= self.dropout < 1.0:
             raise OptionsError(f"sensor.dropout must be in [0, 1), got {self.dropout}")
+        if self.gap_fill_radius_m is not None and self.gap_fill_radius_m < 0:
+            raise OptionsError(f"sensor.gap_fill_radius_m must not be negative, got {self.gap_fill_radius_m}")
+
+    def gap_fill_radius_for(self, cell_size_m: float) -> float:
+        """The gap-filling radius on a map of ``cell_size_m`` cells [m] (0: off)."""
+        if self.gap_fill_radius_m is not None:
+            return self.gap_fill_radius_m
+        radius_m = GAP_FILL_SPACINGS * self.resolution_rad * self.height_m
+        return radius_m if radius_m >= 2.0 * cell_size_m else 0.0
 
     def directions_in_sensor(self) -> np.ndarray:
         """Unit ray directions (n, 3) float in the sensor frame (x ahead, z up)."""
@@ -148,18 +164,20 @@ class RaycastSensor:
                    ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> Scan:
         """Scan and fuse the hits into ``heightmap``; side hits are pushed half a cell into the face."""
         scan = self.scan(x_m, y_m, yaw_rad, ground_z_m, rng)
-        fuse_scan(heightmap, scan)
+        fuse_scan(heightmap, scan, gap_fill_radius_m=self.config.gap_fill_radius_for(heightmap.cell_size_m))
         return scan
 
 
-def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True) -> int:
+def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True,
+              gap_fill_radius_m: float = 0.0) -> int:
     """Fuse ``scan`` into ``heightmap``.
 
     With ``carve``, cells that rays flew beneath are cleared first (see :mod:`bipedsim.sensing.carve`); then
     side hits move half a cell away from the sensor, into the face (plus ``SIDE_PUSH_SIGMAS`` of the range
     noise, so a noisy hit short of a face does not mark the floor in front of it), and all hits are fused with
     their height variances; with ``fill_holes``, sampling holes amid flat known floor are filled
-    (:func:`fill_small_holes`).
+    (:func:`fill_small_holes`) and, with ``gap_fill_radius_m`` > 0, so are wider gaps between sparse rays
+    (:func:`bipedsim.sensing.sparse_fill.fill_sparse_holes`).
     """
     if carve:
         carve_free_space(heightmap, scan.origin_xyz, scan.points_xyz)
@@ -172,5 +190,8 @@ def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: 
         pts[side, :2] += d / np.maximum(norm, 1e-9) * push_m
     touched = heightmap.fuse(pts, scan.from_above, scan.height_variance_m2())
     if fill_holes and heightmap.changed_box is not None:
-        fill_small_holes(heightmap, heightmap.changed_box)
+        box = heightmap.changed_box
+        fill_small_holes(heightmap, box)
+        if gap_fill_radius_m > 0:
+            fill_sparse_holes(heightmap, gap_fill_radius_m, box)
     return touched
