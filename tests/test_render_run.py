@@ -165,3 +165,18 @@ def test_interrupted_video_run_leaves_a_playable_mp4(tmp_path: Path) -> None:
     assert report["failure"] == "interrupted"
     frames = read(out / "run.mp4")
     assert len(frames) >= 2 * FPS + FRAMES_PER_STEP
+
+
+def test_render_an_older_report_without_the_video_fields(short_run: Path, tmp_path: Path) -> None:
+    report = json.loads((short_run / "report.json").read_text())
+    for key in ("world_path", "route_waypoints_xy"):
+        report.pop(key)
+    for c in report["cycles"]:
+        c.pop("swing_lift_m")
+    (tmp_path / "report.json").write_text(json.dumps(report))
+    out = tmp_path / "old.mp4"
+    assert main(["render", str(tmp_path), "--out", str(out), "--renderer", "tiny", "--size", "160x128",
+                 "--fps", str(FPS), "--frames-per-step", str(FRAMES_PER_STEP)]) == 0
+    old, live = read(out), read(short_run / "run.mp4")
+    assert len(old) == len(live)
+    assert float(np.mean([mean_abs_diff(a, b) for a, b in zip(old, live, strict=True)])) < 5.0
