@@ -115,3 +115,41 @@ def test_gui_run_under_xvfb_writes_the_report(xvfb_display: str, tmp_path: Path)
     report = json.loads((out / "report.json").read_text())
     assert report["steps"] == 3 and report["failure"] == "max_steps"
     assert "Traceback" not in res.stderr
+
+
+def test_q_in_the_window_quits_and_writes_the_report(xvfb_display: str, tmp_path: Path) -> None:
+    xdotool = shutil.which("xdotool")
+    if xdotool is None:
+        pytest.skip("xdotool is not installed")
+    env = {**os.environ, "DISPLAY": xvfb_display, "LIBGL_ALWAYS_SOFTWARE": "1"}
+    out = tmp_path / "live"
+    proc = subprocess.Popen([sys.executable, "-m", "bipedsim", "run", "blocked_hallway", "--gui", "--out", str(out),
+                             "--budget-expansions", "5000"], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        window = ""
+        deadline = time.monotonic() + 120
+        while not window and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.5)
+            found = subprocess.run([xdotool, "search", "--name", "Bullet"], env=env, capture_output=True, text=True)
+            window = found.stdout.split()[0] if found.stdout.split() else ""
+        assert window, "the window did not appear"
+        time.sleep(3.0)  # walking by now
+        # no window manager: keys go to the window under the pointer
+        subprocess.run([xdotool, "mousemove", "--window", window, "200", "200"], env=env, check=True, timeout=30)
+        subprocess.run([xdotool, "windowfocus", "--sync", window], env=env, check=True, timeout=30)
+        for _ in range(20):  # a press is seen only while the window draws (during a step)
+            subprocess.run([xdotool, "key", "--delay", "200", "q"], env=env, check=True, timeout=30)
+            try:
+                proc.wait(timeout=3.0)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 1, err
+    report = json.loads((out / "report.json").read_text())
+    assert report["failure"] == "quit"
+    assert report["steps"] < 100
