@@ -138,7 +138,7 @@ def test_q_in_the_window_quits_and_writes_the_report(xvfb_display: str, tmp_path
         # no window manager: keys go to the window under the pointer
         subprocess.run([xdotool, "mousemove", "--window", window, "200", "200"], env=env, check=True, timeout=30)
         subprocess.run([xdotool, "windowfocus", "--sync", window], env=env, check=True, timeout=30)
-        for _ in range(20):  # a press is seen only while the window draws (during a step)
+        for _ in range(20):  # until the run ends (one press was not always seen)
             subprocess.run([xdotool, "key", "--delay", "200", "q"], env=env, check=True, timeout=30)
             try:
                 proc.wait(timeout=3.0)
