@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import logging
 from pathlib import Path
 
@@ -21,11 +20,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
-    p.add_argument("--render-scale", type=float, default=None, metavar="F",
-                   help="render at this fraction of the frame size and scale up (default 0.5; 1 = sharp, slower)")
+    p.add_argument("--render-scale", type=float, default=0.5, metavar="F",
+                   help="render at this fraction of the frame size and scale up (1 = sharp, slower)")
     p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")
-    p.add_argument("--frames-per-step", type=positive_int, default=None,
-                   help="video frames per footstep (default: as bipedsim run)")
+    p.add_argument("--frames-per-step", type=positive_int, default=4, help="video frames per footstep")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -36,11 +34,8 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.render.video import VideoConfig, VideoRecorder, write_video_info
 
     width, height = parse_frame_size(args.size)
-    config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera, renderer=args.renderer)
-    if args.frames_per_step is not None:
-        config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
-    if args.render_scale is not None:
-        config = dataclasses.replace(config, render_scale=args.render_scale)
+    config = VideoConfig(width=width, height=height, fps=args.fps, camera=args.camera, renderer=args.renderer,
+                         frames_per_step=args.frames_per_step, render_scale=args.render_scale)
     run = RecordedRun.load(args.run_dir)
     out = Path(args.out) if args.out else run.path.parent / "render.mp4"
     client = connect()

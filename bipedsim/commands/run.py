@@ -45,8 +45,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
     p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
     p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
-    p.add_argument("--render-scale", type=float, default=None, metavar="F",
-                   help="render at this fraction of the frame size and scale up (default 0.5; 1 = sharp, slower)")
+    p.add_argument("--render-scale", type=float, default=0.5, metavar="F",
+                   help="render at this fraction of the frame size and scale up (1 = sharp, slower)")
     p.add_argument("--fps", type=int, default=30, help="video frames per second")
     p.add_argument("--frames-per-step", type=int, default=None,
                    help="frames per footstep (default: 4 in the video, 12 in the live window)")
@@ -120,8 +120,7 @@ def main(args: argparse.Namespace) -> int:
                              renderer=args.renderer)
         if args.frames_per_step is not None:
             config = dataclasses.replace(config, frames_per_step=args.frames_per_step)
-        if args.render_scale is not None:
-            config = dataclasses.replace(config, render_scale=args.render_scale)
+        config = dataclasses.replace(config, render_scale=args.render_scale)
         bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
         video = BackgroundVideo(world, config, directory / "run.mp4", bounds)  # renders in a second process
     ex = Executive(world, options, frames_per_step=frames, observers=observers)
