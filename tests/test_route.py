@@ -80,7 +80,9 @@ def test_office_route_uses_the_hallway_and_ends_at_goal() -> None:
     r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
     assert isinstance(r, Route)
     assert r.vertices[0] == START and r.vertices[-1] == GOAL
-    assert "cross" in r.vertices and "hall_e" in r.vertices
+    assert "cross" in r.vertices
+    vis = WallVisibility.from_world(world)
+    assert all(vis.visible(a, b) for a, b in zip(r.waypoints_xy[:-1], r.waypoints_xy[1:], strict=True))
     assert r.waypoints_xy.shape == (len(r.vertices), 2)
     seg = np.linalg.norm(np.diff(r.waypoints_xy, axis=0), axis=1).sum()
     assert r.length_m == pytest.approx(seg)
@@ -121,14 +123,14 @@ def test_blocking_replans_around_and_expiry_allows_a_retry() -> None:
     assert blocked.blocked_at_s == 12.0 and blocked.expires_at_s == 42.0 and blocked.reason == "no progress"
     second = planner.plan(stuck, goal, now_s=12.0)
     assert isinstance(second, Route)
-    assert "w0" in second.vertices and "e0" in second.vertices  # around by the south hall
+    assert "m0" in second.vertices and "e0" in second.vertices  # around by the south hall
     line = shapely.LineString(second.waypoints_xy)
     assert not line.intersects(shapely.box(10.5, 10.1, 13.0, 11.9))
     assert second.length_m > 40.0
     assert planner.retries == ()
     # still blocked before expiry
     again = planner.plan(stuck, goal, now_s=30.0)
-    assert isinstance(again, Route) and "w0" in again.vertices
+    assert isinstance(again, Route) and "m0" in again.vertices
     # after expiry the short hall is tried again and the retry is recorded
     assert planner.blocked_edges(42.0) == []
     later = planner.plan(stuck, goal, now_s=42.0)

@@ -1,9 +1,13 @@
 """The top tier: routes over the floor-plan graph, start/goal linking, blocked edges and their expiry.
 
 The paper (section 3.1) links start and goal to their nearest graph vertex and searches the graph; its only
-errors with sparse graphs came from that linking. Here each is linked by default to its ``k_link`` nearest
-vertices in line of sight on the floor plan (walls only) with straight-line costs, and the search chooses;
-when none is visible the nearest vertex is used. ``linking="nearest"`` keeps the paper's rule.
+errors with sparse graphs came from that linking. Here each is linked by default (``linking="geodesic"``) to
+its ``k_link`` nearest vertices along the free floor of the floor plan (walls only,
+:mod:`bipedsim.planning.floor_geodesic`): a link's cost is the length of that path and its corner waypoints
+(named ``start.1``, ``start.2``, ... and ``goal.1``, ...) become route vertices, so subgoals lead through the
+doors of a room that sees no vertex. ``linking="los"`` links to the ``k_link`` nearest vertices in line of
+sight with straight-line costs and falls back to the nearest vertex, through walls, when none is visible;
+``linking="nearest"`` keeps the paper's rule.
 
 When the lower tiers cannot get along an edge, the caller blocks it (:meth:`RoutePlanner.block_edge`) and
 plans again from where the robot stands. A block may expire after ``expiry_s`` (the paper cannot tell a
@@ -25,6 +29,7 @@ import numpy as np
 import shapely
 
 from bipedsim.errors import OptionsError
+from bipedsim.planning.floor_geodesic import FloorGeodesics
 from bipedsim.planning.visibility import WallVisibility
 from bipedsim.world.spec import GraphSpec, World
 
@@ -33,7 +38,7 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-LinkingMethod = Literal["los", "nearest"]
+LinkingMethod = Literal["geodesic", "los", "nearest"]
 
 #: Names of the pseudo-vertices a route starts and ends at. Graph vertices may not use them.
 START = "start"
@@ -41,22 +46,31 @@ GOAL = "goal"
 PSEUDO_VERTICES = (START, GOAL)
 
 
+def link_owner(name: str) -> str | None:
+    """``start``/``goal`` for a pseudo-vertex or one of its link waypoints (``start.2``), else None."""
+    head, _, tail = name.partition(".")
+    if head in PSEUDO_VERTICES and (not tail or tail.isdigit()):
+        return head
+    return None
+
+
 @dataclass(frozen=True)
 class RouteConfig:
     """Settings of the route planner.
 
     Attributes:
-        linking: ``los`` (k nearest vertices in line of sight, fall back to the nearest) or ``nearest``
-            (the paper: the single nearest vertex, walls ignored).
-        k_link: how many visible vertices start and goal are each linked to (``los`` only).
+        linking: ``geodesic`` (the k nearest vertices along the free floor, through doors), ``los`` (k nearest
+            vertices in line of sight, fall back to the nearest) or ``nearest`` (the paper: the single nearest
+            vertex, walls ignored).
+        k_link: how many vertices start and goal are each linked to (``geodesic`` and ``los``).
         expiry_s: a blocked edge may be used again this long after it was blocked [s]; None: never.
-        direct_link: with ``los``, also link start straight to goal when they see each other.
+        direct_link: with ``geodesic`` or ``los``, also link start straight to goal when they see each other.
         block_stretch_m: a block made with the robot's position also blocks the stretch of floor ahead of it
             along the edge, this long [m]: later start/goal links and graph edges across it are not used.
         block_width_m: full width of that blocked stretch [m].
     """
 
-    linking: LinkingMethod = "los"
+    linking: LinkingMethod = "geodesic"
     k_link: int = 3
     expiry_s: float | None = None
     direct_link: bool = True
@@ -64,8 +78,8 @@ class RouteConfig:
     block_width_m: float = 0.8
 
     def __post_init__(self) -> None:
-        if self.linking not in ("los", "nearest"):
-            raise OptionsError(f"route linking must be 'los' or 'nearest', got {self.linking!r}")
+        if self.linking not in ("geodesic", "los", "nearest"):
+            raise OptionsError(f"route linking must be 'geodesic', 'los' or 'nearest', got {self.linking!r}")
         if self.k_link < 1:
             raise OptionsError(f"route k_link must be at least 1, got {self.k_link}")
         if self.expiry_s is not None and not (self.expiry_s > 0 and math.isfinite(self.expiry_s)):
@@ -138,8 +152,8 @@ class RouteGraph:
     """
 
     def __init__(self, graph: nx.Graph, generated: bool = False) -> None:
-        for name in PSEUDO_VERTICES:
-            if name in graph:
+        for name in graph.nodes:
+            if link_owner(str(name)) is not None:
                 raise OptionsError(f"a graph vertex may not be named {name!r} (reserved for routes)")
         self.graph = graph
         self.generated = generated
@@ -339,6 +353,15 @@ class RoutePlanner:
         self._retries: list[EdgeRetry] = []
         self._last_start_xy: tuple[float, float] | None = None
         self._last_goal_xy: tuple[float, float] | None = None
+        self._link_xy: dict[str, tuple[float, float]] = {}
+        self._geodesics: FloorGeodesics | None = None
+
+    @property
+    def geodesics(self) -> FloorGeodesics:
+        """Paths along the free floor (built on first use)."""
+        if self._geodesics is None:
+            self._geodesics = FloorGeodesics(self.world)
+        return self._geodesics
 
     # ----- blocked edges -------------------------------------------------------------------------------
 
@@ -347,6 +370,8 @@ class RoutePlanner:
             return self._last_start_xy
         if name == GOAL:
             return self._last_goal_xy
+        if name in self._link_xy:
+            return self._link_xy[name]
         return self.graph.position(name) if name in self.graph.graph else None
 
     def block_edge(self, u: str, v: str, now_s: float, reason: str = "",
@@ -356,14 +381,17 @@ class RoutePlanner:
         With ``at_xy`` (where the robot stands, heading from ``u`` towards ``v``) the stretch of floor ahead
         of it along the edge (``config.block_stretch_m``) is blocked too: later start/goal links and graph
         edges across it are not used. An edge to a pseudo-vertex (``start``/``goal``) is blocked only that
-        way; without ``at_xy`` it is taken from the last plan's start. Blocking again refreshes the block.
+        way; without ``at_xy`` it is taken from the last plan's start. So is an edge to a link waypoint of the
+        last plan (``start.1``). Blocking again refreshes the block.
 
         Raises:
             ValueError: the edge is neither a graph edge nor an edge to a pseudo-vertex, or a pseudo-vertex
                 edge is blocked before any plan.
         """
-        pseudo = u in PSEUDO_VERTICES or v in PSEUDO_VERTICES
+        pseudo = link_owner(u) is not None or link_owner(v) is not None
         for name in (u, v):
+            if name in self._link_xy:
+                continue
             if name not in PSEUDO_VERTICES and name not in self.graph.graph:
                 raise ValueError(f"cannot block ({u}, {v}): {name!r} is not a graph vertex")
         if not pseudo and not self.graph.has_edge(u, v):
@@ -422,7 +450,7 @@ class RoutePlanner:
         g_xy = (float(goal_xy[0]), float(goal_xy[1]))
         self._last_start_xy, self._last_goal_xy = s_xy, g_xy
         active = self.blocked_edges(now_s)
-        active_keys = {b.key for b in active if b.u not in PSEUDO_VERTICES and b.v not in PSEUDO_VERTICES}
+        active_keys = {b.key for b in active if link_owner(b.u) is None and link_owner(b.v) is None}
         regions = [r for r in (self._region(b) for b in active) if r is not None]
         base = self.graph.graph
         if base.number_of_nodes() == 0:
@@ -439,11 +467,10 @@ class RoutePlanner:
         h.add_edges_from(kept)
         h.add_node(START, xy=s_xy)
         h.add_node(GOAL, xy=g_xy)
-        for name, dist in self._links(s_xy, regions):
-            h.add_edge(START, name, length_m=dist)
-        for name, dist in self._links(g_xy, regions):
-            h.add_edge(GOAL, name, length_m=dist)
-        if (self.config.linking == "los" and self.config.direct_link and self.visibility.visible(s_xy, g_xy)
+        for end, end_xy in ((START, s_xy), (GOAL, g_xy)):
+            for name, dist, via in self._links(end_xy, regions, active):
+                h.add_edge(end, name, length_m=dist, via_xy=via, via_from=end)
+        if (self.config.linking != "nearest" and self.config.direct_link and self.visibility.visible(s_xy, g_xy)
                 and not _crosses(s_xy, g_xy, regions)):
             h.add_edge(START, GOAL, length_m=math.dist(s_xy, g_xy))
 
@@ -457,15 +484,41 @@ class RoutePlanner:
                 "start and goal lie in parts of the route graph that do not connect"
             log.info("no route from %s to %s at %.1f s: %s", s_xy, g_xy, now_s, reason)
             return NoRoute(tuple(active), reason, s_xy, g_xy)
-        names = tuple(str(n) for n in path)
-        pts = np.array([h.nodes[n]["xy"] for n in names], dtype=float)
-        length = float(sum(h.edges[a, b]["length_m"] for a, b in zip(names[:-1], names[1:], strict=True)))
+        length = float(sum(h.edges[a, b]["length_m"] for a, b in zip(path[:-1], path[1:], strict=True)))
+        names, pts = self._expand_links(h, [str(n) for n in path])
         self._record_retries(names, pts, now_s)
         log.debug("route %s (%.2f m)", " -> ".join(names), length)
         return Route(names, pts, length, float(now_s))
 
-    def _links(self, xy: tuple[float, float], regions: list[shapely.Geometry]) -> list[tuple[str, float]]:
-        """The vertices ``xy`` is linked to, with straight-line lengths [m].
+    def _expand_links(self, h: nx.Graph, path: list[str]) -> tuple[tuple[str, ...], np.ndarray]:
+        """Route vertex names and (n, 2) positions [m], the corner waypoints of floor links inserted."""
+        names: list[str] = [path[0]]
+        pts: list[tuple[float, float]] = [h.nodes[path[0]]["xy"]]
+        self._link_xy = {}
+        for a, b in zip(path[:-1], path[1:], strict=True):
+            data = h.edges[a, b]
+            via = data.get("via_xy")
+            if via is not None and len(via):
+                owner = str(data["via_from"])
+                labelled = [(f"{owner}.{k + 1}", (float(x), float(y))) for k, (x, y) in enumerate(via)]
+                if a != owner:
+                    labelled.reverse()
+                for name, xy in labelled:
+                    names.append(name)
+                    pts.append(xy)
+                    self._link_xy[name] = xy
+            names.append(b)
+            pts.append(h.nodes[b]["xy"])
+        return tuple(names), np.array(pts, dtype=float)
+
+    def _links(self, xy: tuple[float, float], regions: list[shapely.Geometry], active: Sequence[BlockedEdge] = ()
+               ) -> list[tuple[str, float, np.ndarray | None]]:
+        """The vertices ``xy`` is linked to, with link lengths [m] and corner waypoints ((m, 2) [m] or None).
+
+        ``geodesic``: the ``k_link`` nearest vertices along the free floor avoiding the blocked stretches of
+        ``active`` (each closed across its whole passage, :meth:`FloorGeodesics.gate`), with
+        the floor paths' lengths and corners (waypoints from ``xy`` towards the vertex). When the floor reaches
+        no vertex (a closed room, or one closed by blocks), the ``los`` rule below applies.
 
         ``los``: the ``k_link`` nearest vertices in line of sight whose link crosses no blocked stretch. The
         nearest vertex regardless of walls is the fallback only when no vertex at all is in sight: when some
@@ -474,23 +527,30 @@ class RoutePlanner:
         """
         names = list(self.graph.names)
         pts = self.graph.positions_xy()
+        if self.config.linking == "geodesic":
+            gates = [self.geodesics.gate(b.stretch_xy, self.config.block_width_m) for b in active
+                     if b.stretch_xy is not None]
+            found = self.geodesics.paths(xy, pts, self.config.k_link, gates)
+            if found:
+                return [(names[i], p.length_m, p.via_xy) for i, p in found]
+            log.info("no vertex reachable along the floor from (%.2f, %.2f): line-of-sight linking", *xy)
         dist = np.hypot(pts[:, 0] - xy[0], pts[:, 1] - xy[1])
         order = [int(i) for i in np.argsort(dist, kind="stable")]
         clear = [i for i in order if not _crosses(xy, (pts[i, 0], pts[i, 1]), regions)]
         clear_set = set(clear)
         if not clear:
             return []
-        nearest = [(names[clear[0]], float(dist[clear[0]]))]
+        nearest: list[tuple[str, float, np.ndarray | None]] = [(names[clear[0]], float(dist[clear[0]]), None)]
         if self.config.linking == "nearest":
             return nearest
-        visible: list[tuple[str, float]] = []
+        visible: list[tuple[str, float, np.ndarray | None]] = []
         any_visible = False
         for i in order:
             if not self.visibility.visible(xy, pts[i]):
                 continue
             any_visible = True
             if i in clear_set:
-                visible.append((names[i], float(dist[i])))
+                visible.append((names[i], float(dist[i]), None))
                 if len(visible) >= self.config.k_link:
                     break
         return visible if any_visible else nearest

@@ -1,0 +1,202 @@
+"""Shortest paths along the free floor of the floor plan (walls only), for linking start and goal to the graph.
+
+The floor plan is rasterised (:class:`~bipedsim.planning.graph_auto.OccupancyRaster`) and an exact 8-connected
+Dijkstra (:func:`~bipedsim.planning.grid_dijkstra.dijkstra_grid`) runs from the point. Cells closer to a wall
+than ``clearance_m`` cost more per metre, so paths keep to the middle of doors and away from wall corners. A
+path is traced back down the distance field and shortened by string pulling against the walls, so a link into
+a room that sees no vertex runs through its door with a few corner waypoints instead of straight through a wall.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from scipy import ndimage
+
+from bipedsim.planning.graph_auto import OccupancyRaster
+from bipedsim.planning.grid_dijkstra import dijkstra_grid
+from bipedsim.planning.visibility import WallVisibility
+from bipedsim.world.spec import World
+
+# 8-neighbourhood (dy, dx); the first four are the straight moves.
+_MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
+
+
+@dataclass(frozen=True, eq=False)
+class FloorPath:
+    """A path along the free floor.
+
+    Attributes:
+        points_xy: (n, 2) float64 polyline from the source point to the target, both included [m].
+        length_m: length of the polyline [m].
+    """
+
+    points_xy: np.ndarray
+    length_m: float
+
+    @property
+    def via_xy(self) -> np.ndarray:
+        """(n - 2, 2) float64 the corner waypoints between source and target [m]."""
+        return self.points_xy[1:-1]
+
+
+class FloorGeodesics:
+    """Geodesic distances and paths over the walls-only floor plan of a world.
+
+    Args:
+        world: the world (its walls and size).
+        cell_size_m: raster cell size [m].
+        clearance_m: cells closer than this to a wall cost up to ``1 + wall_penalty`` per metre [m].
+        wall_penalty: extra cost per metre right at a wall (falls linearly to 0 at ``clearance_m``).
+        pull_margin_m: string pulling keeps straight segments this far from the walls [m].
+    """
+
+    def __init__(self, world: World, cell_size_m: float = 0.1, clearance_m: float = 0.35,
+                 wall_penalty: float = 3.0, pull_margin_m: float = 0.15) -> None:
+        self.raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cell_size_m)
+        self.cell_size_m = cell_size_m
+        free = ~self.raster.occupied
+        wall_dist_m = ndimage.distance_transform_edt(free) * cell_size_m
+        self._weight = 1.0 + wall_penalty * np.clip((clearance_m - wall_dist_m) / clearance_m, 0.0, 1.0)
+        self._free = free
+        self._straddle = np.zeros_like(free)
+        self._pull = WallVisibility.from_world(world, inflate_m=pull_margin_m)
+        self._walls = WallVisibility.from_world(world)
+        iy, ix = np.mgrid[0:free.shape[0], 0:free.shape[1]]
+        self._centers_xy = np.stack([(ix + 0.5) * cell_size_m, (iy + 0.5) * cell_size_m], axis=-1)
+
+    def cell(self, xy: Sequence[float] | np.ndarray) -> tuple[int, int]:
+        """(iy, ix) of the cell holding ``xy``, clamped to the raster."""
+        ny, nx = self._free.shape
+        ix = min(max(int(math.floor(float(xy[0]) / self.cell_size_m)), 0), nx - 1)
+        iy = min(max(int(math.floor(float(xy[1]) / self.cell_size_m)), 0), ny - 1)
+        return iy, ix
+
+    def gate(self, stretch_xy: tuple[tuple[float, float], tuple[float, float]], width_m: float,
+             max_half_m: float = 3.0) -> shapely.Geometry:
+        """A blocked stretch of floor closed across its whole passage.
+
+        The stretch (a strip ``width_m`` wide along ``stretch_xy``) is joined by a bar across it at its middle
+        reaching the walls on either side (at most ``max_half_m``), so floor paths cannot slip past it sideways
+        through a wide hall.
+
+        Args:
+            stretch_xy: ((x0, y0), (x1, y1)) the stretch, robot side first [m].
+            width_m: full width of the strip [m].
+            max_half_m: the bar reaches at most this far either side of the stretch [m].
+        """
+        (x0, y0), (x1, y1) = stretch_xy
+        length = math.hypot(x1 - x0, y1 - y0)
+        strip = shapely.LineString(stretch_xy).buffer(0.5 * width_m)
+        if length <= 0:
+            return strip
+        nx_, ny_ = -(y1 - y0) / length, (x1 - x0) / length
+        cx, cy = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
+        ends = []
+        for sign in (1.0, -1.0):
+            reach = 0.0
+            while reach < max_half_m:
+                iy, ix = self.cell((cx + sign * nx_ * reach, cy + sign * ny_ * reach))
+                if not self._free[iy, ix]:
+                    break
+                reach += 0.5 * self.cell_size_m
+            ends.append((cx + sign * nx_ * (reach + self.cell_size_m), cy + sign * ny_ * (reach + self.cell_size_m)))
+        bar = shapely.LineString(ends).buffer(1.5 * self.cell_size_m, cap_style="flat")
+        return shapely.union(strip, bar)
+
+    def _passable(self, regions: Sequence[shapely.Geometry]) -> np.ndarray:
+        passable = self._free.copy()
+        for region in regions:
+            x0, y0, x1, y1 = region.bounds
+            (iy0, ix0), (iy1, ix1) = self.cell((x0, y0)), self.cell((x1, y1))
+            sub = self._centers_xy[iy0:iy1 + 1, ix0:ix1 + 1]
+            inside = shapely.contains_xy(region, sub[..., 0], sub[..., 1])
+            passable[iy0:iy1 + 1, ix0:ix1 + 1] &= ~inside
+        return passable
+
+    def paths(self, source_xy: Sequence[float] | np.ndarray, targets_xy: np.ndarray, k: int,
+              regions: Sequence[shapely.Geometry] = ()) -> list[tuple[int, FloorPath]]:
+        """Paths from ``source_xy`` to the ``k`` targets nearest along the floor.
+
+        Args:
+            source_xy: (2,) the point to link [m].
+            targets_xy: (n, 2) float candidate targets (graph vertices) [m].
+            k: how many to return at most.
+            regions: blocked stretches of floor the paths may not enter.
+
+        Returns:
+            (target index, path) pairs, shortest path first; targets that cannot be reached are left out.
+        """
+        src = (float(source_xy[0]), float(source_xy[1]))
+        passable = self._passable(regions)
+        sy, sx = self.cell(src)
+        dist = dijkstra_grid(passable, self._weight, self._straddle, 0.0, self.cell_size_m, sy, sx)
+        cells = [self.cell(t) for t in np.asarray(targets_xy, dtype=float).reshape(-1, 2)]
+        cost = np.array([dist[c] for c in cells])
+        out: list[tuple[int, FloorPath]] = []
+        for i in np.argsort(cost, kind="stable")[:k]:
+            if not math.isfinite(cost[i]):
+                break
+            trace = self._trace(dist, passable, cells[int(i)], (sy, sx))
+            pts = np.vstack([[src], trace[::-1][1:-1], [targets_xy[int(i)]]]) if len(trace) > 2 else \
+                np.array([src, targets_xy[int(i)]], dtype=float)
+            pulled = self._string_pull(pts, regions)
+            length = float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
+            out.append((int(i), FloorPath(pulled, length)))
+        out.sort(key=lambda p: p[1].length_m)
+        return out
+
+    def _trace(self, dist: np.ndarray, passable: np.ndarray, target: tuple[int, int],
+               source: tuple[int, int]) -> np.ndarray:
+        """(m, 2) cell centres from the target cell down the distance field to the source cell [m]."""
+        ny, nx = dist.shape
+        iy, ix = target
+        path = [(iy, ix)]
+        while (iy, ix) != source:
+            best, nxt = dist[iy, ix], None
+            for k, (dy, dx) in enumerate(_MOVES):
+                vy, vx = iy + dy, ix + dx
+                if not (0 <= vy < ny and 0 <= vx < nx):
+                    continue
+                if k >= 4 and not (passable[iy, vx] and passable[vy, ix]):
+                    continue  # no corner cutting, as in the Dijkstra
+                if dist[vy, vx] < best:
+                    best, nxt = dist[vy, vx], (vy, vx)
+            if nxt is None:
+                break
+            iy, ix = nxt
+            path.append(nxt)
+        c = self.cell_size_m
+        return np.array([((x + 0.5) * c, (y + 0.5) * c) for y, x in path], dtype=float)
+
+    def _clear(self, a: np.ndarray, b: np.ndarray, regions: Sequence[shapely.Geometry]) -> bool:
+        if not self._pull.visible(a, b):
+            return False
+        if not regions:
+            return True
+        line = shapely.LineString([a, b])
+        return not any(bool(line.intersects(r)) for r in regions)
+
+    def _string_pull(self, pts: np.ndarray, regions: Sequence[shapely.Geometry]) -> np.ndarray:
+        """(m, 2) a shortcut of the polyline ``pts``: greedy longest clear segments, endpoints kept."""
+        if len(pts) <= 2:
+            return pts
+        out = [pts[0]]
+        anchor = 0
+        j = anchor + 1
+        while j < len(pts):
+            if j - anchor > 1 and not self._clear(pts[anchor], pts[j], regions):
+                anchor = j - 1
+                out.append(pts[anchor])
+            j += 1
+        out.append(pts[-1])
+        return np.array(out, dtype=float)
+
+    def crosses_wall(self, points_xy: np.ndarray) -> bool:
+        """True when the polyline ``points_xy`` (n, 2) touches a wall footprint."""
+        pts = np.asarray(points_xy, dtype=float)
+        return any(not self._walls.visible(a, b) for a, b in zip(pts[:-1], pts[1:], strict=True))
