@@ -168,7 +168,8 @@ class RunReplay:
         vertices = dict(self.graph["vertices"])
         vertices.setdefault("start", list(self.midpoint_xy))
         vertices.setdefault("goal", self.goal_xy or list(self.midpoint_xy))
-        return names, [vertices[n] for n in names]
+        known = [n for n in names if n in vertices]  # an older report: link waypoints have no position
+        return known, [vertices[n] for n in known]
 
     @property
     def midpoint_xy(self) -> tuple[float, float]:

@@ -43,9 +43,19 @@ def draw_walls(ax: Any, world: World) -> None:
                 solid_capstyle="butt")
 
 
-def draw_route(ax: Any, vertices: dict[str, list[float]], names: list[str], start_xy: list[float],
-               goal_xy: list[float], color: str, label: str, lw: float = 2.0, ls: str = "-") -> None:
-    pts = [start_xy if n == "start" else goal_xy if n == "goal" else vertices[n] for n in names]
+def route_points(report: dict[str, Any], index: int, start_xy: list[float], goal_xy: list[float]
+                 ) -> list[list[float]]:
+    """(n, 2) positions of route ``index``: its recorded waypoints, else graph vertices with ``start``/``goal``
+    at the run's start and goal (older reports); vertices of unknown position are left out."""
+    waypoints = report.get("route_waypoints_xy") or []
+    if index < len(waypoints):
+        return [list(p) for p in waypoints[index]]
+    vertices = report.get("graph", {}).get("vertices", {})
+    named = {**vertices, "start": start_xy, "goal": goal_xy}
+    return [named[n] for n in report["routes"][index] if n in named]
+
+
+def draw_route(ax: Any, pts: list[list[float]], color: str, label: str, lw: float = 2.0, ls: str = "-") -> None:
     ax.plot([p[0] for p in pts], [p[1] for p in pts], color=color, lw=lw, ls=ls, label=label, alpha=0.9)
 
 
@@ -72,9 +82,9 @@ def save_topdown_png(report: dict[str, Any], world: World, heightmap: HeightMap 
     goal_xy = report["goal_xy"]
     routes = report.get("routes", [])
     if routes:
-        draw_route(ax, vertices, routes[0], start_xy, goal_xy, "#2ca02c", "initial route", 2.5, "--")
+        draw_route(ax, route_points(report, 0, start_xy, goal_xy), "#2ca02c", "initial route", 2.5, "--")
         if len(routes) > 1:
-            draw_route(ax, vertices, routes[-1], start_xy, goal_xy, "#17becf", "final route", 2.0)
+            draw_route(ax, route_points(report, len(routes) - 1, start_xy, goal_xy), "#17becf", "final route", 2.0)
     for u, v in report.get("blocked_edges", []):
         if u in vertices and v in vertices:
             ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color="red", lw=3.5,
