@@ -1,6 +1,7 @@
 """The step-cycle executive: the three tiers and the monitor, one footstep per cycle.
 
-Each cycle: sense (raycast scan from the head) -> fuse into the sensed height map -> choose the subgoal on the
+Each cycle: sense (raycast scan from the head; a look-around, the head panned over a full turn, before the first
+step and after each monitor escalation) -> fuse into the sensed height map -> choose the subgoal on the
 route -> cost-to-go from the subgoal on the sensed map -> footstep search from the current stance, seeded with
 the rest of the previous plan, within the cycle's budget -> execute the first step -> monitor progress. The
 robot plans only on what it has sensed, plus the cells under its own soles (it stands on them).
@@ -121,6 +122,8 @@ class Executive:
         self._timers = _Timers()
         self._max_steps = o.max_steps
         self._done = False
+        # the first cycle looks around: a robot facing a wall has seen no floor to turn on
+        self._look_around_pending = o.sensor.look_around_scans > 1
         self._t_start = time.perf_counter()
         self.dynamic = DynamicWorld(self)
 
@@ -238,6 +241,7 @@ class Executive:
         ground_z = (self.stance.left.z_m + self.stance.right.z_m) / 2
         x, y = self.midpoint_xy
         self.sensor.sense_into(self.map, x, y, self.yaw_rad, ground_z, self.rng)
+        look_scans = self._look_around(x, y, ground_z) if self._look_around_pending else 0
         self._stamp_soles()
         t1 = time.perf_counter()
         # subgoal and mid tier
@@ -284,7 +288,7 @@ class Executive:
             self.report.footholds.append(executed.as_list())
             self.step += 1
         self.sim_time_s += o.step_duration_s
-        state = "longer search" if self.monitor.level >= 1 else "walking"
+        state = "looking around" if look_scans else "longer search" if self.monitor.level >= 1 else "walking"
         # monitor
         if not self._done:
             if math.dist(self.midpoint_xy, self.goal_xy) <= o.footsteps.goal_tolerance_m:
@@ -308,11 +312,24 @@ class Executive:
             executed=executed.as_list() if executed is not None else None,
             subgoal_xy=[round(sg[0], 3), round(sg[1], 3)], route_index=len(self.report.routes) - 1,
             expansions=plan.expansions,
-            swing_lift_m=self.biped.last_lift_m if executed is not None else None)
+            swing_lift_m=self.biped.last_lift_m if executed is not None else None, look_around_scans=look_scans)
         self.report.cycles.append(record)
         for observer in self.observers:
             observer(self, record, poses)
         return record
+
+    def _look_around(self, x_m: float, y_m: float, ground_z_m: float) -> int:
+        """Pan the head over a full turn from the stance midpoint ``(x_m, y_m)``; returns the extra scans taken."""
+        self._look_around_pending = False
+        scans = self.sensor.look_around_into(self.map, x_m, y_m, self.yaw_rad, ground_z_m, self.rng)
+        offsets = [round(float(a), 4) for a in self.sensor.config.look_around_offsets_rad()]
+        self._escalation("look_around", head_yaw_offsets_rad=offsets)
+        return len(scans)
+
+    def _request_look_around(self) -> None:
+        """Look around in the next cycle, when the options ask for it after escalations."""
+        cfg = self.options.sensor
+        self._look_around_pending = cfg.look_around_on_escalation and cfg.look_around_scans > 1
 
     def _cycles_run(self) -> int:
         return len(self.report.cycles) + 1
@@ -322,6 +339,7 @@ class Executive:
         escalation = self.monitor.record(self.route.cost_to_go_m(self.midpoint_xy))
         if escalation == Escalation.LONGER_SEARCH:
             self._escalation("longer_search", budget_factor=self.options.monitor.longer_search_factor)
+            self._request_look_around()
             return "longer search"
         if escalation == Escalation.BLOCK_EDGE:
             u, v = self.route.edge_at(self.midpoint_xy)
@@ -335,6 +353,7 @@ class Executive:
                 return state
             self.report.replans += 1
             self._escalation("replan", route=list(result.vertices))
+            self._request_look_around()
             return f"replanning: edge {u}-{v} blocked"
         return state
 

@@ -31,8 +31,8 @@ class CycleRecord:
     Attributes:
         step: 1-based step number.
         sim_time_s: simulated time at the end of the cycle [s].
-        state: ``walking``, ``longer search``, ``replanning: edge X-Y blocked``, ``goal reached`` or
-            ``failed: REASON``.
+        state: ``walking``, ``looking around``, ``longer search``, ``replanning: edge X-Y blocked``,
+            ``goal reached`` or ``failed: REASON``.
         status: footstep plan status.
         partial: whether the plan shown was partial.
         plan: the plan's footholds ``[[x, y, z, yaw, side], ...]``.
@@ -42,6 +42,7 @@ class CycleRecord:
         expansions: footstep search expansions this cycle.
         swing_lift_m: the swing foot's lift of the step taken [m] (None: no step; lets a video of the run be
             re-rendered with the same swing arcs without the sensed map).
+        look_around_scans: extra scans the head panned for before planning this cycle (0: none).
     """
 
     step: int
@@ -55,6 +56,7 @@ class CycleRecord:
     route_index: int
     expansions: int
     swing_lift_m: float | None = None
+    look_around_scans: int = 0
 
 
 @dataclass

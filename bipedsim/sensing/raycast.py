@@ -38,6 +38,13 @@ class SensorConfig:
             floor (:mod:`bipedsim.sensing.sparse_fill`) [m]; None = ``GAP_FILL_SPACINGS`` ray spacings at the
             sensor height, used from two map cells up (finer sensing leaves only one-cell holes); 0 = off.
         num_threads: PyBullet raycast threads (0 = all cores).
+        look_around_scans: head headings of a look-around, evenly spread over a full turn from the body yaw,
+            the forward one included; 1 = no look-around. 4 overlap the 120-degree fans by 30 degrees (3 would
+            leave a thin unseen seam where the fans meet, their origins being ``forward_m`` off the pan axis).
+            The executive looks around before planning its first step, so a robot facing a wall sees the
+            floor behind it.
+        look_around_on_escalation: also look around in the cycle after each monitor escalation (longer search,
+            blocked edge).
     """
 
     height_m: float = 1.2
@@ -51,6 +58,8 @@ class SensorConfig:
     dropout: float = 0.0
     gap_fill_radius_m: float | None = None
     num_threads: int = 0
+    look_around_scans: int = 4
+    look_around_on_escalation: bool = True
 
     def __post_init__(self) -> None:
         from bipedsim.errors import OptionsError
@@ -64,6 +73,20 @@ class SensorConfig:
             raise OptionsError(f"sensor.dropout must be in [0, 1), got {self.dropout}")
         if self.gap_fill_radius_m is not None and self.gap_fill_radius_m < 0:
             raise OptionsError(f"sensor.gap_fill_radius_m must not be negative, got {self.gap_fill_radius_m}")
+        if self.look_around_scans < 1:
+            raise OptionsError(f"sensor.look_around_scans must be at least 1, got {self.look_around_scans}")
+
+    def look_around_offsets_rad(self) -> np.ndarray:
+        """(look_around_scans - 1,) head yaw offsets from the body yaw of the extra look-around scans [rad].
+
+        Evenly spaced over a full turn, in (-pi, pi], alternating left and right of the forward scan.
+        """
+        n = self.look_around_scans
+        k = np.arange(1, n)
+        offsets = 2.0 * math.pi * k / n
+        offsets = np.where(offsets > math.pi + 1e-9, offsets - 2.0 * math.pi, offsets)
+        order = np.argsort(np.abs(offsets), kind="stable")
+        return np.asarray(offsets[order], dtype=float)
 
     def gap_fill_radius_for(self, cell_size_m: float) -> float:
         """The gap-filling radius on a map of ``cell_size_m`` cells [m] (0: off)."""
@@ -166,6 +189,17 @@ class RaycastSensor:
         scan = self.scan(x_m, y_m, yaw_rad, ground_z_m, rng)
         fuse_scan(heightmap, scan, gap_fill_radius_m=self.config.gap_fill_radius_for(heightmap.cell_size_m))
         return scan
+
+    def look_around_into(self, heightmap: HeightMap, x_m: float, y_m: float, yaw_rad: float,
+                         ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> list[Scan]:
+        """Pan the head: one scan fused into ``heightmap`` per offset of :meth:`SensorConfig.look_around_offsets_rad`.
+
+        The body stays at ``(x, y, yaw_rad)`` (world frame); each scan's fan faces ``yaw_rad`` plus the head
+        offset, and its origin, ``forward_m`` ahead of the stance midpoint along the head's heading, turns with
+        the head. The forward scan is not repeated here (:meth:`sense_into` takes it).
+        """
+        return [self.sense_into(heightmap, x_m, y_m, yaw_rad + float(offset), ground_z_m, rng)
+                for offset in self.config.look_around_offsets_rad()]
 
 
 def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True,
