@@ -100,3 +100,31 @@ def test_without_look_around_the_robot_cannot_turn() -> None:
     assert not report.reached_goal
     assert all(c.look_around_scans == 0 for c in report.cycles)
     assert not any(e["kind"] == "look_around" for e in report.escalations)
+
+
+def test_an_escalation_looks_around_when_the_start_did_not() -> None:
+    # after the look-around the turn takes 5 steps and the walk out wiggles: with the default 6-step window
+    # the route cost-to-go (lateral offset included) drops 0.28 m < 0.3 m and the only edge is blocked
+    overrides = {"sensor.look_around_at_start": False, "monitor.window_steps": 7}
+    ex = Executive(room_world(), deterministic(**overrides))
+    try:
+        report = ex.run()
+    finally:
+        ex.close()
+    assert report.reached_goal, report.failure
+    kinds = [e["kind"] for e in report.escalations]
+    assert kinds[:2] == ["longer_search", "look_around"]
+    looked = [c for c in report.cycles if c.look_around_scans]
+    assert len(looked) >= 1 and looked[0].state == "looking around" and looked[0].step > 1
+
+
+def test_restart_window_keeps_the_escalation_level() -> None:
+    from bipedsim.execution.monitor import Escalation, ProgressMonitor
+    from bipedsim.execution.options import MonitorOptions
+
+    monitor = ProgressMonitor(MonitorOptions(window_steps=2, min_progress_m=0.3))
+    assert [monitor.record(5.0) for _ in range(3)][-1] == Escalation.LONGER_SEARCH
+    monitor.restart_window()
+    assert monitor.level == 1 and monitor.progress_m() is None
+    assert [monitor.record(5.0) for _ in range(2)] == [Escalation.NONE, Escalation.NONE]
+    assert monitor.record(5.0) == Escalation.BLOCK_EDGE

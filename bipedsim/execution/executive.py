@@ -123,7 +123,7 @@ class Executive:
         self._max_steps = o.max_steps
         self._done = False
         # the first cycle looks around: a robot facing a wall has seen no floor to turn on
-        self._look_around_pending = o.sensor.look_around_scans > 1
+        self._look_around_pending = o.sensor.look_around_at_start and o.sensor.look_around_scans > 1
         self._t_start = time.perf_counter()
         self.dynamic = DynamicWorld(self)
 
@@ -324,6 +324,7 @@ class Executive:
         scans = self.sensor.look_around_into(self.map, x_m, y_m, self.yaw_rad, ground_z_m, self.rng)
         offsets = [round(float(a), 4) for a in self.sensor.config.look_around_offsets_rad()]
         self._escalation("look_around", head_yaw_offsets_rad=offsets)
+        self.monitor.restart_window()
         return len(scans)
 
     def _request_look_around(self) -> None:

@@ -44,6 +44,11 @@ class ProgressMonitor:
         self._history.clear()
         self.level = 0
 
+    def restart_window(self) -> None:
+        """Measure progress afresh from the next step, keeping the escalation level (after a look-around: the
+        robot may need a few steps to turn towards floor it has only now seen)."""
+        self._history.clear()
+
     def progress_m(self) -> float | None:
         """Drop in route cost-to-go over the full window, or None before the window has filled."""
         if len(self._history) <= self.options.window_steps:

@@ -41,8 +41,8 @@ class SensorConfig:
         look_around_scans: head headings of a look-around, evenly spread over a full turn from the body yaw,
             the forward one included; 1 = no look-around. 4 overlap the 120-degree fans by 30 degrees (3 would
             leave a thin unseen seam where the fans meet, their origins being ``forward_m`` off the pan axis).
-            The executive looks around before planning its first step, so a robot facing a wall sees the
-            floor behind it.
+        look_around_at_start: look around before planning the first step (a robot facing a wall then sees the
+            floor behind it to turn on).
         look_around_on_escalation: also look around in the cycle after each monitor escalation (longer search,
             blocked edge).
     """
@@ -59,6 +59,7 @@ class SensorConfig:
     gap_fill_radius_m: float | None = None
     num_threads: int = 0
     look_around_scans: int = 4
+    look_around_at_start: bool = True
     look_around_on_escalation: bool = True
 
     def __post_init__(self) -> None:
