@@ -160,6 +160,8 @@ class HeightMap:
         cells, inverse = np.unique(flat, return_inverse=True)
         zmax = np.full(len(cells), -np.inf)
         np.maximum.at(zmax, inverse, z)
+        if not var.any() and not self.variance_m2.ravel()[cells].any():
+            return self._write_exact(cells, inverse, z, up, zmax)
         # upper cluster: hits within CLUSTER_SIGMAS of the highest hit of their cell
         var_max = np.zeros(len(cells))
         np.maximum.at(var_max, inverse, var)
@@ -183,7 +185,19 @@ class HeightMap:
         self.heights_m.ravel()[cells] = np.maximum(z_out, 0.0).astype(np.float32)
         self.variance_m2.ravel()[cells] = var_out.astype(np.float32)
         self.state.ravel()[cells] = state
-        cy, cx = np.divmod(cells, nx)
+        return self._touched(cells)
+
+    def _write_exact(self, cells: np.ndarray, inverse: np.ndarray, z: np.ndarray, up: np.ndarray,
+                     zmax: np.ndarray) -> int:
+        """The rule with exact hits and cells: the highest hit of the scan, the latest scan wins."""
+        top = np.full(len(cells), -np.inf)
+        np.maximum.at(top, inverse, np.where(up, z, -np.inf))
+        self.heights_m.ravel()[cells] = np.maximum(zmax, 0.0).astype(np.float32)
+        self.state.ravel()[cells] = np.where(top >= zmax - HEIGHT_EPS_M, SURFACE, SIDE).astype(np.uint8)
+        return self._touched(cells)
+
+    def _touched(self, cells: np.ndarray) -> int:
+        cy, cx = np.divmod(cells, self.shape[1])
         self.version += 1
         self.changed_box = (int(cx.min()), int(cy.min()), int(cx.max()) + 1, int(cy.max()) + 1)
         return int(len(cells))
