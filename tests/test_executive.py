@@ -92,10 +92,9 @@ def test_double_blocked_blocks_two_halls_and_backtracks(world_runs: dict[str, di
     assert len(r["blocked_edges"]) >= 2 and r["replans"] >= 2
     # backtracking: the robot comes back to a vertex of the final route it had left long before
     mids = _midpoints(r)
-    vertices = r["graph"]["vertices"]
     revisited = []
-    for name in r["routes"][-1][1:-1]:
-        near = [i for i, m in enumerate(mids) if math.dist(m, vertices[name]) < 1.5]
+    for name, xy in zip(r["routes"][-1][1:-1], r["route_waypoints_xy"][-1][1:-1], strict=True):
+        near = [i for i, m in enumerate(mids) if math.dist(m, xy) < 1.5]
         if any(b - a > 50 for a, b in zip(near, near[1:], strict=False)):  # left it, and came back
             revisited.append(name)
     assert revisited, r["routes"]
