@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import networkx as nx
 import numpy as np
 import pytest
 import shapely
@@ -216,3 +217,75 @@ def test_blocked_links_are_not_replaced_by_a_link_through_a_wall() -> None:
                    vertices, [("a", "b"), ("c", "d")], (5.0, 1.0), (9.5, 4.5))
     route = RoutePlanner(boxed).plan((5.0, 1.0), (9.5, 4.5))
     assert isinstance(route, Route) and route.vertices[:2] == (START, "c")
+
+
+def corner_room_world() -> World:
+    """A room in the south-west corner whose door (north wall, x 4.6..5.9) leads round its corner to the only
+    vertex, east of the room's east wall; the start inside sees no vertex."""
+    walls = [((0.0, 6.0), (4.6, 6.0)), ((6.0, 0.0), (6.0, 6.0))]
+    return _world(walls, (20.0, 10.0), {"v": (12.0, 2.0), "w": (18.0, 8.0)}, [("v", "w")], (1.5, 1.5),
+                  (18.0, 8.5))
+
+
+def test_floor_link_through_the_door_round_the_corner() -> None:
+    world = corner_room_world()
+    start, goal = world.start.position_xy, world.goal.position_xy
+    vis = WallVisibility.from_world(world)
+    assert not vis.visible(start, (12.0, 2.0)) and not vis.visible(start, (18.0, 8.0))
+    r = RoutePlanner(world, RouteConfig(direct_link=False)).plan(start, goal)
+    assert isinstance(r, Route)
+    assert r.vertices[0] == START and r.vertices[-1] == GOAL
+    link = [n for n in r.vertices if n.startswith("start.")]
+    assert link and r.vertices[1:1 + len(link)] == tuple(link)  # corner waypoints between start and vertex
+    assert math.isfinite(r.length_m) and r.length_m > math.dist(start, (12.0, 2.0)) + 3.0
+    seg = np.linalg.norm(np.diff(r.waypoints_xy, axis=0), axis=1).sum()
+    assert r.length_m == pytest.approx(seg)
+    for a, b in zip(r.waypoints_xy[:-1], r.waypoints_xy[1:], strict=True):
+        assert vis.visible(a, b), (a, b)  # the polyline never crosses a wall
+    door = r.waypoints_xy[1:1 + len(link)]
+    assert any(4.6 < x < 6.0 and 5.5 < y < 6.5 for x, y in door), door  # it runs through the door
+    # line-of-sight linking falls back to the nearest vertex, straight through the wall
+    los = RoutePlanner(world, RouteConfig(linking="los", direct_link=False)).plan(start, goal)
+    assert isinstance(los, Route) and not vis.visible(los.waypoints_xy[0], los.waypoints_xy[1])
+
+
+def test_vertex_subgoals_follow_the_floor_link_through_the_door() -> None:
+    from bipedsim.planning.subgoal import SubgoalConfig, SubgoalSelector
+
+    world = corner_room_world()
+    r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(r, Route)
+    sel = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=0.5))
+    sel.reset(r)
+    first = sel.update(world.start.position_xy)
+    assert first.vertex == "start.1" and not first.is_goal
+    assert WallVisibility.from_world(world).visible(world.start.position_xy, first.position_xy)
+
+
+def test_blocking_a_floor_link_replans_from_the_robot() -> None:
+    """A blocked door: the link waypoint edge is blocked like a start link, and no way through it is left."""
+    world = corner_room_world()
+    planner = RoutePlanner(world)
+    start, goal = world.start.position_xy, world.goal.position_xy
+    first = planner.plan(start, goal)
+    assert isinstance(first, Route)
+    at = (5.2, 5.0)  # below the door, heading up through it
+    u, v = first.edge_at(at)
+    assert u.startswith("start") and v.startswith("start.")
+    planner.block_edge(u, v, 5.0, reason="no progress", at_xy=at)
+    [block] = planner.blocked_edges(5.0)
+    assert block.stretch_xy is not None
+    again = planner.plan(at, goal, 5.0)
+    # the door is the room's only way out; the fallback link through the wall is all that is left
+    assert isinstance(again, Route) and not WallVisibility.from_world(world).visible(at, again.waypoints_xy[1])
+
+
+def test_link_waypoint_names_are_reserved() -> None:
+    from bipedsim.planning.route import link_owner
+
+    assert link_owner("start") == START and link_owner("goal.3") == GOAL
+    assert link_owner("start_hall") is None and link_owner("goal.x") is None
+    g = nx.Graph()
+    g.add_node("start.1", xy=(0.0, 0.0))
+    with pytest.raises(OptionsError):
+        RouteGraph(g)

@@ -80,14 +80,14 @@ class FloorGeodesics:
              max_half_m: float = 3.0) -> shapely.Geometry:
         """A blocked stretch of floor closed across its whole passage.
 
-        The stretch (a strip ``width_m`` wide along ``stretch_xy``) is joined by a bar across it at its middle
-        reaching the walls on either side (at most ``max_half_m``), so floor paths cannot slip past it sideways
-        through a wide hall.
+        The stretch (a strip ``width_m`` wide along ``stretch_xy``) is joined by bars across it at its start,
+        middle and end, each reaching the walls on either side (at most ``max_half_m``), so floor paths cannot
+        slip past it sideways through a wide hall or a door the stretch runs through at a slant.
 
         Args:
             stretch_xy: ((x0, y0), (x1, y1)) the stretch, robot side first [m].
             width_m: full width of the strip [m].
-            max_half_m: the bar reaches at most this far either side of the stretch [m].
+            max_half_m: a bar reaches at most this far either side of the stretch [m].
         """
         (x0, y0), (x1, y1) = stretch_xy
         length = math.hypot(x1 - x0, y1 - y0)
@@ -95,18 +95,21 @@ class FloorGeodesics:
         if length <= 0:
             return strip
         nx_, ny_ = -(y1 - y0) / length, (x1 - x0) / length
-        cx, cy = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
-        ends = []
-        for sign in (1.0, -1.0):
-            reach = 0.0
-            while reach < max_half_m:
-                iy, ix = self.cell((cx + sign * nx_ * reach, cy + sign * ny_ * reach))
-                if not self._free[iy, ix]:
-                    break
-                reach += 0.5 * self.cell_size_m
-            ends.append((cx + sign * nx_ * (reach + self.cell_size_m), cy + sign * ny_ * (reach + self.cell_size_m)))
-        bar = shapely.LineString(ends).buffer(1.5 * self.cell_size_m, cap_style="flat")
-        return shapely.union(strip, bar)
+        parts = [strip]
+        for t in (0.0, 0.5, 1.0):
+            cx, cy = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+            ends = []
+            for sign in (1.0, -1.0):
+                reach = 0.0
+                while reach < max_half_m:
+                    iy, ix = self.cell((cx + sign * nx_ * reach, cy + sign * ny_ * reach))
+                    if not self._free[iy, ix]:
+                        break
+                    reach += 0.5 * self.cell_size_m
+                reach += self.cell_size_m
+                ends.append((cx + sign * nx_ * reach, cy + sign * ny_ * reach))
+            parts.append(shapely.LineString(ends).buffer(1.5 * self.cell_size_m, cap_style="flat"))
+        return shapely.union_all(parts)
 
     def _passable(self, regions: Sequence[shapely.Geometry]) -> np.ndarray:
         passable = self._free.copy()
