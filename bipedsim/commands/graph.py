@@ -18,8 +18,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="draw only the graph generated from the walls, even when the world has an explicit one")
     p.add_argument("--cell-size", type=positive_float, default=0.05,
                    help="raster cell size for graph generation [m] (coarser is faster on big maps)")
-    p.add_argument("--linking", choices=("los", "nearest"), default="los",
-                   help="start/goal linking: k nearest in line of sight, or the paper's nearest vertex")
+    p.add_argument("--linking", choices=("geodesic", "los", "nearest"), default="geodesic",
+                   help="start/goal linking: k nearest along the floor, k nearest in line of sight, or the paper's "
+                        "nearest vertex")
 
 
 def main(args: argparse.Namespace) -> int:

@@ -27,7 +27,7 @@ def add_run_options(p: argparse.ArgumentParser) -> None:
                    help="override one option, e.g. --set sensor.range_m=2 (repeatable; VALUE is YAML)")
     p.add_argument("--subgoal", choices=("vertex", "carrot"), default=None, help="subgoal method")
     p.add_argument("--heuristic", choices=("costtogo", "euclidean"), default=None, help="footstep heuristic")
-    p.add_argument("--linking", choices=("los", "nearest"), default=None,
+    p.add_argument("--linking", choices=("geodesic", "los", "nearest"), default=None,
                    help="start/goal linking into the route graph")
     p.add_argument("--budget", type=positive_float, default=None, metavar="SECONDS",
                    help="wall-clock footstep planning budget per cycle (default 1.0)")
