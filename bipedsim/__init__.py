@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from bipedsim.execution.executive import Executive, run
     from bipedsim.execution.options import RunOptions, load_options
     from bipedsim.execution.report import RunReport
+    from bipedsim.planning.world_plan import WorldPlan, plan
 
 __all__ = [
     "BipedsimError",
@@ -28,9 +29,11 @@ __all__ = [
     "RunReport",
     "SpecError",
     "World",
+    "WorldPlan",
     "WorldSpecError",
     "load_options",
     "load_world",
+    "plan",
     "run",
 ]
 
@@ -43,6 +46,8 @@ _LAZY = {
     "RunOptions": "bipedsim.execution.options",
     "load_options": "bipedsim.execution.options",
     "RunReport": "bipedsim.execution.report",
+    "plan": "bipedsim.planning.world_plan",
+    "WorldPlan": "bipedsim.planning.world_plan",
 }
 
 

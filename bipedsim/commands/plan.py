@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import logging
 import math
-import time
 from pathlib import Path
 from typing import Any
 
@@ -39,61 +38,20 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-
+    import bipedsim
     from bipedsim.atomic import write_json_atomic
-    from bipedsim.errors import OptionsError
-    from bipedsim.planning.footsteps import FootstepPlanner, FootstepPlannerConfig, Stance
-    from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
     from bipedsim.robot.spec import load_robot
-    from bipedsim.sensing.ground_truth import ground_truth_heightmap
-    from bipedsim.world.scene import BuildingScene
-    from bipedsim.world.spec import load_world
 
-    world = load_world(args.world)
+    world = bipedsim.load_world(args.world)
     robot = load_robot(args.robot)
     directory = out_dir(args.out, f"runs/plan-{world.name}")
-    with BuildingScene.create(world) as scene:
-        hm = ground_truth_heightmap(scene)
-    goal = world.goal.position_xy
-    config = FootstepPlannerConfig(budget_s=args.budget, max_expansions=args.max_expansions,
-                                   check_start_feasible=True)
-    if args.weight is not None:
-        if not (args.weight >= 0 and math.isfinite(args.weight)):
-            raise OptionsError(f"--weight {args.weight}: must be a non-negative number")
-        config = replace(config, heuristic_weight=args.weight)
-    t0 = time.perf_counter()
-    heuristic: Heuristic
-    if args.heuristic == "costtogo":
-        try:
-            from bipedsim.planning.costtogo import CostToGoPlanner
-        except ImportError as exc:
-            raise OptionsError(f"--heuristic costtogo: the cost-to-go planner is not available ({exc})") from None
-        heuristic = CostToGoPlanner(robot).compute(hm, goal)
-    else:
-        heuristic = EuclideanHeuristic(goal)
-    heuristic_s = time.perf_counter() - t0
-    start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
-    plan = FootstepPlanner(robot, config).plan(hm, start, goal, heuristic)
-    report: dict[str, Any] = {
-        "world": world.name,
-        "heuristic": args.heuristic,
-        "complete": plan.reached_goal,
-        "status": plan.status.value,
-        "expansions": plan.expansions,
-        "generated": plan.generated,
-        "planning_s": round(plan.elapsed_s, 4),
-        "heuristic_s": round(heuristic_s, 4),
-        "cost": round(plan.cost, 4),
-        "steps": plan.steps,
-        "path_length_m": round(plan.path_length_m, 4),
-        "start": [start.left.as_list(), start.right.as_list()],
-        "goal": [goal[0], goal[1]],
-        "footholds": [f.as_list() for f in plan.footholds],
-    }
-    write_json_atomic(directory / "report.json", report)
-    _figure(hm, plan, robot, directory / "plan.png", f"{world.name}: {plan.status.value}, {plan.steps} steps, "
-            f"{plan.expansions} expansions, {plan.elapsed_s:.2f} s ({args.heuristic})", goal)
+    result = bipedsim.plan(world, heuristic=args.heuristic, budget_s=args.budget, max_expansions=args.max_expansions,
+                           heuristic_weight=args.weight, robot=robot)
+    plan = result.plan
+    write_json_atomic(directory / "report.json", result.to_dict())
+    _figure(result.heightmap, plan, robot, directory / "plan.png", f"{world.name}: {plan.status.value}, "
+            f"{plan.steps} steps, {plan.expansions} expansions, {plan.elapsed_s:.2f} s ({args.heuristic})",
+            result.goal_xy)
     print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions, "
           f"{plan.elapsed_s:.3f} s")
     print(f"wrote {directory / 'report.json'} and {directory / 'plan.png'}")

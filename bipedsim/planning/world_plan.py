@@ -1,0 +1,125 @@
+"""``bipedsim.plan``: one full-knowledge footstep plan from a world's start to its goal (what ``bipedsim plan`` does).
+
+The world's ground-truth height map is built (unless one is given), the heuristic is either the straight line
+to the goal or the mid tier's cost-to-go grid on that map, and the low tier's A* plans once from the start
+stance, within a wall-clock budget and an expansion cap (the best partial plan when a cap is hit).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+from bipedsim.errors import OptionsError
+from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner, FootstepPlannerConfig, Stance
+from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.robot.spec import RobotSpec, load_robot
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world.spec import World
+
+PlanHeuristic = Literal["euclidean", "costtogo"]
+
+
+@dataclass(frozen=True, eq=False)
+class WorldPlan:
+    """A full-knowledge footstep plan of a world and how it was made.
+
+    Attributes:
+        world: the world planned in.
+        heuristic: ``euclidean`` or ``costtogo``.
+        plan: the footstep plan (``plan.reached_goal`` tells whether it is complete).
+        start: the start stance.
+        goal_xy: the goal position [m].
+        heightmap: the ground-truth map planned on.
+        heuristic_s: time to build the heuristic [s].
+    """
+
+    world: World
+    heuristic: PlanHeuristic
+    plan: FootstepPlan
+    start: Stance
+    goal_xy: tuple[float, float]
+    heightmap: HeightMap
+    heuristic_s: float
+
+    @property
+    def reached_goal(self) -> bool:
+        return bool(self.plan.reached_goal)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The report of ``bipedsim plan`` (``report.json``): outcome, effort, timings and footholds."""
+        p = self.plan
+        return {
+            "world": self.world.name,
+            "heuristic": self.heuristic,
+            "complete": p.reached_goal,
+            "status": p.status.value,
+            "expansions": p.expansions,
+            "generated": p.generated,
+            "planning_s": round(p.elapsed_s, 4),
+            "heuristic_s": round(self.heuristic_s, 4),
+            "cost": round(p.cost, 4),
+            "steps": p.steps,
+            "path_length_m": round(p.path_length_m, 4),
+            "start": [self.start.left.as_list(), self.start.right.as_list()],
+            "goal": [self.goal_xy[0], self.goal_xy[1]],
+            "footholds": [f.as_list() for f in p.footholds],
+        }
+
+
+def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: float = 30.0,
+         max_expansions: int = 20_000_000, heuristic_weight: float | None = None,
+         robot: RobotSpec | None = None, heightmap: HeightMap | None = None) -> WorldPlan:
+    """Plan footsteps with full knowledge from the world's start pose to its goal.
+
+    Args:
+        world: the world (e.g. from :func:`bipedsim.load_world`).
+        heuristic: ``euclidean`` (straight-line distance) or ``costtogo`` (the mid tier's grid on the full map).
+        budget_s: wall-clock budget of the search [s].
+        max_expansions: expansion cap of the search.
+        heuristic_weight: A* weight of the heuristic; None: the planner's default.
+        robot: the robot (default: the bundled biped).
+        heightmap: the ground-truth map to plan on; None: built from the world's scene.
+
+    Returns:
+        The plan (complete, or the best partial one when a cap was hit) with its start, map and timings.
+
+    Raises:
+        OptionsError: an unknown heuristic, or a weight, budget or cap out of range (one-line message).
+
+    A start stance that is not feasible on the map gives a plan with status ``start_invalid``.
+    """
+    if heuristic not in ("euclidean", "costtogo"):
+        raise OptionsError(f"plan heuristic must be 'euclidean' or 'costtogo', got {heuristic!r}")
+    if not (budget_s > 0 and math.isfinite(budget_s)):
+        raise OptionsError(f"plan budget_s must be a positive number of seconds, got {budget_s}")
+    if max_expansions < 1:
+        raise OptionsError(f"plan max_expansions must be at least 1, got {max_expansions}")
+    config = FootstepPlannerConfig(budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True)
+    if heuristic_weight is not None:
+        if not (heuristic_weight >= 0 and math.isfinite(heuristic_weight)):
+            raise OptionsError(f"plan heuristic_weight must be a non-negative number, got {heuristic_weight}")
+        config = replace(config, heuristic_weight=heuristic_weight)
+    robot = robot or load_robot("biped")
+    if heightmap is None:
+        from bipedsim.sensing.ground_truth import ground_truth_heightmap
+        from bipedsim.world.scene import BuildingScene
+
+        with BuildingScene.create(world) as scene:
+            heightmap = ground_truth_heightmap(scene)
+    goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
+    t0 = time.perf_counter()
+    h: Heuristic
+    if heuristic == "costtogo":
+        from bipedsim.planning.costtogo import CostToGoPlanner
+
+        h = CostToGoPlanner(robot).compute(heightmap, goal_xy)
+    else:
+        h = EuclideanHeuristic(goal_xy)
+    heuristic_s = time.perf_counter() - t0
+    (x, y), yaw = world.start.position_xy, world.start.yaw_rad
+    start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
+    result = FootstepPlanner(robot, config).plan(heightmap, start, goal_xy, h)
+    return WorldPlan(world, heuristic, result, start, goal_xy, heightmap, heuristic_s)
