@@ -63,3 +63,19 @@ def test_options_file_errors_name_key_and_line(tmp_path: Path) -> None:
     f.write_text("seed: 4\nsubgoal: {method: carrot}\n")
     o = load_options(f)
     assert o.seed == 4 and o.subgoal.method == "carrot"
+
+
+@pytest.mark.parametrize(("text", "key", "line"), [
+    ("seed: 1\nsensor:\n  range_m: 4.0\n  noise_std_m: -1\n", "sensor.noise_std_m", 4),
+    ("route:\n  expiry_s: 5\n\n  k_link: 0\n", "route.k_link", 4),
+    ("seed: 1\nsubgoal:\n  method: carrot\n  lookahead_m: 0\n", "subgoal.lookahead_m", 4),
+    ("monitor:\n  window_steps: 6\nroute:\n  block_stretch_m: 2\n  block_width_m: -1\n", "route.block_width_m", 5),
+])
+def test_options_file_value_errors_name_the_keys_own_line(tmp_path: Path, text: str, key: str, line: int) -> None:
+    """A value a section's own validation refuses is reported at its key's line, not at the section's."""
+    f = tmp_path / "o.yaml"
+    f.write_text(text)
+    with pytest.raises(SpecError) as info:
+        load_options(f)
+    assert info.value.line == line, str(info.value)
+    assert f"{f}:{line}: {key}:" in str(info.value)

@@ -208,8 +208,25 @@ def _build(r: SpecReader | None, cls: Any, data: Any, key: str) -> Any:
         return cls(**kwargs)
     except OptionsError as exc:
         if r is not None:
-            r.fail(key, str(exc))
+            r.fail(_culprit(cls, kwargs, str(exc), key), str(exc))
         raise
+
+
+def _culprit(cls: Any, kwargs: dict[str, Any], message: str, key: str) -> str:
+    """Key path of the option a section's validation refused, so the error names that key's own line.
+
+    The option that fails on its own (the others at their defaults) is the culprit; when none does (a rule
+    joining several options), the given option the message names (the longest such name); else the section.
+    """
+    for k, v in kwargs.items():
+        try:
+            cls(**{k: v})
+        except OptionsError:
+            return join(key, k)
+        except Exception:  # noqa: BLE001 - any other failure says nothing about which key is at fault
+            continue
+    named = [k for k in kwargs if k in message]
+    return join(key, max(named, key=len)) if named else key
 
 
 def options_from_dict(data: dict[str, Any]) -> RunOptions:
