@@ -183,8 +183,11 @@ def _run(world: World, options: RunOptions) -> RunReport:
 
 def test_temporary_blockage_expiry_comes_back_and_is_shorter() -> None:
     world = load_world("temporary_blockage")
-    never = _run(world, _options())
-    expiry = _run(world, _options(**{"route.expiry_s": 20.0}))
+    # with the look-around at the start the robot rounds the first corner without stalling and reaches the
+    # crowd only as it leaves (35 s); without it, it stalls in front of the crowd, as the world means it to
+    late = {"sensor.look_around_at_start": False}
+    never = _run(world, _options(**late))
+    expiry = _run(world, _options(**late, **{"route.expiry_s": 20.0}))
     assert never.reached_goal and expiry.reached_goal, (never.failure, expiry.failure)
     assert never.edge_history and expiry.edge_history
     assert all(e["retried_at_s"] is None for e in never.edge_history)
