@@ -433,8 +433,11 @@ class RoutePlanner:
         return tuple(self._retries)
 
     def _region(self, block: BlockedEdge) -> shapely.Geometry | None:
+        """The floor a block closes: its stretch, and with ``geodesic`` linking the passage across it."""
         if block.stretch_xy is None:
             return None
+        if self.config.linking == "geodesic":
+            return self.geodesics.gate(block.stretch_xy, self.config.block_width_m)
         return shapely.LineString(block.stretch_xy).buffer(0.5 * self.config.block_width_m)
 
     # ----- planning ------------------------------------------------------------------------------------
@@ -468,7 +471,7 @@ class RoutePlanner:
         h.add_node(START, xy=s_xy)
         h.add_node(GOAL, xy=g_xy)
         for end, end_xy in ((START, s_xy), (GOAL, g_xy)):
-            for name, dist, via in self._links(end_xy, regions, active):
+            for name, dist, via in self._links(end_xy, regions):
                 h.add_edge(end, name, length_m=dist, via_xy=via, via_from=end)
         if (self.config.linking != "nearest" and self.config.direct_link and self.visibility.visible(s_xy, g_xy)
                 and not _crosses(s_xy, g_xy, regions)):
@@ -511,12 +514,12 @@ class RoutePlanner:
             pts.append(h.nodes[b]["xy"])
         return tuple(names), np.array(pts, dtype=float)
 
-    def _links(self, xy: tuple[float, float], regions: list[shapely.Geometry], active: Sequence[BlockedEdge] = ()
+    def _links(self, xy: tuple[float, float], regions: list[shapely.Geometry]
                ) -> list[tuple[str, float, np.ndarray | None]]:
         """The vertices ``xy`` is linked to, with link lengths [m] and corner waypoints ((m, 2) [m] or None).
 
-        ``geodesic``: the ``k_link`` nearest vertices along the free floor avoiding the blocked stretches of
-        ``active`` (each closed across its whole passage, :meth:`FloorGeodesics.gate`), with
+        ``geodesic``: the ``k_link`` nearest vertices along the free floor avoiding the blocked regions (each
+        a stretch closed across its whole passage, :meth:`FloorGeodesics.gate`), with
         the floor paths' lengths and corners (waypoints from ``xy`` towards the vertex). When the floor reaches
         no vertex (a closed room, or one closed by blocks), the ``los`` rule below applies.
 
@@ -528,9 +531,7 @@ class RoutePlanner:
         names = list(self.graph.names)
         pts = self.graph.positions_xy()
         if self.config.linking == "geodesic":
-            gates = [self.geodesics.gate(b.stretch_xy, self.config.block_width_m) for b in active
-                     if b.stretch_xy is not None]
-            found = self.geodesics.paths(xy, pts, self.config.k_link, gates)
+            found = self.geodesics.paths(xy, pts, self.config.k_link, regions)
             if found:
                 return [(names[i], p.length_m, p.via_xy) for i, p in found]
             log.info("no vertex reachable along the floor from (%.2f, %.2f): line-of-sight linking", *xy)
