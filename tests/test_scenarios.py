@@ -211,7 +211,9 @@ def test_real_scenarios_with_two_jobs(files: tuple[Path, Path], tmp_path: Path,
     assert [r["line"] for r in rows] == ["2", "3"]
     for r in rows:
         assert r["status"] == "done" and r["reached_goal"] == "true" and int(r["steps"]) > 10
-        assert 0.9 < float(r["ratio"]) < 1.3 and float(r["footstep_ms_median"]) > 0
+        # Lower bound: straight line minus the 0.25 m goal tolerance, over the 8-connected optimum (line 3:
+        # (sqrt(5) - 0.25) / (1 + sqrt(2)) = 0.82); these walks are only 2-3 m long.
+        assert 0.8 < float(r["ratio"]) < 1.3 and float(r["footstep_ms_median"]) > 0
     s = json.loads((out / "summary.json").read_text())
     assert s["success_rate"] == 1.0 and s["deterministic"] and s["options"] == {"footsteps.budget_expansions": 5000}
     assert "small.map: 2/2 reached (100%), median ratio to optimal" in stdout
