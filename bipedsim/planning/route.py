@@ -44,6 +44,8 @@ LinkingMethod = Literal["geodesic", "los", "nearest"]
 START = "start"
 GOAL = "goal"
 PSEUDO_VERTICES = (START, GOAL)
+#: Upper bound on the cells of the floor raster geodesic links are searched on.
+MAX_LINK_CELLS = 1_000_000
 
 
 def link_owner(name: str) -> str | None:
@@ -360,7 +362,10 @@ class RoutePlanner:
     def geodesics(self) -> FloorGeodesics:
         """Paths along the free floor (built on first use)."""
         if self._geodesics is None:
-            self._geodesics = FloorGeodesics(self.world)
+            # 0.1 m cells, coarser on big floors so that one Dijkstra stays near a million cells
+            sx, sy = self.world.size_xy
+            cell_m = max(0.1, math.sqrt(sx * sy / MAX_LINK_CELLS))
+            self._geodesics = FloorGeodesics(self.world, cell_size_m=cell_m)
         return self._geodesics
 
     # ----- blocked edges -------------------------------------------------------------------------------
