@@ -8,7 +8,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import out_dir, positive_float
+from bipedsim.commands.common import out_dir, positive_float, positive_int
 
 NAME = "plan"
 HELP = "Plan footsteps with full knowledge (ground-truth height map) from the world's start to its goal."
@@ -16,22 +16,13 @@ HELP = "Plan footsteps with full knowledge (ground-truth height map) from the wo
 log = logging.getLogger(__name__)
 
 
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
-    return v
-
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("world", help="world YAML file or bundled world name (e.g. terrain)")
     p.add_argument("--heuristic", choices=("euclidean", "costtogo"), default="euclidean",
                    help="footstep heuristic: straight-line distance or the mid tier's cost-to-go grid")
     p.add_argument("--budget", type=positive_float, default=30.0, help="planning budget [s]")
-    p.add_argument("--max-expansions", type=_positive_int, default=20_000_000, help="expansion cap")
+    p.add_argument("--max-expansions", type=positive_int, default=20_000_000, help="expansion cap")
     p.add_argument("--weight", type=float, default=None, help="heuristic weight (default: the planner's)")
     p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
     p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")

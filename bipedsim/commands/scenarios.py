@@ -7,7 +7,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import nonneg_float, positive_float
+from bipedsim.commands.common import nonneg_float, positive_float, positive_int
 from bipedsim.commands.run import add_run_options, options_from_args
 from bipedsim.render.progress import Progress
 
@@ -18,24 +18,15 @@ HELP = ("Run the robot on the scenarios of a MovingAI .scen file (cell centres a
 log = logging.getLogger(__name__)
 
 
-def _count(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
-    return n
-
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("scen", metavar="SCEN", help="MovingAI scenario file (version 1)")
     p.add_argument("--map", required=True, metavar="MAP", help="the MovingAI .map file the scenarios are for")
     p.add_argument("--cell-size", type=positive_float, default=1.0, metavar="M", help="metres per map cell")
-    p.add_argument("--limit", type=_count, default=None, metavar="N", help="run only the first N scenarios selected")
+    p.add_argument("--limit", type=positive_int, default=None, metavar="N", help="run only the first N selected")
     p.add_argument("--min-optimal", type=nonneg_float, default=0.0, metavar="M",
                    help="only scenarios whose optimal length (cells x cell size) is at least M metres")
-    p.add_argument("--jobs", type=_count, default=1, metavar="J", help="worker processes")
+    p.add_argument("--jobs", type=positive_int, default=1, metavar="J", help="worker processes")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default runs/scenarios-<scen stem>)")
     add_run_options(p)

@@ -7,6 +7,8 @@ import logging
 import sys
 from typing import Any
 
+from bipedsim.commands.common import positive_int
+
 NAME = "sweep"
 HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on local processes or Ray; writes "
         "results.csv, summary.md and one plot per varied setting; resumable.")
@@ -14,21 +16,12 @@ HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on loca
 log = logging.getLogger(__name__)
 
 
-def _jobs(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
-    return n
-
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("sweep", metavar="SWEEP.yaml", help="the sweep file (see README, Sweeps)")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="sweep folder; running again into it skips finished runs (default runs/sweep-<name>)")
-    p.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+    p.add_argument("--jobs", type=positive_int, default=None, metavar="N",
                    help="local worker processes (default 1); with --ray the CPUs of a local Ray")
     p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
                    help="run the runs as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
