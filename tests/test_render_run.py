@@ -153,7 +153,7 @@ def test_interrupted_video_run_leaves_a_playable_mp4(tmp_path: Path) -> None:
         deadline = time.monotonic() + 120
         while not (out / "run.mp4").exists() and time.monotonic() < deadline:  # the encoder is open
             time.sleep(0.2)
-        time.sleep(4.0)  # walking by now (office takes far longer)
+        time.sleep(8.0)  # title card and first steps rendered by now, on a loaded machine too (office takes far longer)
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=120)
     finally:
