@@ -6,7 +6,7 @@ Experiments (issue 8), every number from a run this script makes:
 
 1. Fig. 6: heuristic vs none on ``trap`` (``scripts/reproduce_fig6.py``), full knowledge.
 2. Fig. 7: ``office``, two offices in the dense-graph corner: full-knowledge plan vs the executed run.
-3. Fig. 8: the sparse-graph corner of ``office``: room pairs, nearest-vertex vs line-of-sight linking.
+3. Fig. 8: the sparse-graph corner of ``office``: room pairs, nearest-vertex vs line-of-sight vs floor-path linking.
 4. Fig. 9: ``cluttered`` corner to corner: steps onto and over obstacles the graph route runs into.
 5. Fig. 10: ``blocked_hallway``: replans, blocked edge, extra distance vs a run that knew the blockage.
 6. Fig. 11: ``double_blocked``: backtracking count and distance.
@@ -146,7 +146,8 @@ def build_setup(quick: bool, work: Path) -> Setup:
     for i, (_, a, b) in enumerate(sparse_pairs(quick)):
         w = s.world(f"office_sparse{i}", wv.with_start_goal(office, f"office_sparse{i}", a, b))
         s.run(f"exp3/{i}/nearest", w, {"route.linking": "nearest"})
-        s.run(f"exp3/{i}/los", w)
+        s.run(f"exp3/{i}/los", w, {"route.linking": "los"})
+        s.run(f"exp3/{i}/geodesic", w)  # the default linking
         s.run(f"exp3/{i}/carrot", w, {"subgoal.method": "carrot"})
     clut = s.bundled("cluttered")
     s.run("exp4/vertex", clut)
@@ -425,7 +426,9 @@ def exp3(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     pairs = sparse_pairs(s.quick)
     fig, axes = plt.subplots(2, math.ceil(len(pairs) / 2), figsize=(4.2 * math.ceil(len(pairs) / 2), 8.4),
                              squeeze=False)
-    ratios: dict[str, list[float]] = {"nearest": [], "los": []}
+    methods = {"nearest": "nearest-vertex", "los": "line-of-sight", "geodesic": "floor-path"}
+    colours = {"nearest": ("tab:red", "-"), "los": ("tab:orange", ":"), "geodesic": ("tab:green", "--")}
+    ratios: dict[str, list[float]] = {m: [] for m in methods}
     failures: list[str] = []
     for i, (label, _, _) in enumerate(pairs):
         world = s.worlds[f"office_sparse{i}"]
@@ -434,22 +437,22 @@ def exp3(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
         sees = ["yes" if vis.visible_from(p, np.array(list(world.graph.vertices.values()))).any() else "no"
                 for p in (world.start.position_xy, world.goal.position_xy)]
         row: list[Any] = [label, " / ".join(sees), fk.plan.path_length_m]
-        for method in ("nearest", "los"):
+        for method in methods:
             r = reps[f"exp3/{i}/{method}"]
-            link = f"{r['routes'][0][1]} / {r['routes'][0][-2]}" if r and r["routes"] else "-"
             q = ratio(r["path_length_m"] if r and r["reached_goal"] else None, fk.plan.path_length_m)
             ratios[method].append(q)
-            row += [link, outcome(r), r["path_length_m"] if r else None, q]
+            row += [outcome(r), q]
             if r is not None and not r["reached_goal"]:
-                failures.append(f"{label} ({method}): {r['failure']} after blocking "
+                failures.append(f"{label} ({methods[method]}): {r['failure']} after blocking "
                                 f"{', '.join('-'.join(e) for e in r['blocked_edges']) or 'nothing'}")
         rows.append(row)
         ax = axes[i // axes.shape[1], i % axes.shape[1]]
         r0 = reps[f"exp3/{i}/nearest"]
         draw_world(ax, world, r0["graph"] if r0 else None)
         draw_path(ax, plan_xy(fk), "tab:blue", "full knowledge")
-        draw_path(ax, run_xy(r0), "tab:red", "nearest-vertex linking")
-        draw_path(ax, run_xy(reps[f"exp3/{i}/los"]), "tab:green", "line-of-sight linking", ls="--")
+        for method, name in methods.items():
+            colour, ls = colours[method]
+            draw_path(ax, run_xy(reps[f"exp3/{i}/{method}"]), colour, f"{name} linking", ls=ls)
         endpoints(ax, world)
         ax.set_xlim(20, 40)
         ax.set_ylim(0, 24)
@@ -462,32 +465,34 @@ def exp3(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
     med = {m: float(np.nanmedian(v)) if not all(math.isnan(x) for x in v) else math.nan for m, v in ratios.items()}
     fails = {m: sum(1 for x in v if math.isnan(x)) for m, v in ratios.items()}
     lines = [f"Paper: {PAPER['fig8']}. `office` north-east corner: no vertex inside the rooms, hall vertices "
-             "5-10 m apart. Ratios are executed length / full-knowledge (weight 1) length; start/goal links are the "
-             "vertices the first route joined.", ""]
-    lines += table(["pair", "start / goal see a vertex", "full knowledge [m]", "nearest: links", "nearest: outcome",
-                    "nearest: length [m]",
-                    "nearest: ratio", "los: links", "los: outcome", "los: length [m]", "los: ratio"], rows)
-    lines += [f"Median ratio over the runs that arrived: nearest-vertex {fmt(med['nearest'], 3)} "
-              f"({fails['nearest']} of {len(pairs)} failed), line-of-sight {fmt(med['los'], 3)} ({fails['los']} of "
-              f"{len(pairs)} failed).", ""]
+             "5-10 m apart. Three linking rules for start and goal: the paper's nearest vertex, the k nearest "
+             "vertices in line of sight (nearest vertex when none is in sight), and the k nearest by path over the "
+             "floor plan (the default). Ratios are executed length / full-knowledge (weight 1) length.", ""]
+    header = ["pair", "start / goal see a vertex", "full knowledge [m]"]
+    for name in methods.values():
+        header += [f"{name}: outcome", f"{name}: ratio"]
+    lines += table(header, rows)
+    lines += ["Median ratio over the runs that arrived: "
+              + ", ".join(f"{name} {fmt(med[m], 3)} ({fails[m]} of {len(pairs)} failed)"
+                          for m, name in methods.items()) + ".", ""]
     if failures:
-        lines += ["**Worse than the paper:** where the paper's runs only took detours, ours fail. Where a start or "
-                  "goal sees no vertex, line-of-sight linking falls back to the nearest vertex, through a wall, "
-                  "exactly as the paper's rule; the robot gets stuck on the near side of that wall, the monitor blocks "
-                  "that link (and the next fallback) and the route tier has no route left (`no_route`). Failed "
-                  "runs: "
-                  + "; ".join(failures) + ".", ""]
+        lines += ["Failed runs: " + "; ".join(failures) + ". Where a start or goal sees no vertex, the nearest-vertex "
+                  "rule (and the line-of-sight rule's fallback) links through a wall; the robot gets stuck on the near "
+                  "side of that wall, the monitor blocks that link and the route tier may have no route left "
+                  "(`no_route`).", ""]
     lines += ["![Fig. 8](fig8_sparse.png)", ""]
-    worst = max((x for x in ratios["los"] if not math.isnan(x)), default=math.nan)
-    if fails["los"] or fails["nearest"]:
-        verdict = (f"worse: {fails['nearest']} (nearest) and {fails['los']} (line-of-sight) of {len(pairs)} pairs "
-                   "fail with no_route")
+    worst = max((x for x in ratios["geodesic"] if not math.isnan(x)), default=math.nan)
+    if fails["geodesic"]:
+        verdict = f"worse: {fails['geodesic']} of {len(pairs)} pairs fail with floor-path linking"
+    elif fails["nearest"]:
+        verdict = (f"better: floor-path linking reaches all {len(pairs)}; the paper's rule fails "
+                   f"{fails['nearest']} (no_route)")
     else:
-        verdict = ("line-of-sight linking at least as good" if med["los"] <= med["nearest"] + 1e-9
-                   else "worse: line-of-sight linking does not beat nearest here")
+        verdict = ("floor-path linking at least as good" if med["geodesic"] <= med["nearest"] + 1e-9
+                   else "worse: floor-path linking does not beat nearest here")
     head = ["Fig. 8 office, sparse corner", "near-optimal except wrong start/goal vertex",
-            f"median ratio nearest {fmt(med['nearest'], 3)}, line-of-sight {fmt(med['los'], 3)} (worst "
-            f"{fmt(worst, 3)})", verdict]
+            f"median ratio nearest {fmt(med['nearest'], 3)}, line-of-sight {fmt(med['los'], 3)}, floor-path "
+            f"{fmt(med['geodesic'], 3)} (worst {fmt(worst, 3)})", verdict]
     return Section("3. Sparse graph: linking (Fig. 8)", lines, head), fks
 
 
@@ -632,7 +637,7 @@ def exp7(s: Setup, reps: dict[str, Any], fk2: FullKnowledgePlan, fk3: dict[int, 
          fk4: FullKnowledgePlan) -> Section:
     setups: list[tuple[str, str, str, FullKnowledgePlan]] = [("office dense", "exp2/vertex", "exp2/carrot", fk2)]
     for i, (label, _, _) in enumerate(sparse_pairs(s.quick)):
-        setups.append((f"office sparse {label}", f"exp3/{i}/los", f"exp3/{i}/carrot", fk3[i]))
+        setups.append((f"office sparse {label}", f"exp3/{i}/geodesic", f"exp3/{i}/carrot", fk3[i]))
     setups.append(("cluttered", "exp4/vertex", "exp4/carrot", fk4))
     rows = []
     agg: dict[str, dict[str, list[float]]] = {m: {"ratio": [], "ms": [], "fail": []} for m in ("vertex", "carrot")}
@@ -650,7 +655,7 @@ def exp7(s: Setup, reps: dict[str, Any], fk2: FullKnowledgePlan, fk3: dict[int, 
     summary = {m: (float(np.nanmedian(a["ratio"])) if not all(math.isnan(x) for x in a["ratio"]) else math.nan,
                    float(np.nanmedian(a["ms"])), int(sum(a["fail"]))) for m, a in agg.items()}
     lines = ["Section 3.2 of the paper offers both subgoal rules without comparing them. Same setups as sections "
-             "2-4 (line-of-sight linking); ratio = executed / full-knowledge (weight 1) length.", ""]
+             "2-4 (floor-path linking, the default); ratio = executed / full-knowledge (weight 1) length.", ""]
     lines += table(["setup", "subgoal", "outcome", "steps", "length ratio", "cost-to-go median [ms]",
                     "footstep median [ms]", "footstep p95 [ms]"], rows)
     lines += table(["subgoal", "median length ratio", "median planning [ms/cycle]", "failures"],
