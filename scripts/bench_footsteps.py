@@ -20,7 +20,8 @@ import time
 from typing import Any
 
 from bipedsim.planning.footsteps import FootstepPlanner, FootstepPlannerConfig, Stance
-from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.planning.full_knowledge import plan_with_full_knowledge
+from bipedsim.planning.heuristic import EuclideanHeuristic
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
@@ -34,32 +35,20 @@ def peak_rss_mb() -> float:
 
 def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget_s: float,
               repeat: int, weight: float | None) -> dict[str, Any]:
-    goal = world.goal.position_xy
-    start = Stance.initial(world.start.position_xy[0], world.start.position_xy[1], world.start.yaw_rad,
-                            robot.stance_width_m, hm)
-    cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000)
-    if weight is not None:
-        cfg = FootstepPlannerConfig(budget_s=budget_s, max_expansions=50_000_000, heuristic_weight=weight)
+    w = FootstepPlannerConfig().heuristic_weight if weight is None else weight
     times, rates, ctg_times = [], [], []
     plan = None
-    for r in range(repeat):
-        planner = FootstepPlanner(robot, cfg)        # a fresh planner: terrain model built every time
-        t0 = time.perf_counter()
-        heuristic: Heuristic
-        if heuristic_name == "costtogo":
-            from bipedsim.planning.costtogo import CostToGoPlanner
-
-            heuristic = CostToGoPlanner(robot).compute(hm, goal)
-        else:
-            heuristic = EuclideanHeuristic(goal)
-        ctg_times.append(time.perf_counter() - t0)
-        plan = planner.plan(hm, start, goal, heuristic)
-        times.append(time.perf_counter() - t0)
+    for r in range(repeat):  # a fresh planner each time: its terrain model is built every time
+        fk = plan_with_full_knowledge(world, hm, robot, heuristic=heuristic_name, heuristic_weight=w,
+                                      budget_s=budget_s)
+        plan = fk.plan
+        ctg_times.append(fk.heuristic_s)
+        times.append(fk.total_s)
         rates.append(plan.expansions / max(plan.elapsed_s, 1e-9))
         if r == 0 and not plan.reached_goal:
             break
     assert plan is not None
-    return {"heuristic": heuristic_name, "weight": cfg.heuristic_weight, "status": plan.status.value,
+    return {"heuristic": heuristic_name, "weight": w, "status": plan.status.value,
             "steps": plan.steps, "expansions": plan.expansions, "path_length_m": round(plan.path_length_m, 2),
             "cost": round(plan.cost, 3), "median_total_s": round(statistics.median(times), 4),
             "median_heuristic_s": round(statistics.median(ctg_times), 4),

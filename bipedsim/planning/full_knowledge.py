@@ -38,6 +38,7 @@ class FullKnowledgePlan:
         admissible: True when the weight was the planner's admissible one (see the module notes).
         heuristic_s: time to build the heuristic (the cost-to-go grid) [s].
         planning_s: time of the footstep search [s].
+        start: the start stance planned from.
     """
 
     plan: FootstepPlan
@@ -46,6 +47,7 @@ class FullKnowledgePlan:
     admissible: bool
     heuristic_s: float
     planning_s: float
+    start: Stance
 
     @property
     def total_s(self) -> float:
@@ -56,7 +58,8 @@ class FullKnowledgePlan:
 def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpec | None = None, *,
                              heuristic: FullKnowledgeHeuristic = "costtogo",
                              heuristic_weight: float | str = 1.0, body_radius_m: float | None = None,
-                             budget_s: float = 120.0, max_expansions: int = 50_000_000) -> FullKnowledgePlan:
+                             budget_s: float = 120.0, max_expansions: int = 50_000_000,
+                             check_start_feasible: bool = False) -> FullKnowledgePlan:
     """Plan footsteps from the world's start to its goal on a ground-truth height map.
 
     Args:
@@ -68,16 +71,17 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
         body_radius_m: clearance of the cost-to-go grid [m]; None: the robot's (``0`` for optimal plans).
         budget_s: wall-clock cap of the search [s].
         max_expansions: expansion cap of the search.
+        check_start_feasible: give a ``start_invalid`` plan when the start stance is not feasible on the map.
 
     Returns:
         The plan (complete, or the best partial plan when a cap was hit) and its timings.
     """
     robot = robot or load_robot("biped")
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    probe = FootstepPlanner(robot)
-    weight = probe.admissible_weight if heuristic_weight == ADMISSIBLE else float(heuristic_weight)
+    admissible = heuristic_weight == ADMISSIBLE
+    weight = FootstepPlanner(robot).admissible_weight if admissible else float(heuristic_weight)
     config = FootstepPlannerConfig(budget_s=budget_s, max_expansions=max_expansions, heuristic_weight=weight,
-                                   window_m=None)
+                                   window_m=None, check_start_feasible=check_start_feasible)
     t0 = time.perf_counter()
     h: Heuristic
     if heuristic == "costtogo":
@@ -89,4 +93,4 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
     plan = FootstepPlanner(robot, config).plan(heightmap, start, goal_xy, h)
     t2 = time.perf_counter()
-    return FullKnowledgePlan(plan, heuristic, weight, heuristic_weight == ADMISSIBLE, t1 - t0, t2 - t1)
+    return FullKnowledgePlan(plan, heuristic, weight, admissible, t1 - t0, t2 - t1, start)

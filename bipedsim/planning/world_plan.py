@@ -8,14 +8,13 @@ stance, within a wall-clock budget and an expansion cap (the best partial plan w
 from __future__ import annotations
 
 import math
-import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner, FootstepPlannerConfig, Stance
-from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
-from bipedsim.robot.spec import RobotSpec, load_robot
+from bipedsim.planning.footsteps import FootstepPlan, FootstepPlannerConfig, Stance
+from bipedsim.planning.full_knowledge import plan_with_full_knowledge
+from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world.spec import World
 
@@ -97,29 +96,17 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
         raise OptionsError(f"plan budget_s must be a positive number of seconds, got {budget_s}")
     if max_expansions < 1:
         raise OptionsError(f"plan max_expansions must be at least 1, got {max_expansions}")
-    config = FootstepPlannerConfig(budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True)
-    if heuristic_weight is not None:
-        if not (heuristic_weight >= 0 and math.isfinite(heuristic_weight)):
-            raise OptionsError(f"plan heuristic_weight must be a non-negative number, got {heuristic_weight}")
-        config = replace(config, heuristic_weight=heuristic_weight)
-    robot = robot or load_robot("biped")
+    if heuristic_weight is None:
+        heuristic_weight = FootstepPlannerConfig().heuristic_weight
+    elif not (heuristic_weight >= 0 and math.isfinite(heuristic_weight)):
+        raise OptionsError(f"plan heuristic_weight must be a non-negative number, got {heuristic_weight}")
     if heightmap is None:
         from bipedsim.sensing.ground_truth import ground_truth_heightmap
         from bipedsim.world.scene import BuildingScene
 
         with BuildingScene.create(world) as scene:
             heightmap = ground_truth_heightmap(scene)
+    fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
+                                  budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    t0 = time.perf_counter()
-    h: Heuristic
-    if heuristic == "costtogo":
-        from bipedsim.planning.costtogo import CostToGoPlanner
-
-        h = CostToGoPlanner(robot).compute(heightmap, goal_xy)
-    else:
-        h = EuclideanHeuristic(goal_xy)
-    heuristic_s = time.perf_counter() - t0
-    (x, y), yaw = world.start.position_xy, world.start.yaw_rad
-    start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
-    result = FootstepPlanner(robot, config).plan(heightmap, start, goal_xy, h)
-    return WorldPlan(world, heuristic, result, start, goal_xy, heightmap, heuristic_s)
+    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s)
