@@ -69,3 +69,13 @@ def parse_frame_size(text: str) -> tuple[int, int]:
     except ValueError:
         raise OptionsError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 1280x720") from None
     return w, h
+
+
+def add_video_arguments(p: argparse.ArgumentParser) -> None:
+    """Camera, renderer, frame size, render scale and frame rate of a video (defaults as in ``VideoConfig``)."""
+    p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
+    p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
+    p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
+    p.add_argument("--render-scale", type=float, default=0.5, metavar="F",
+                   help="render at this fraction of the frame size and scale up (1 = sharp, slower)")
+    p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")

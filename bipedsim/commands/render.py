@@ -6,7 +6,7 @@ import argparse
 import logging
 from pathlib import Path
 
-from bipedsim.commands.common import parse_frame_size, positive_int
+from bipedsim.commands.common import add_video_arguments, parse_frame_size, positive_int
 
 NAME = "render"
 HELP = "Re-render the video of a finished run from its report.json (another camera or size; no replanning)."
@@ -17,12 +17,7 @@ log = logging.getLogger(__name__)
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("run_dir", metavar="RUN_DIR", help="folder of a bipedsim run (holding report.json), or the file")
     p.add_argument("--out", default=None, metavar="FILE", help="video to write (default RUN_DIR/render.mp4)")
-    p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
-    p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
-    p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
-    p.add_argument("--render-scale", type=float, default=0.5, metavar="F",
-                   help="render at this fraction of the frame size and scale up (1 = sharp, slower)")
-    p.add_argument("--fps", type=positive_int, default=30, help="video frames per second")
+    add_video_arguments(p)
     p.add_argument("--frames-per-step", type=positive_int, default=4, help="video frames per footstep")
 
 

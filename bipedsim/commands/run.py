@@ -10,7 +10,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import out_dir, parse_frame_size, positive_float
+from bipedsim.commands.common import add_video_arguments, out_dir, parse_frame_size, positive_float
 from bipedsim.errors import OptionsError
 
 NAME = "run"
@@ -42,12 +42,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="output folder (default runs/<world>-<timestamp>)")
     add_run_options(p)
     p.add_argument("--video", action="store_true", help="also write run.mp4 (offscreen rendering)")
-    p.add_argument("--camera", choices=("follow", "overhead", "both"), default="follow", help="video camera")
-    p.add_argument("--renderer", choices=("auto", "egl", "tiny"), default="auto", help="offscreen renderer")
-    p.add_argument("--size", default="1280x720", metavar="WxH", help="video frame size (multiples of 16)")
-    p.add_argument("--render-scale", type=float, default=0.5, metavar="F",
-                   help="render at this fraction of the frame size and scale up (1 = sharp, slower)")
-    p.add_argument("--fps", type=int, default=30, help="video frames per second")
+    add_video_arguments(p)
     p.add_argument("--frames-per-step", type=int, default=None,
                    help="frames per footstep (default: 4 in the video, 12 in the live window)")
     p.add_argument("--gui", action="store_true",
