@@ -101,7 +101,7 @@ def main() -> None:
     logging.basicConfig(level=logging.WARNING)
     robot = load_robot()
     try:
-        import bipedsim.planning.costtogo  # noqa: F401
+        import bipedsim.planning.costtogo.planner  # noqa: F401
 
         heuristics = ["euclidean", "costtogo"]
     except ImportError:

@@ -9,8 +9,7 @@ import dataclasses
 import statistics
 import time
 
-from bipedsim.planning.graph_auto import AutoGraphConfig, graph_from_world
-from bipedsim.planning.route import RouteGraph, RoutePlanner
+from bipedsim.planning.route import AutoGraphConfig, RouteGraph, RoutePlanner, graph_from_world
 from bipedsim.world.spec import Wall, World, load_world
 
 

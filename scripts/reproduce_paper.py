@@ -53,7 +53,7 @@ from bipedsim.experiments.sweep import load_records, run_sweep  # noqa: E402
 from bipedsim.experiments.sweep_engines import LocalEngine  # noqa: E402
 from bipedsim.experiments.sweep_spec import RunSpec, SweepSpec, run_id  # noqa: E402
 from bipedsim.planning.full_knowledge import ADMISSIBLE, FullKnowledgePlan, plan_with_full_knowledge  # noqa: E402
-from bipedsim.planning.visibility import WallVisibility  # noqa: E402
+from bipedsim.planning.route import WallVisibility  # noqa: E402
 from bipedsim.robot.spec import load_robot  # noqa: E402
 from bipedsim.sensing.ground_truth import ground_truth_heightmap  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402

@@ -240,7 +240,7 @@ def test_goal_outside_region_raises(robot: RobotSpec) -> None:
 
 
 def test_square_opening_matches_brute_force() -> None:
-    from bipedsim.planning.grid_dijkstra import square_opening
+    from bipedsim.planning.kernels.grid_search import square_opening
 
     rng = np.random.default_rng(1)
     for _ in range(30):
@@ -255,7 +255,7 @@ def test_square_opening_matches_brute_force() -> None:
 
 
 def test_footstep_plan_crosses_thin_obstacle_with_costtogo(robot: RobotSpec) -> None:
-    fsp = pytest.importorskip("bipedsim.planning.footsteps")
+    fsp = pytest.importorskip("bipedsim.planning.footsteps.planner")
     hm = flat_map(3.0, 2.0)
     put_box(hm, 1.5, 0.0, 1.56, 2.0, 0.08)  # the only way: step over the bar
     goal = (2.5, 1.0)

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import golden_runs
 import pytest
 import world_runs as world_runs_module
 
@@ -65,6 +66,18 @@ def test_every_executed_foothold_and_swing_is_valid_on_ground_truth(
 def test_urdf_feet_stand_on_the_last_footholds(world_runs: dict[str, dict[str, Any]], name: str) -> None:
     for dxy_m, dz_m, dyaw_rad in world_runs[name]["foot_errors"]:
         assert dxy_m < 0.01 and dz_m < 0.01 and dyaw_rad < math.radians(2)
+
+
+@pytest.mark.parametrize("name", bundled_worlds())
+def test_runs_match_the_recorded_golden_runs(world_runs: dict[str, dict[str, Any]], name: str) -> None:
+    """Same footholds, routes, replans, blocks and outcome as the runs recorded before the tier redesign."""
+    golden = golden_runs.load_golden()
+    assert name in golden, f"{name}: no recorded run (python tests/golden_runs.py record)"
+    got = golden_runs.summary(world_runs[name]["report"])
+    want = golden[name]
+    for key in ("failure", "reached_goal", "replans", "blocked_edges", "routes", "steps"):
+        assert got[key] == want[key], (key, got[key], want[key])
+    assert got["footholds"] == want["footholds"]
 
 
 def test_terrain_run_climbs_the_stairs(world_runs: dict[str, dict[str, Any]]) -> None:

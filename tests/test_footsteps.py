@@ -23,8 +23,8 @@ from bipedsim.planning.footsteps import (
     lattice_transitions,
     swing_is_clear,
 )
+from bipedsim.planning.footsteps.terrain import TerrainConfig, eval_foothold, swing_clear
 from bipedsim.planning.heuristic import EuclideanHeuristic
-from bipedsim.planning.terrain import TerrainConfig, eval_foothold, swing_clear
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 

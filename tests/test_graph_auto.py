@@ -11,9 +11,17 @@ import pytest
 import shapely
 
 from bipedsim.cli import main as cli_main
-from bipedsim.planning.graph_auto import AutoGraphConfig, OccupancyRaster, generate_graph, graph_from_world
-from bipedsim.planning.route import NoRoute, Route, RouteGraph, RoutePlanner
-from bipedsim.planning.visibility import wall_polygon
+from bipedsim.planning.route import (
+    AutoGraphConfig,
+    NoRoute,
+    OccupancyRaster,
+    Route,
+    RouteGraph,
+    RoutePlanner,
+    generate_graph,
+    graph_from_world,
+    wall_polygon,
+)
 from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
 
 

@@ -350,7 +350,7 @@ def test_levine_endpoints_inside_the_building(tmp_path: Path) -> None:
 @pytest.mark.parametrize("name", ROS_MAPS)
 def test_auto_graph_on_imported_ros_maps(tmp_path: Path, name: str) -> None:
     """``graph: auto`` connects the walkable free space of each imported ROS map, with no edge through a wall."""
-    from bipedsim.planning.graph_auto import AutoGraphConfig, graph_from_world
+    from bipedsim.planning.route import AutoGraphConfig, graph_from_world
 
     path = _data_dir() / name
     grid = load_map_grid(path)

@@ -18,8 +18,8 @@ from bipedsim.planning.route import (
     RouteConfig,
     RouteGraph,
     RoutePlanner,
+    WallVisibility,
 )
-from bipedsim.planning.visibility import WallVisibility
 from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
 
 
@@ -250,7 +250,7 @@ def test_floor_link_through_the_door_round_the_corner() -> None:
 
 
 def test_vertex_subgoals_follow_the_floor_link_through_the_door() -> None:
-    from bipedsim.planning.subgoal import SubgoalConfig, SubgoalSelector
+    from bipedsim.planning.route import SubgoalConfig, SubgoalSelector
 
     world = corner_room_world()
     r = RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy)

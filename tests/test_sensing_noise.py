@@ -10,8 +10,7 @@ import pytest
 import world_runs
 
 from bipedsim.experiments import world_variants as wv
-from bipedsim.planning.footsteps import Foothold, foothold_is_feasible
-from bipedsim.planning.terrain import TerrainConfig, build_terrain_model
+from bipedsim.planning.footsteps import Foothold, TerrainConfig, build_terrain_model, foothold_is_feasible
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig

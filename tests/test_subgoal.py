@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.route import Route
-from bipedsim.planning.subgoal import SubgoalConfig, SubgoalSelector
+from bipedsim.planning.route import Route, SubgoalConfig, SubgoalSelector
 
 
 def straight() -> Route:

@@ -12,7 +12,7 @@ from multiprocessing import get_context
 from typing import Any
 
 #: Deterministic mode for whole-run tests: planning does not depend on the machine's speed.
-DETERMINISTIC = {"footsteps.budget_expansions": 20000}
+DETERMINISTIC = {"footsteps.budget_expansions": 20000, "seed": 1}
 
 
 def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -24,8 +24,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from bipedsim.planning.graph_auto import AutoGraphConfig, graph_from_world
-    from bipedsim.planning.route import NoRoute, Route, RouteConfig, RouteGraph, RoutePlanner
+    from bipedsim.planning.route import (
+        AutoGraphConfig,
+        NoRoute,
+        Route,
+        RouteConfig,
+        RouteGraph,
+        RoutePlanner,
+        graph_from_world,
+    )
     from bipedsim.render.graph_figure import GraphPanel, save_graph_png
     from bipedsim.world.spec import load_world
 

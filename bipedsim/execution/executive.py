@@ -32,11 +32,10 @@ from bipedsim.planning.footsteps import (
     FootstepPlannerConfig,
     PlanStatus,
     Stance,
+    TerrainConfig,
 )
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
-from bipedsim.planning.route import NoRoute, Route, RoutePlanner
-from bipedsim.planning.subgoal import Subgoal, SubgoalSelector
-from bipedsim.planning.terrain import TerrainConfig
+from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal, SubgoalSelector
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap

@@ -17,8 +17,7 @@ from typing import Any, Literal, get_args, get_origin
 
 from bipedsim.errors import OptionsError, SpecError
 from bipedsim.planning.costtogo import CostToGoConfig
-from bipedsim.planning.route import RouteConfig
-from bipedsim.planning.subgoal import SubgoalConfig
+from bipedsim.planning.route import RouteConfig, SubgoalConfig
 from bipedsim.sensing.raycast import SensorConfig
 from bipedsim.specio import SpecReader, join
 

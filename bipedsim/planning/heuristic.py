@@ -1,7 +1,7 @@
 """The footstep planner's heuristic interface (one method), and the Euclidean heuristic.
 
 A heuristic estimates the remaining walking distance [m] from a position to the goal. The footstep search
-scales it into step-cost units itself (see :mod:`bipedsim.planning.footsteps`). For the compiled search, a
+scales it into step-cost units itself (see :mod:`bipedsim.planning.footsteps.planner`). For the compiled search, a
 heuristic may also expose itself as a grid (:class:`HeuristicGrid`); ``None`` means "straight-line distance
 to the goal", which the compiled search computes itself.
 """

@@ -14,8 +14,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from bipedsim.atomic import atomic_path  # noqa: E402
-from bipedsim.planning.route import Route, RouteGraph  # noqa: E402
-from bipedsim.planning.visibility import wall_polygon  # noqa: E402
+from bipedsim.planning.route import (  # noqa: E402
+    Route,
+    RouteGraph,
+    wall_polygon,  # noqa: E402
+)
 from bipedsim.world.spec import World  # noqa: E402
 
 WALL_RGB = (0.45, 0.40, 0.32)

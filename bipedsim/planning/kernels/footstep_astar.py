@@ -10,7 +10,7 @@ the start's stance foot (the root; its successors come precomputed from its exac
 Data structures: node arrays grown by doubling, an array-backed binary min-heap on ``f = g + h`` with lazy
 deletion, and a dense ``index[side, yaw bin, j, i]`` (int32, -1 = never generated) over the window lattice
 for duplicate detection; the search resets the entries it set before returning. Foothold grids
-(:class:`bipedsim.planning.terrain.TerrainModel`) are filled lazily on first use.
+(:class:`bipedsim.planning.footsteps.terrain.TerrainModel`) are filled lazily on first use.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import time
 import numba
 import numpy as np
 
-from bipedsim.planning.terrain import eval_foothold, swing_clear
+from bipedsim.planning.footsteps.terrain import eval_foothold, swing_clear
 
 STATUS_COMPLETE = 0
 STATUS_PARTIAL = 1

@@ -27,7 +27,7 @@ Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * straddle: the cell holds a straddle fine cell; costs ``straddle_cost_factor`` per metre, and crossing a
       straddle band costs ``step_over_penalty_m`` once (half on entering, half on leaving).
 Costs are metres of walking. The Dijkstra is exact, 8-connected, without corner cutting
-(:func:`bipedsim.planning.grid_dijkstra.dijkstra_grid`). The goal cell is the source even when it is
+(:func:`bipedsim.planning.kernels.grid_search.dijkstra_grid`). The goal cell is the source even when it is
 impassable (a goal next to a wall still gets a field).
 
 Reuse rule:
@@ -54,8 +54,8 @@ import numpy as np
 from scipy import ndimage
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.grid_dijkstra import clearance_blocked, coarsen_flags, dijkstra_grid, fine_rules
 from bipedsim.planning.heuristic import HeuristicGrid
+from bipedsim.planning.kernels.grid_search import clearance_blocked, coarsen_flags, dijkstra_grid, fine_rules
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 

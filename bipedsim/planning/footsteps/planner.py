@@ -1,11 +1,11 @@
 """The low tier: footstep planning over the height map (paper section 3.4).
 
 An A* search over the robot's fixed footstep set (``robots/biped.yaml``), compiled with numba
-(:mod:`bipedsim.planning.footstep_search`), on a lattice of foot poses (``TerrainConfig.lattice_cells`` map
+(:mod:`bipedsim.planning.kernels.footstep_astar`), on a lattice of foot poses (``TerrainConfig.lattice_cells`` map
 cells, ``TerrainConfig.yaw_bins`` yaws) inside a planning window of the map.
 
 Costs, per step: the transition's own cost + the new foothold's location cost + ``height_change_weight`` per
-metre of height change from the stance foot (:mod:`bipedsim.planning.terrain`). Rejected: infeasible
+metre of height change from the stance foot (:mod:`bipedsim.planning.footsteps.terrain`). Rejected: infeasible
 footholds, height changes beyond ``max_step_up``/``max_step_down``, swings whose swept terrain rises more
 than ``step_over_height`` above the higher of the two footholds.
 
@@ -43,9 +43,7 @@ from typing import Literal
 
 import numpy as np
 
-from bipedsim.planning import footstep_search as fs
-from bipedsim.planning.heuristic import Heuristic
-from bipedsim.planning.terrain import (
+from bipedsim.planning.footsteps.terrain import (
     TerrainConfig,
     TerrainModel,
     build_terrain_model,
@@ -53,6 +51,8 @@ from bipedsim.planning.terrain import (
     swing_clear,
     swing_grid,
 )
+from bipedsim.planning.heuristic import Heuristic
+from bipedsim.planning.kernels import footstep_astar as fs
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
 

@@ -3,7 +3,7 @@
 The paper (section 3.1) links start and goal to their nearest graph vertex and searches the graph; its only
 errors with sparse graphs came from that linking. Here each is linked by default (``linking="geodesic"``) to
 its ``k_link`` nearest vertices along the free floor of the floor plan (walls only,
-:mod:`bipedsim.planning.floor_geodesic`): a link's cost is the length of that path and its corner waypoints
+:mod:`bipedsim.planning.route.floor_geodesic`): a link's cost is the length of that path and its corner waypoints
 (named ``start.1``, ``start.2``, ... and ``goal.1``, ...) become route vertices, so subgoals lead through the
 doors of a room that sees no vertex. ``linking="los"`` links to the ``k_link`` nearest vertices in line of
 sight with straight-line costs and falls back to the nearest vertex, through walls, when none is visible;
@@ -29,12 +29,12 @@ import numpy as np
 import shapely
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.floor_geodesic import FloorGeodesics
-from bipedsim.planning.visibility import WallVisibility
+from bipedsim.planning.route.floor_geodesic import FloorGeodesics
+from bipedsim.planning.route.visibility import WallVisibility
 from bipedsim.world.spec import GraphSpec, World
 
 if TYPE_CHECKING:
-    from bipedsim.planning.graph_auto import AutoGraphConfig
+    from bipedsim.planning.route.graph_auto import AutoGraphConfig
 
 log = logging.getLogger(__name__)
 
@@ -174,7 +174,7 @@ class RouteGraph:
     def from_world(cls, world: World, auto_config: AutoGraphConfig | None = None) -> RouteGraph:
         """The world's graph; generated from its walls when the world says ``graph: auto``."""
         if world.graph.auto:
-            from bipedsim.planning.graph_auto import AutoGraphConfig, graph_from_world
+            from bipedsim.planning.route.graph_auto import AutoGraphConfig, graph_from_world
 
             auto = graph_from_world(world, auto_config or AutoGraphConfig())
             return cls.from_spec(auto.to_spec(), generated=True)

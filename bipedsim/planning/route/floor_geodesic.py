@@ -1,7 +1,7 @@
 """Shortest paths along the free floor of the floor plan (walls only), for linking start and goal to the graph.
 
-The floor plan is rasterised (:class:`~bipedsim.planning.graph_auto.OccupancyRaster`) and an exact 8-connected
-Dijkstra (:func:`~bipedsim.planning.grid_dijkstra.dijkstra_grid`) runs from the point. Cells closer to a wall
+The floor plan is rasterised (:class:`~bipedsim.planning.route.graph_auto.OccupancyRaster`) and an exact 8-connected
+Dijkstra (:func:`~bipedsim.planning.kernels.grid_search.dijkstra_grid`) runs from the point. Cells closer to a wall
 than ``clearance_m`` cost more per metre, so paths keep to the middle of doors and away from wall corners. A
 path is traced back down the distance field and shortened by string pulling against the walls, so a link into
 a room that sees no vertex runs through its door with a few corner waypoints instead of straight through a wall.
@@ -17,9 +17,9 @@ import numpy as np
 import shapely
 from scipy import ndimage
 
-from bipedsim.planning.graph_auto import OccupancyRaster
-from bipedsim.planning.grid_dijkstra import dijkstra_grid
-from bipedsim.planning.visibility import WallVisibility
+from bipedsim.planning.kernels.grid_search import dijkstra_grid
+from bipedsim.planning.route.graph_auto import OccupancyRaster
+from bipedsim.planning.route.visibility import WallVisibility
 from bipedsim.world.spec import World
 
 # 8-neighbourhood (dy, dx); the first four are the straight moves.

@@ -1,0 +1,105 @@
+"""GridFrame: where a raster lies in the world (origin, cell size, shape) and world <-> cell conversion.
+
+Every raster of bipedsim (height maps, occupancy rasters, cost-to-go and heuristic grids, the footstep
+planner's terrain window) is an array indexed ``[iy, ix]`` plus one of these frames. Cell ``[iy, ix]`` covers
+``x in [x0 + ix*c, x0 + (ix+1)*c)`` and ``y in [y0 + iy*c, y0 + (iy+1)*c)`` with ``(x0, y0) = origin_xy`` and
+``c = cell_size_m``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Slack when a size is divided into cells, so that 4.0 m at 0.02 m is 200 cells, not 201.
+_CEIL_SLACK = 1e-9
+
+
+@dataclass(frozen=True)
+class GridFrame:
+    """The placement of an ``(ny, nx)`` raster in the world frame.
+
+    Attributes:
+        origin_xy: (2,) world position of the outer corner of cell [0, 0] [m].
+        cell_size_m: edge length of a cell [m].
+        shape: (ny, nx) cells.
+    """
+
+    origin_xy: tuple[float, float]
+    cell_size_m: float
+    shape: tuple[int, int]
+
+    @classmethod
+    def covering(cls, size_xy: tuple[float, float], cell_size_m: float,
+                 origin_xy: tuple[float, float] = (0.0, 0.0)) -> GridFrame:
+        """The frame of cells ``cell_size_m`` wide covering ``origin .. origin + size_xy``."""
+        nx = int(math.ceil(size_xy[0] / cell_size_m - _CEIL_SLACK))
+        ny = int(math.ceil(size_xy[1] / cell_size_m - _CEIL_SLACK))
+        return cls((float(origin_xy[0]), float(origin_xy[1])), float(cell_size_m), (ny, nx))
+
+    @property
+    def nx(self) -> int:
+        return int(self.shape[1])
+
+    @property
+    def ny(self) -> int:
+        return int(self.shape[0])
+
+    @property
+    def size_xy(self) -> tuple[float, float]:
+        """Extent of the raster [m]."""
+        return (self.nx * self.cell_size_m, self.ny * self.cell_size_m)
+
+    def cell_index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2) [m]; may be out of range."""
+        pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        ix = np.floor((pts[:, 0] - self.origin_xy[0]) / self.cell_size_m).astype(np.int64)
+        iy = np.floor((pts[:, 1] - self.origin_xy[1]) / self.cell_size_m).astype(np.int64)
+        return ix, iy
+
+    def cell_of(self, x_m: float, y_m: float) -> tuple[int, int]:
+        """Cell ``(ix, iy)`` of one world point; may be out of range."""
+        return (int(math.floor((x_m - self.origin_xy[0]) / self.cell_size_m)),
+                int(math.floor((y_m - self.origin_xy[1]) / self.cell_size_m)))
+
+    def in_bounds(self, ix: np.ndarray | int, iy: np.ndarray | int) -> np.ndarray:
+        """bool (array, or a 0-d array for scalars): the cells lie inside the raster."""
+        ix_a, iy_a = np.asarray(ix), np.asarray(iy)
+        return np.asarray((ix_a >= 0) & (ix_a < self.nx) & (iy_a >= 0) & (iy_a < self.ny))
+
+    def contains(self, x_m: float, y_m: float) -> bool:
+        """The world point lies on the raster."""
+        ix, iy = self.cell_of(x_m, y_m)
+        return 0 <= ix < self.nx and 0 <= iy < self.ny
+
+    def cell_center_xy(self, ix: np.ndarray | int, iy: np.ndarray | int) -> tuple[np.ndarray, np.ndarray]:
+        """World ``(x, y)`` [m] of the centres of cells ``(ix, iy)`` (float64, broadcast)."""
+        c = self.cell_size_m
+        return (self.origin_xy[0] + (np.asarray(ix, np.float64) + 0.5) * c,
+                self.origin_xy[1] + (np.asarray(iy, np.float64) + 0.5) * c)
+
+    def cell_centers(self) -> tuple[np.ndarray, np.ndarray]:
+        """World x (nx,) and y (ny,) of every cell centre [m]."""
+        c = self.cell_size_m
+        return (self.origin_xy[0] + (np.arange(self.nx) + 0.5) * c,
+                self.origin_xy[1] + (np.arange(self.ny) + 0.5) * c)
+
+    def flat_centers_xy(self, flat: np.ndarray) -> np.ndarray:
+        """(n, 2) float64 world positions of the cells given by flat indices into a ``shape`` array."""
+        iy, ix = np.unravel_index(np.asarray(flat), self.shape)
+        x, y = self.cell_center_xy(ix, iy)
+        return np.stack([x, y], axis=1)
+
+    def window(self, box: tuple[int, int, int, int]) -> GridFrame:
+        """The frame of the half-open cell box ``(ix0, iy0, ix1, iy1)`` of this raster."""
+        ix0, iy0, ix1, iy1 = box
+        c = self.cell_size_m
+        return GridFrame((self.origin_xy[0] + ix0 * c, self.origin_xy[1] + iy0 * c), c, (iy1 - iy0, ix1 - ix0))
+
+    def box_of(self, xmin_m: float, ymin_m: float, xmax_m: float, ymax_m: float) -> tuple[int, int, int, int]:
+        """Half-open cell box ``(ix0, iy0, ix1, iy1)`` covering a world rectangle, clipped to the raster."""
+        ix0, iy0 = self.cell_of(xmin_m, ymin_m)
+        ix1, iy1 = self.cell_of(xmax_m, ymax_m)
+        return (max(0, ix0), max(0, iy0), min(self.nx, ix1 + 1), min(self.ny, iy1 + 1))
