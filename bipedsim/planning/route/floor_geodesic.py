@@ -17,6 +17,7 @@ import numpy as np
 import shapely
 from scipy import ndimage
 
+from bipedsim.grid import GridFrame
 from bipedsim.planning.kernels.grid_search import dijkstra_grid
 from bipedsim.planning.route.graph_auto import OccupancyRaster
 from bipedsim.planning.route.visibility import WallVisibility
@@ -58,7 +59,6 @@ class FloorGeodesics:
     def __init__(self, world: World, cell_size_m: float = 0.1, clearance_m: float = 0.35,
                  wall_penalty: float = 3.0, pull_margin_m: float = 0.15) -> None:
         self.raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cell_size_m)
-        self.cell_size_m = cell_size_m
         free = ~self.raster.occupied
         wall_dist_m = ndimage.distance_transform_edt(free) * cell_size_m
         self._weight = 1.0 + wall_penalty * np.clip((clearance_m - wall_dist_m) / clearance_m, 0.0, 1.0)
@@ -67,14 +67,23 @@ class FloorGeodesics:
         self._pull = WallVisibility.from_world(world, inflate_m=pull_margin_m)
         self._walls = WallVisibility.from_world(world)
         iy, ix = np.mgrid[0:free.shape[0], 0:free.shape[1]]
-        self._centers_xy = np.stack([(ix + 0.5) * cell_size_m, (iy + 0.5) * cell_size_m], axis=-1)
+        self._centers_xy = np.stack(self.frame.cell_center_xy(ix, iy), axis=-1)
+
+    @property
+    def frame(self) -> GridFrame:
+        """Where the floor raster lies in the world."""
+        return self.raster.frame
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge length of a raster cell [m]."""
+        return self.raster.frame.cell_size_m
 
     def cell(self, xy: Sequence[float] | np.ndarray) -> tuple[int, int]:
         """(iy, ix) of the cell holding ``xy``, clamped to the raster."""
-        ny, nx = self._free.shape
-        ix = min(max(int(math.floor(float(xy[0]) / self.cell_size_m)), 0), nx - 1)
-        iy = min(max(int(math.floor(float(xy[1]) / self.cell_size_m)), 0), ny - 1)
-        return iy, ix
+        frame = self.frame
+        ix, iy = frame.cell_of(float(xy[0]), float(xy[1]))
+        return min(max(iy, 0), frame.ny - 1), min(max(ix, 0), frame.nx - 1)
 
     def gate(self, stretch_xy: tuple[tuple[float, float], tuple[float, float]], width_m: float,
              max_half_m: float = 3.0) -> shapely.Geometry:
@@ -173,8 +182,8 @@ class FloorGeodesics:
                 break
             iy, ix = nxt
             path.append(nxt)
-        c = self.cell_size_m
-        return np.array([((x + 0.5) * c, (y + 0.5) * c) for y, x in path], dtype=float)
+        cells = np.array(path, dtype=np.int64).reshape(-1, 2)
+        return np.stack(self.frame.cell_center_xy(cells[:, 1], cells[:, 0]), axis=1)
 
     def _clear(self, a: np.ndarray, b: np.ndarray, regions: Sequence[shapely.Geometry]) -> bool:
         if not self._pull.visible(a, b):

@@ -27,6 +27,7 @@ import numpy as np
 from scipy import ndimage, sparse
 
 from bipedsim.errors import OptionsError
+from bipedsim.grid import GridFrame
 from bipedsim.world.spec import GraphSpec, Wall, World
 
 log = logging.getLogger(__name__)
@@ -75,13 +76,25 @@ class OccupancyRaster:
 
     Attributes:
         occupied: (ny, nx) bool, True where a wall (or unknown/out of bounds) is; row ``iy`` is y.
-        origin_xy: (2,) world position of the outer corner of cell [0, 0] [m].
-        cell_size_m: edge length of a cell [m].
+        frame: where the raster lies in the world (its shape is that of ``occupied``).
     """
 
     occupied: np.ndarray
-    origin_xy: tuple[float, float]
-    cell_size_m: float
+    frame: GridFrame
+
+    def __post_init__(self) -> None:
+        if tuple(self.occupied.shape) != tuple(self.frame.shape):
+            raise ValueError(f"occupancy raster of shape {self.occupied.shape} in a frame of shape {self.frame.shape}")
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """(2,) world position of the outer corner of cell [0, 0] [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge length of a cell [m]."""
+        return self.frame.cell_size_m
 
     @classmethod
     def from_walls(cls, walls: Sequence[Wall], size_xy: tuple[float, float], cell_size_m: float
@@ -91,7 +104,8 @@ class OccupancyRaster:
         A cell is occupied when its centre lies in a wall rectangle grown by half a cell.
         """
         nx_, ny_ = int(math.ceil(size_xy[0] / cell_size_m)), int(math.ceil(size_xy[1] / cell_size_m))
-        occ = np.zeros((ny_, nx_), dtype=bool)
+        frame = GridFrame((0.0, 0.0), cell_size_m, (ny_, nx_))
+        occ = np.zeros(frame.shape, dtype=bool)
         grow = 0.5 * cell_size_m
         for w in walls:
             (ax, ay), (bx, by) = w.start_xy, w.end_xy
@@ -102,24 +116,23 @@ class OccupancyRaster:
             cx, cy = (ax + bx) / 2, (ay + by) / 2
             rx = abs(ux) * half_l + abs(uy) * half_t
             ry = abs(uy) * half_l + abs(ux) * half_t
-            ix0, ix1 = max(0, int((cx - rx) / cell_size_m)), min(nx_, int(math.ceil((cx + rx) / cell_size_m)) + 1)
-            iy0, iy1 = max(0, int((cy - ry) / cell_size_m)), min(ny_, int(math.ceil((cy + ry) / cell_size_m)) + 1)
+            # the cells whose centres may lie in the rectangle, with a cell to spare on every side
+            ix0, iy0, ix1, iy1 = frame.box_of(cx - rx - cell_size_m, cy - ry - cell_size_m,
+                                              cx + rx + cell_size_m, cy + ry + cell_size_m)
             if ix0 >= ix1 or iy0 >= iy1:
                 continue
-            xs = (np.arange(ix0, ix1) + 0.5) * cell_size_m - cx
-            ys = (np.arange(iy0, iy1) + 0.5) * cell_size_m - cy
+            xs = frame.cell_center_xy(np.arange(ix0, ix1), 0)[0] - cx
+            ys = frame.cell_center_xy(0, np.arange(iy0, iy1))[1] - cy
             along = xs[None, :] * ux + ys[:, None] * uy
             across = -xs[None, :] * uy + ys[:, None] * ux
             occ[iy0:iy1, ix0:ix1] |= (np.abs(along) <= half_l) & (np.abs(across) <= half_t)
         occ[0, :] = occ[-1, :] = True
         occ[:, 0] = occ[:, -1] = True
-        return cls(occ, (0.0, 0.0), cell_size_m)
+        return cls(occ, frame)
 
     def cell_centers_xy(self, flat: np.ndarray) -> np.ndarray:
         """(n, 2) float64 world positions of cells given by flat indices into :attr:`occupied`."""
-        iy, ix = np.unravel_index(flat, self.occupied.shape)
-        return np.stack([self.origin_xy[0] + (ix + 0.5) * self.cell_size_m,
-                         self.origin_xy[1] + (iy + 0.5) * self.cell_size_m], axis=1)
+        return self.frame.flat_centers_xy(flat)
 
 
 @dataclass(frozen=True)
@@ -413,8 +426,8 @@ def _straight_edges(pts: np.ndarray, r: np.ndarray, dist_m: np.ndarray, raster: 
         n = max(2, int(math.ceil(np.linalg.norm(b - a) / (0.5 * cell))) + 1)
         t = np.linspace(0.0, 1.0, n)[:, None]
         q = a + t * (b - a)
-        ix = np.clip(((q[:, 0] - raster.origin_xy[0]) / cell).astype(int), 0, nx_ - 1)
-        iy = np.clip(((q[:, 1] - raster.origin_xy[1]) / cell).astype(int), 0, ny - 1)
+        ix, iy = raster.frame.cell_index(q)
+        ix, iy = np.clip(ix, 0, nx_ - 1), np.clip(iy, 0, ny - 1)
         return bool(dist_m[iy, ix].min() >= margin)
 
     keep = {0, len(pts) - 1}

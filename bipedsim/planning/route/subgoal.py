@@ -20,7 +20,7 @@ from typing import Literal
 import numpy as np
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.route.planner import Route
+from bipedsim.planning.route.route import Route
 
 SubgoalMethod = Literal["vertex", "carrot"]
 
