@@ -11,8 +11,10 @@ import pytest
 import shapely
 
 from bipedsim.cli import main as cli_main
+from bipedsim.grid import GridFrame
 from bipedsim.planning.route import (
     AutoGraphConfig,
+    FloorGeodesics,
     NoRoute,
     OccupancyRaster,
     Route,
@@ -117,6 +119,33 @@ def test_raster_marks_walls_and_border() -> None:
     g = generate_graph(r, AutoGraphConfig(cell_size_m=0.1))
     assert len(g.vertices) >= 2 and g.edges
     assert np.all(np.array(list(g.vertices.values())) > 0)
+
+
+def test_raster_lies_in_its_grid_frame() -> None:
+    """The raster's frame does its world <-> cell conversion: a raster moved in the world moves its graph."""
+    wall = Wall((2.0, 5.0), (8.0, 5.0), 0.2, 2.5)
+    r = OccupancyRaster.from_walls([wall], (10.0, 10.0), 0.1)
+    assert r.frame == GridFrame((0.0, 0.0), 0.1, (100, 100))
+    assert r.origin_xy == (0.0, 0.0) and r.cell_size_m == 0.1
+    np.testing.assert_allclose(r.cell_centers_xy(np.array([0, 101])), [[0.05, 0.05], [0.15, 0.15]])
+    shift = (3.0, -2.0)
+    moved = OccupancyRaster(r.occupied, GridFrame(shift, 0.1, r.frame.shape))
+    assert moved.origin_xy == shift
+    g0 = generate_graph(r, AutoGraphConfig(cell_size_m=0.1))
+    g1 = generate_graph(moved, AutoGraphConfig(cell_size_m=0.1))
+    assert g1.edges == g0.edges
+    for name, (x, y) in g0.vertices.items():
+        assert g1.vertices[name] == pytest.approx((x + shift[0], y + shift[1]), abs=1e-4)
+    with pytest.raises(ValueError):
+        OccupancyRaster(r.occupied, GridFrame((0.0, 0.0), 0.1, (10, 10)))
+
+
+def test_floor_geodesics_use_the_frame_of_their_raster(office: World) -> None:
+    geo = FloorGeodesics(office, cell_size_m=0.1)
+    assert geo.frame is geo.raster.frame and geo.cell_size_m == 0.1
+    ix, iy = geo.frame.cell_of(3.27, 4.91)
+    assert geo.cell((3.27, 4.91)) == (iy, ix) == (49, 32)
+    assert geo.cell((-5.0, 1e6)) == (geo.frame.ny - 1, 0)  # clamped to the raster
 
 
 def test_graph_command_writes_png(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -12,13 +12,22 @@ import shapely
 from bipedsim.errors import OptionsError
 from bipedsim.planning.route import (
     GOAL,
+    LINKING_OPTIONS,
+    LINKING_RULES,
     START,
+    EdgeBlocks,
+    FloorPathLinking,
+    LineOfSightLinking,
+    LinkingStrategy,
+    NearestVertexLinking,
     NoRoute,
     Route,
     RouteConfig,
     RouteGraph,
     RoutePlanner,
+    RoutePlannerInterface,
     WallVisibility,
+    linking_strategy,
 )
 from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
 
@@ -289,3 +298,80 @@ def test_link_waypoint_names_are_reserved() -> None:
     g.add_node("start.1", xy=(0.0, 0.0))
     with pytest.raises(OptionsError):
         RouteGraph(g)
+
+
+# The links each rule gives the start and the goal of two small worlds: (vertex, length [m], corner waypoints).
+_LINKS: dict[tuple[str, str], dict[str, list[tuple[str, float, list[tuple[float, float]]]]]] = {
+    ("paper", "geodesic"): {
+        "start": [("s_w", 2.6, []), ("s_m", 7.467261881, []), ("s_e", 15.146286674, [])],
+        "goal": [("s_m", 2.236067977, []), ("s_e", 6.020797289, []), ("n_e", 7.895840024, [(16.35, 4.75)])]},
+    ("paper", "los"): {
+        "start": [("s_w", 2.6, []), ("s_m", 7.467261881, []), ("s_e", 15.146286674, [])],
+        "goal": [("s_m", 2.236067977, []), ("s_e", 6.020797289, []), ("s_w", 9.055385138, [])]},
+    ("paper", "nearest"): {"start": [("n_w", 1.562049935, [])], "goal": [("s_m", 2.236067977, [])]},
+    ("corner", "geodesic"): {
+        "start": [("v", 14.29232226, [(5.85, 6.45), (9.45, 4.65)]), ("w", 18.838234083, [(5.85, 6.45)])],
+        "goal": [("w", 0.5, []), ("v", 8.845903006, [])]},
+    ("corner", "los"): {"start": [("v", 10.511898021, [])], "goal": [("w", 0.5, []), ("v", 8.845903006, [])]},
+    ("corner", "nearest"): {"start": [("v", 10.511898021, [])], "goal": [("w", 0.5, [])]},
+}
+_RULES = {"geodesic": FloorPathLinking, "los": LineOfSightLinking, "nearest": NearestVertexLinking}
+
+
+@pytest.mark.parametrize(("world_name", "option"), sorted(_LINKS))
+def test_each_linking_rule_is_chosen_by_its_option_and_gives_its_links(world_name: str, option: str) -> None:
+    world = paper_failure_world() if world_name == "paper" else corner_room_world()
+    planner = RoutePlanner(world, RouteConfig(linking=option))  # type: ignore[arg-type]
+    assert type(planner.linking) is _RULES[option] and planner.linking.option == option
+    made = linking_strategy(option, world, planner.graph, planner.visibility, k_link=3)
+    assert type(made) is _RULES[option]
+    for end in ("start", "goal"):
+        xy = (world.start if end == "start" else world.goal).position_xy
+        for rule in (planner.linking, made):
+            links = rule.links((float(xy[0]), float(xy[1])), [])
+            expected = _LINKS[(world_name, option)][end]
+            assert [link.vertex for link in links] == [name for name, _, _ in expected]
+            for link, (_, length_m, via) in zip(links, expected, strict=True):
+                assert link.length_m == pytest.approx(length_m, abs=1e-6)
+                got = [] if link.via_xy is None else link.via_xy.tolist()
+                assert np.allclose(got, via, atol=1e-6) if via else got == []
+    assert planner.linking.allows_direct_link == (option != "nearest")
+
+
+def test_linking_registry_matches_the_option_names() -> None:
+    assert set(LINKING_RULES) == set(LINKING_OPTIONS) == set(_RULES)
+    assert all(issubclass(rule, LinkingStrategy) and rule.option == name for name, rule in LINKING_RULES.items())
+    world = paper_failure_world()
+    planner = RoutePlanner(world)
+    with pytest.raises(OptionsError):
+        linking_strategy("bogus", world, planner.graph, planner.visibility, k_link=3)
+
+
+def test_route_planner_is_a_route_planner_interface() -> None:
+    planner: RoutePlannerInterface = RoutePlanner(paper_failure_world())
+    assert isinstance(planner, RoutePlannerInterface)
+
+
+def test_geodesic_blocks_close_the_passage_and_los_blocks_a_strip() -> None:
+    """A block's region comes from the linking rule: the floor rule closes the whole passage across it."""
+    world = corner_room_world()
+    stretch = ((5.2, 5.5), (5.2, 7.0))  # up through the door
+    floor = RoutePlanner(world).linking.region(stretch, 0.8)
+    strip = RoutePlanner(world, RouteConfig(linking="los")).linking.region(stretch, 0.8)
+    assert strip.equals(shapely.LineString(stretch).buffer(0.4))
+    assert floor.contains(strip.buffer(-1e-6)) and floor.area > strip.area
+
+
+def test_edge_blocks_refresh_expire_and_record_retries() -> None:
+    blocks = EdgeBlocks(expiry_s=10.0)
+    blocks.add("a", "b", 1.0, "no progress")
+    blocks.add("b", "a", 2.0, "again")  # the same edge, no stretch: refreshed
+    [held] = blocks.active(5.0)
+    assert held.blocked_at_s == 2.0 and held.expires_at_s == 12.0 and held.reason == "again"
+    assert len(blocks.history) == 2 and blocks.active(12.0) == []
+    pts = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    blocks.record_retries(("start", "c", "goal"), pts, 13.0, lambda b: None)
+    assert blocks.retries == ()  # the route does not use the edge
+    blocks.record_retries(("start", "a", "b", "goal"), np.vstack([pts, [[3.0, 0.0]]]), 13.0, lambda b: None)
+    [retry] = blocks.retries
+    assert (retry.u, retry.v, retry.blocked_at_s, retry.expired_at_s, retry.retried_at_s) == ("b", "a", 2.0, 12.0, 13.0)

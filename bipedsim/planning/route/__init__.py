@@ -7,12 +7,14 @@ The public interface of the tier; everything outside ``planning/route`` imports 
 - :class:`RouteGraph`: the floor-plan graph, explicit or generated from the walls (:func:`graph_from_world`).
 - Linking rules (:class:`LinkingStrategy`): :class:`FloorPathLinking`, :class:`LineOfSightLinking`,
   :class:`NearestVertexLinking`, chosen by their option name (``route.linking``) with :func:`linking_strategy`.
+- Paths along the free floor: :class:`FloorGeodesics` (:class:`FloorPath`).
 - Blocks: :class:`BlockedEdge`, :class:`EdgeRetry`, kept by :class:`EdgeBlocks`.
 - Subgoals along a route: :class:`SubgoalSelector`.
 """
 
 from bipedsim.planning.route.blocks import BlockedEdge, EdgeBlocks, EdgeRetry
 from bipedsim.planning.route.config import LINKING_OPTIONS, LinkingMethod, RouteConfig
+from bipedsim.planning.route.floor_geodesic import FloorGeodesics, FloorPath
 from bipedsim.planning.route.graph import GOAL, START, RouteGraph, edge_key, link_owner
 from bipedsim.planning.route.graph_auto import AutoGraphConfig, OccupancyRaster, generate_graph, graph_from_world
 from bipedsim.planning.route.interface import RoutePlannerInterface
@@ -32,8 +34,9 @@ from bipedsim.planning.route.visibility import WallVisibility, wall_polygon
 
 __all__ = [
     "GOAL", "LINKING_OPTIONS", "LINKING_RULES", "START", "AutoGraphConfig", "BlockedEdge", "EdgeBlocks", "EdgeRetry",
-    "FloorPathLinking", "LineOfSightLinking", "Link", "LinkingMethod", "LinkingStrategy", "NearestVertexLinking",
-    "NoRoute", "OccupancyRaster", "Route", "RouteConfig", "RouteGraph", "RoutePlanner", "RoutePlannerInterface",
-    "RouteProjection", "Subgoal", "SubgoalConfig", "SubgoalSelector", "WallVisibility", "edge_key",
-    "generate_graph", "graph_from_world", "link_owner", "linking_strategy", "wall_polygon",
+    "FloorGeodesics", "FloorPath", "FloorPathLinking", "LineOfSightLinking", "Link", "LinkingMethod",
+    "LinkingStrategy", "NearestVertexLinking", "NoRoute", "OccupancyRaster", "Route", "RouteConfig", "RouteGraph",
+    "RoutePlanner", "RoutePlannerInterface", "RouteProjection", "Subgoal", "SubgoalConfig", "SubgoalSelector",
+    "WallVisibility", "edge_key", "generate_graph", "graph_from_world", "link_owner", "linking_strategy",
+    "wall_polygon",
 ]
