@@ -180,3 +180,13 @@ def test_render_an_older_report_without_the_video_fields(short_run: Path, tmp_pa
     old, live = read(out), read(short_run / "run.mp4")
     assert len(old) == len(live)
     assert float(np.mean([mean_abs_diff(a, b) for a, b in zip(old, live, strict=True)])) < 5.0
+
+
+def test_render_a_report_of_bipedsim_0_1_0(tmp_path: Path) -> None:
+    report = Path(__file__).parent / "fixtures" / "report_0_1_0_trap.json"
+    out = tmp_path / "old.mp4"
+    assert main(["render", str(report), "--out", str(out), "--renderer", "tiny", "--size", "160x128",
+                 "--fps", str(FPS), "--frames-per-step", str(FRAMES_PER_STEP)]) == 0
+    frames = read(out)
+    assert len(frames) == 2 * FPS + 8 * FRAMES_PER_STEP + 2 * FPS
+    assert all(float(f.std()) > 5.0 for f in frames)

@@ -411,6 +411,11 @@ class RunReport:
             r.string(e["kind"], f"events[{i}].kind")
         return report
 
+    @classmethod
+    def coerce(cls, report: RunReport | Mapping[str, Any]) -> RunReport:
+        """``report`` itself, or the report its dict form (:meth:`to_dict`) describes (see :meth:`from_dict`)."""
+        return report if isinstance(report, RunReport) else cls.from_dict(report)
+
     # -- typed views -----------------------------------------------------------------------------------------
     def foothold_records(self) -> tuple[Foothold, ...]:
         """The footholds stepped to, in order."""
@@ -533,8 +538,7 @@ class ReportSummary:
 
     def timing_stat_ms(self, phase: str, stat: str = "median") -> float | None:
         """A timing statistic of one phase [ms], None when not recorded."""
-        value = self.timing_ms.get(phase, {}).get(stat)
-        return None if value is None else float(value)
+        return self.timing_ms.get(phase, {}).get(stat)
 
     def value(self, name: str) -> Any:
         """An outcome field by name (``reached_goal``, ``steps``, ...)."""

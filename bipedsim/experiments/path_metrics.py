@@ -1,13 +1,14 @@
 """Measures of an executed run's path, read from its report: where the feet went, how the path relates to the
 route graph, the obstacles and the path the robot came along.
 
-Everything works on the report's JSON form (``RunReport.to_dict()``), so records of finished sweeps can be
-measured later. Footholds are ``[x, y, z, yaw, side]`` in the world frame [m, rad].
+Every measure takes a :class:`~bipedsim.execution.report.RunReport` or its JSON form
+(``RunReport.to_dict()``), so records of finished sweeps can be measured later.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -15,45 +16,44 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from bipedsim.execution.report import RunReport, foothold_of, polyline_length_m
+from bipedsim.planning.footsteps import Foothold
 from bipedsim.world.spec import Obstacle, World
+
+__all__ = ["ON_TOP_TOLERANCE_M", "ObstacleUse", "backtracked_m", "midpoints_xy", "obstacle_footprint",
+           "obstacle_use", "polyline_length_m", "replan_steps", "route_polyline_xy", "walk_obstacle_use"]
 
 #: Tolerance for "standing on top of an obstacle": foothold height within this of the obstacle's top [m].
 ON_TOP_TOLERANCE_M = 0.02
 
+Report = RunReport | Mapping[str, Any]
 
-def midpoints_xy(report: dict[str, Any]) -> np.ndarray:
+
+def midpoints_xy(report: Report) -> np.ndarray:
     """Feet midpoints of a run: the start stance, then after every step.
 
     Returns:
         (steps + 1, 2) float64 [m].
     """
-    feet = {"left": report["start_footholds"][0], "right": report["start_footholds"][1]}
-    out = [((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2)]
-    for f in report["footholds"]:
-        feet[f[4]] = f
-        out.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
-    return np.asarray(out, dtype=np.float64)
+    return RunReport.coerce(report).foot_midpoints_xy()
 
 
-def polyline_length_m(xy: np.ndarray) -> float:
-    """Length of a polyline (n, 2) [m]."""
-    pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
+def route_polyline_xy(report: Report, index: int, start_xy: tuple[float, float] | None = None) -> np.ndarray:
+    """Waypoints of the report's route ``index``, from where it was planned to the goal.
 
-
-def route_polyline_xy(report: dict[str, Any], index: int, start_xy: tuple[float, float]) -> np.ndarray:
-    """Waypoints of the report's route ``index``: ``start_xy`` (where it was planned), its vertices, the goal.
+    Args:
+        report: the run's report.
+        index: which route (0: the first).
+        start_xy: where the route starts [m], in place of the recorded ``start`` (None: as recorded).
 
     Returns:
         (n, 2) float64 [m].
     """
-    vertices = report["graph"]["vertices"]
-    pts = [start_xy]
-    for name in report["routes"][index]:
-        if name == "start":
-            continue
-        pts.append(tuple(report["goal_xy"]) if name == "goal" else tuple(vertices[name]))
-    return np.asarray(pts, dtype=np.float64)
+    route = RunReport.coerce(report).route_record(index)
+    xy = route.waypoints_xy.copy()
+    if start_xy is not None and route.vertices[:1] == ("start",):
+        xy[0] = start_xy
+    return xy
 
 
 def obstacle_footprint(obstacle: Obstacle) -> Polygon:
@@ -93,35 +93,52 @@ class ObstacleUse:
     swings_through_tall: int
 
 
-def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, step_over_height_m: float,
+def obstacle_use(world: World, report: Report, max_step_up_m: float, step_over_height_m: float,
                  clearance_m: float = 0.25) -> ObstacleUse:
-    """Count steps onto and over obstacles, and the graph route's obstacles the run walked around.
+    """Count a run's steps onto and over obstacles, and its first graph route's obstacles it walked around.
 
     Args:
         world: the run's world (its obstacles).
-        report: the run's report dict.
+        report: the run's report.
         max_step_up_m: highest obstacle top the robot may step onto [m].
         step_over_height_m: highest obstacle the robot may step over [m].
         clearance_m: an obstacle within this distance of the graph route lies on it [m] (the body radius).
     """
-    start = midpoints_xy(report)[0]
-    route = LineString(route_polyline_xy(report, 0, (float(start[0]), float(start[1]))))
-    feet = {"left": report["start_footholds"][0], "right": report["start_footholds"][1]}
+    r = RunReport.coerce(report)
+    return walk_obstacle_use(world, r.start_foothold_records(), r.foothold_records(), r.route_record(0).waypoints_xy,
+                             max_step_up_m, step_over_height_m, clearance_m)
+
+
+def walk_obstacle_use(world: World, start: Sequence[Foothold | Sequence[Any]],
+                      footholds: Sequence[Foothold | Sequence[Any]], route_xy: np.ndarray, max_step_up_m: float,
+                      step_over_height_m: float, clearance_m: float = 0.25) -> ObstacleUse:
+    """:func:`obstacle_use` of any walk (a run's, or a plan's) along a route.
+
+    Args:
+        world: the world (its obstacles).
+        start: the start stance, left foot then right foot.
+        footholds: the footholds stepped to, in order.
+        route_xy: (k, 2) the route's waypoints [m].
+        max_step_up_m, step_over_height_m, clearance_m: as for :func:`obstacle_use`.
+    """
+    route = LineString(np.asarray(route_xy, dtype=np.float64).reshape(-1, 2))
+    left, right = (foothold_of(f) for f in start)
+    feet = {"left": left, "right": right}
     shapes = [obstacle_footprint(o) for o in world.obstacles]
     onto_steps = [0] * len(shapes)
     over_steps = [0] * len(shapes)
     inside_tall = through_tall = 0
-    for f in report["footholds"]:
-        prev = feet[f[4]]
-        feet[f[4]] = f
-        here, swing = Point(f[0], f[1]), LineString([(prev[0], prev[1]), (f[0], f[1])])
+    for f in (foothold_of(row) for row in footholds):
+        prev = feet[f.side]
+        feet[f.side] = f
+        here, swing = Point(f.x_m, f.y_m), LineString([(prev.x_m, prev.y_m), (f.x_m, f.y_m)])
         for i, (o, shape) in enumerate(zip(world.obstacles, shapes, strict=True)):
             if shape.contains(here):
-                if abs(f[2] - o.top_z_m) <= ON_TOP_TOLERANCE_M:
+                if abs(f.z_m - o.top_z_m) <= ON_TOP_TOLERANCE_M:
                     onto_steps[i] += 1
                 elif o.top_z_m > max_step_up_m:
                     inside_tall += 1
-            elif swing.intersects(shape) and not shape.contains(Point(prev[0], prev[1])):
+            elif swing.intersects(shape) and not shape.contains(Point(prev.x_m, prev.y_m)):
                 if o.top_z_m <= step_over_height_m + ON_TOP_TOLERANCE_M:
                     over_steps[i] += 1
                 else:
@@ -137,12 +154,12 @@ def obstacle_use(world: World, report: dict[str, Any], max_step_up_m: float, ste
                        swings_through_tall=through_tall)
 
 
-def replan_steps(report: dict[str, Any]) -> list[int]:
+def replan_steps(report: Report) -> list[int]:
     """The step numbers at which the route was replanned after a block (the report's escalations)."""
-    return [int(e["step"]) for e in report["escalations"] if e["kind"] == "replan"]
+    return [e.step for e in RunReport.coerce(report).escalation_records() if e.kind == "replan"]
 
 
-def backtracked_m(report: dict[str, Any], corridor_m: float = 1.0) -> list[float]:
+def backtracked_m(report: Report, corridor_m: float = 1.0) -> list[float]:
     """For each replan, the distance walked back along the path the robot came by (paper Fig. 11).
 
     After a replan at step ``s`` the walk counts while the feet midpoint stays within ``corridor_m`` of the
@@ -151,8 +168,9 @@ def backtracked_m(report: dict[str, Any], corridor_m: float = 1.0) -> list[float
     Returns:
         One distance per replan [m], in order.
     """
-    mids = midpoints_xy(report)
-    steps = replan_steps(report)
+    r = RunReport.coerce(report)
+    mids = r.foot_midpoints_xy()
+    steps = replan_steps(r)
     out = []
     for k, s in enumerate(steps):
         if s < 2:

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from bipedsim.atomic import write_json_atomic, write_text_atomic
+from bipedsim.execution.report import ReportSummary
 
 log = logging.getLogger(__name__)
 
@@ -39,16 +40,15 @@ def result_row(scenario: dict[str, Any], report: dict[str, Any] | None, error: s
     out["goal_cell"] = "{} {}".format(*scenario["goal_cell"])
     out["status"] = "done" if error is None else "error"
     out["error"] = error
-    rep = report or {}
-    timing = rep.get("timing_ms", {})
+    rep = ReportSummary.from_dict(report)
     for k in ("reached_goal", "failure", "path_length_m", "steps", "replans", "wall_time_s"):
-        out[k] = rep.get(k)
-    if report is not None and scenario["optimal_m"] > 0:
-        out["ratio"] = round(report["path_length_m"] / scenario["optimal_m"], 4)
-    out["costtogo_ms_median"] = timing.get("costtogo", {}).get("median")
-    out["footstep_ms_median"] = timing.get("footstep", {}).get("median")
-    out["footstep_ms_p95"] = timing.get("footstep", {}).get("p95")
-    out["cycle_ms_median"] = timing.get("cycle", {}).get("median")
+        out[k] = rep.value(k)
+    if rep.path_length_m is not None and scenario["optimal_m"] > 0:
+        out["ratio"] = round(rep.path_length_m / scenario["optimal_m"], 4)
+    out["costtogo_ms_median"] = rep.timing_stat_ms("costtogo")
+    out["footstep_ms_median"] = rep.timing_stat_ms("footstep")
+    out["footstep_ms_p95"] = rep.timing_stat_ms("footstep", "p95")
+    out["cycle_ms_median"] = rep.timing_stat_ms("cycle")
     return {k: _cell(out.get(k)) for k in COLUMNS}
 
 

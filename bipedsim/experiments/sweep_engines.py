@@ -23,6 +23,7 @@ from multiprocessing.connection import Connection, wait
 from typing import Any
 
 from bipedsim.errors import OptionsError
+from bipedsim.execution.report import ReportSummary
 from bipedsim.experiments.sweep_spec import RunSpec
 
 log = logging.getLogger(__name__)
@@ -49,7 +50,7 @@ def _call(runner: Runner, spec: RunSpec) -> tuple[str, Any]:
         report = runner(spec)
     except Exception as exc:  # noqa: BLE001 - any failure of one run is recorded, never raised
         return "error", f"{type(exc).__name__}: {exc}"
-    if report.get("failure") == "interrupted":
+    if ReportSummary.from_dict(report).failure == "interrupted":
         return "error", "run interrupted"
     return "ok", report
 

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from bipedsim.atomic import atomic_path, write_text_atomic
+from bipedsim.execution.report import ReportSummary
 
 log = logging.getLogger(__name__)
 
@@ -38,15 +39,14 @@ def cell(value: Any) -> str:
 
 def row(record: dict[str, Any], varied: Sequence[str]) -> dict[str, str]:
     """The table row of one record."""
-    rep = record.get("report") or {}
-    timing = rep.get("timing_ms", {})
+    rep = ReportSummary.from_dict(record.get("report"))
     out: dict[str, Any] = {"run_id": record["run_id"], "world": record["world"], "seed": record["seed"]}
     out.update({k: record["varied"].get(k) for k in varied})
     out.update({"status": record["status"], "attempts": record["attempts"], "error": record.get("error")})
     for k in ("reached_goal", "failure", "steps", "path_length_m", "replans", "expansions", "wall_time_s"):
-        out[k] = rep.get(k)
+        out[k] = rep.value(k)
     for p in TIMING_PARTS:
-        out[f"{p}_ms_median"] = timing.get(p, {}).get("median")
+        out[f"{p}_ms_median"] = rep.timing_stat_ms(p)
     return {k: cell(v) for k, v in out.items()}
 
 
@@ -87,17 +87,18 @@ def append_row(path: Path, record: dict[str, Any], varied: Sequence[str]) -> Non
 
 
 def _stats(records: Sequence[dict[str, Any]]) -> dict[str, float | int]:
-    done = [r["report"] for r in records if r["status"] == "done"]
+    done = [ReportSummary.from_dict(r["report"]) for r in records if r["status"] == "done"]
 
-    def mean(values: list[float]) -> float:
-        return sum(values) / len(values) if values else float("nan")
+    def mean(values: list[float | None]) -> float:
+        known = [v for v in values if v is not None]
+        return sum(known) / len(known) if known else float("nan")
 
     return {"runs": len(records), "errors": len(records) - len(done),
-            "success": mean([1.0 if d["reached_goal"] else 0.0 for d in done]),
-            "steps": mean([d["steps"] for d in done]), "path_m": mean([d["path_length_m"] for d in done]),
-            "replans": mean([d["replans"] for d in done]),
-            "footstep_ms": mean([d["timing_ms"]["footstep"]["median"] for d in done]),
-            "cycle_ms": mean([d["timing_ms"]["cycle"]["median"] for d in done])}
+            "success": mean([1.0 if d.reached_goal else 0.0 for d in done]),
+            "steps": mean([d.steps for d in done]), "path_m": mean([d.path_length_m for d in done]),
+            "replans": mean([d.replans for d in done]),
+            "footstep_ms": mean([d.timing_stat_ms("footstep") for d in done]),
+            "cycle_ms": mean([d.timing_stat_ms("cycle") for d in done])}
 
 
 def _groups(records: Sequence[dict[str, Any]], label: Any) -> dict[str, list[dict[str, Any]]]:

@@ -15,6 +15,7 @@ SIGTERM it stops after the current frame and still closes the mp4. Failures to s
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import multiprocessing as mp
 import os
@@ -25,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from bipedsim.errors import RendererError
-from bipedsim.execution.report import CycleRecord
+from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.render.video import BoundsXY, VideoConfig, write_video_info
 from bipedsim.robot.biped import BipedPose
 from bipedsim.world.spec import World
@@ -42,7 +43,7 @@ def _exit_on_term(signum: int, frame: Any) -> None:
     raise SystemExit(0)
 
 
-def _render_process(world: World, header: dict[str, Any], config: VideoConfig, path: str, bounds_xy: BoundsXY,
+def _render_process(world: World, header: RunReport, config: VideoConfig, path: str, bounds_xy: BoundsXY,
                     inbox: Any, outbox: Any) -> None:
     """The render process: open renderer and recorder, report ready, then draw what the inbox says."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -132,8 +133,8 @@ class BackgroundVideo:
             RendererError: the encoder or the renderer is missing or failing (before any planning).
         """
         r = ex.report
-        header = {"graph": r.graph, "options": r.options, "start_footholds": r.start_footholds,
-                  "goal_xy": r.goal_xy}
+        header = RunReport(world=r.world, seed=r.seed, graph=r.graph, options=r.options,
+                           start_footholds=r.start_footholds, goal_xy=r.goal_xy)
         self._proc = self._ctx.Process(
             target=_render_process, name="bipedsim-video",
             args=(self.world, header, self.config, str(self.path), self.bounds_xy, self._inbox, self._outbox),
@@ -181,11 +182,9 @@ class BackgroundVideo:
         self._send("cycle", self._news(ex), record)
         self.frames_sent += self.config.frames_per_step
 
-    def end(self, ex: Any, report: Any) -> None:
+    def end(self, ex: Any, report: RunReport) -> None:
         """The end card of the finished ``report``."""
-        d = report.to_dict()
-        d.pop("cycles", None)
-        self._send("end", self._news(ex), d)
+        self._send("end", self._news(ex), dataclasses.replace(report, cycles=[]))
         self.frames_sent += self.config.end_frames
 
     def close(self) -> None:

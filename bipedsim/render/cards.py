@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from PIL import Image, ImageDraw
 
+from bipedsim.execution.report import RunReport, option_value
 from bipedsim.render.hud import font
 
 
@@ -63,29 +64,30 @@ def draw_card(frame: np.ndarray, lines: Sequence[str], style: CardStyle | None =
 
 def title_lines(world_name: str, options: Mapping[str, Any], description: str = "") -> list[str]:
     """The title card of a run of ``world_name`` with ``options`` (a :class:`RunOptions` as a dict)."""
-    fs = options.get("footsteps", {})
-    budget = (f"{fs.get('budget_expansions')} expansions" if fs.get("budget_expansions") is not None
-              else f"{fs.get('budget_s', 0):g} s")
+    def opt(path: str, default: Any = None) -> Any:
+        return option_value(options, path, default)
+
+    expansions = opt("footsteps.budget_expansions")
+    budget = f"{expansions} expansions" if expansions is not None else f"{opt('footsteps.budget_s', 0):g} s"
     lines = [world_name]
     if description:
         lines.append(description if len(description) <= 90 else description[:87] + "...")
     lines += ["",
-              f"seed {options.get('seed')} | subgoal {options.get('subgoal', {}).get('method')} | "
-              f"heuristic {fs.get('heuristic')} | footstep budget {budget}",
-              f"sensor range {options.get('sensor', {}).get('range_m', 0):g} m | "
-              f"route linking {options.get('route', {}).get('linking')} | "
-              f"step {options.get('step_duration_s', 0):g} s"]
+              f"seed {opt('seed')} | subgoal {opt('subgoal.method')} | "
+              f"heuristic {opt('footsteps.heuristic')} | footstep budget {budget}",
+              f"sensor range {opt('sensor.range_m', 0):g} m | "
+              f"route linking {opt('route.linking')} | "
+              f"step {opt('step_duration_s', 0):g} s"]
     return lines
 
 
-def end_lines(report: Mapping[str, Any]) -> list[str]:
-    """The end card of a finished run (a :class:`RunReport` as a dict)."""
-    outcome = "goal reached" if report.get("reached_goal") else f"failed: {report.get('failure') or 'unknown'}"
-    replans = int(report.get("replans", 0))
-    blocked = report.get("blocked_edges", [])
+def end_lines(report: RunReport | Mapping[str, Any]) -> list[str]:
+    """The end card of a finished run (its report, or the report as a dict)."""
+    r = RunReport.coerce(report)
+    outcome = "goal reached" if r.reached_goal else f"failed: {r.failure or 'unknown'}"
+    blocked = r.blocked_edge_pairs()
     lines = [outcome,
-             f"{report.get('steps', 0)} steps | path {float(report.get('path_length_m', 0.0)):.2f} m | "
-             f"{report.get('sim_time_s', 0):g} s simulated",
-             f"{replans} replan{'s' if replans != 1 else ''}"
+             f"{r.steps} steps | path {float(r.path_length_m):.2f} m | {r.sim_time_s:g} s simulated",
+             f"{r.replans} replan{'s' if r.replans != 1 else ''}"
              + (f" | blocked: {', '.join(f'{u}-{v}' for u, v in blocked)}" if blocked else "")]
     return lines

@@ -10,16 +10,14 @@ the same frames through :func:`bipedsim.render.run_video.overlay_state` (title c
 from __future__ import annotations
 
 import dataclasses
-import json
 import logging
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bipedsim.errors import ReportError
-from bipedsim.execution.report import CycleRecord
+from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.planning.footsteps import Foothold
 from bipedsim.render.cards import end_lines, title_lines
 from bipedsim.render.hud import hud_text
@@ -34,14 +32,6 @@ from bipedsim.world.spec import World, load_world
 
 log = logging.getLogger(__name__)
 
-REQUIRED_KEYS = ("world", "start_footholds", "footholds", "routes", "graph", "options", "cycles")
-_CYCLE_FIELDS = {f.name for f in dataclasses.fields(CycleRecord)}
-
-
-def _foothold(value: Any) -> Foothold:
-    x, y, z, yaw, side = value
-    return Foothold(float(x), float(y), float(z), float(yaw), str(side))  # type: ignore[arg-type]
-
 
 @dataclass(frozen=True)
 class RecordedRun:
@@ -49,15 +39,18 @@ class RecordedRun:
 
     Attributes:
         path: the ``report.json`` read.
-        report: the report as a dict.
+        report: the report.
         world: the world it ran in.
-        cycles: the per-cycle records, in order.
     """
 
     path: Path
-    report: dict[str, Any]
+    report: RunReport
     world: World
-    cycles: tuple[CycleRecord, ...]
+
+    @property
+    def cycles(self) -> tuple[CycleRecord, ...]:
+        """The per-cycle records, in order."""
+        return tuple(self.report.cycles)
 
     @classmethod
     def load(cls, run: str | Path) -> RecordedRun:
@@ -69,44 +62,13 @@ class RecordedRun:
         """
         given = Path(run)
         path = given / "report.json" if given.is_dir() else given
-        if not given.exists():
-            raise ReportError(str(given), "", "no such run folder or report file")
-        if not path.is_file():
-            raise ReportError(str(path), "", "no report.json in this folder (is it a bipedsim run folder?)")
-        try:
-            report = json.loads(path.read_text())
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ReportError(str(path), "", f"cannot read ({exc})") from None
-        except json.JSONDecodeError as exc:
-            raise ReportError(str(path), "", f"not valid JSON ({exc.msg})", line=exc.lineno) from None
-        if not isinstance(report, dict):
-            raise ReportError(str(path), "", "not a run report (expected a JSON object)")
-        for key in REQUIRED_KEYS:
-            if key not in report:
-                raise ReportError(str(path), key, "missing (a report of bipedsim run is needed)")
-        cycles = []
-        for i, c in enumerate(report["cycles"]):
-            try:
-                record = CycleRecord(**{k: v for k, v in c.items() if k in _CYCLE_FIELDS})
-                if record.executed is not None:
-                    _foothold(record.executed)
-                if not 0 <= record.route_index < len(report["routes"]):
-                    raise ValueError(f"route_index {record.route_index} names no route")
-            except (TypeError, ValueError, AttributeError) as exc:
-                raise ReportError(str(path), f"cycles[{i}]", f"malformed cycle record ({exc})") from None
-            cycles.append(record)
-        try:
-            for f in (*report["start_footholds"], *report["footholds"]):
-                _foothold(f)
-        except (TypeError, ValueError) as exc:
-            raise ReportError(str(path), "footholds", f"malformed foothold ({exc})") from None
-        world_ref = report.get("world_path") or report["world"]
-        if report.get("world_path") and not Path(report["world_path"]).is_file():
-            log.warning("%s: world file %s is gone; using the bundled world %r", path, report["world_path"],
-                        report["world"])
-            world_ref = report["world"]
-        world = load_world(world_ref)
-        return cls(path=path, report=report, world=world, cycles=tuple(cycles))
+        report = RunReport.load(given)
+        world_ref = report.world_path or report.world
+        if report.world_path and not Path(report.world_path).is_file():
+            log.warning("%s: world file %s is gone; using the bundled world %r", path, report.world_path,
+                        report.world)
+            world_ref = report.world
+        return cls(path=path, report=report, world=load_world(world_ref))
 
 
 def _yaw(left: Foothold, right: Foothold) -> float:
@@ -124,52 +86,45 @@ class RunReplay:
 
     Args:
         world: the world of the run.
-        report: the report as a dict; ``graph``, ``start_footholds`` and ``options`` are read now, and
+        report: the report; its ``graph``, ``start_footholds`` and ``options`` are read now, and its
             ``routes``, ``route_waypoints_xy`` and ``escalations`` give what is known so far.
         client: the PyBullet client to build the scene in.
         source: where the report came from (for log messages).
     """
 
-    def __init__(self, world: World, report: dict[str, Any], client: int, source: str = "report") -> None:
+    def __init__(self, world: World, report: RunReport, client: int, source: str = "report") -> None:
         self.world = world
-        self.graph = report["graph"]
-        self.options = report["options"]
-        self.goal_xy = report.get("goal_xy")
+        self.known = dataclasses.replace(report, footholds=[], routes=[], route_waypoints_xy=[], escalations=[],
+                                         cycles=[])
         self.scene = BuildingScene.create(world, client)
-        robot = load_robot(self.options.get("robot", "biped"))
+        robot = load_robot(report.option("robot", "biped"))
         self.biped = KinematicBiped(self.scene.client, robot)
-        self.feet = {"left": _foothold(report["start_footholds"][0]),
-                     "right": _foothold(report["start_footholds"][1])}
-        self.biped.set_stance(self.feet["left"], self.feet["right"])
+        left, right = report.start_foothold_records()
+        self.feet = {"left": left, "right": right}
+        self.biped.set_stance(left, right)
         self.events = EventPlayer(world.events, self.scene)
-        self.footholds: list[list[Any]] = []
-        self.routes: list[list[str]] = []
-        self.waypoints: list[list[Any]] = []
-        self.blocks: list[tuple[float, list[str]]] = []
         self._previous_s = 0.0
-        self.extend(report.get("routes", []), report.get("route_waypoints_xy") or [], report.get("escalations", []))
-        if self.routes and not self.waypoints:
+        self.extend(report.routes, report.route_waypoints_xy, report.escalations)
+        if report.routes and not report.route_waypoints_xy:
             log.info("%s has no route_waypoints_xy (an older report): start/goal links drawn approximately", source)
 
-    def extend(self, routes: list[list[str]], waypoints_xy: list[list[Any]], escalations: list[dict[str, Any]]
-               ) -> None:
+    def extend(self, routes: Sequence[list[str]], waypoints_xy: Sequence[list[list[float]]],
+               escalations: Sequence[dict[str, Any]]) -> None:
         """Add routes (vertex names, and their waypoints when known) and escalations made since the last call."""
-        self.routes.extend(list(r) for r in routes)
-        self.waypoints.extend(waypoints_xy)
-        self.blocks.extend((float(e["sim_time_s"]), list(e["edge"])) for e in escalations
-                           if e.get("kind") == "block_edge")
+        self.known.routes.extend(list(r) for r in routes)
+        self.known.route_waypoints_xy.extend(waypoints_xy)
+        self.known.escalations.extend(escalations)
 
-    def _route(self, index: int) -> tuple[list[str], list[Any]]:
-        if not self.routes:
-            return [], []
-        names = list(self.routes[index])
-        if index < len(self.waypoints):
-            return names, list(self.waypoints[index])
-        vertices = dict(self.graph["vertices"])
-        vertices.setdefault("start", list(self.midpoint_xy))
-        vertices.setdefault("goal", self.goal_xy or list(self.midpoint_xy))
-        known = [n for n in names if n in vertices]  # an older report: link waypoints have no position
-        return known, [vertices[n] for n in known]
+    @property
+    def blocks(self) -> list[tuple[float, tuple[str, str]]]:
+        """The edges blocked so far, with the simulated time they were found blocked [s]."""
+        return [(e.sim_time_s, e.edge) for e in self.known.escalation_records() if e.edge is not None]
+
+    def _route(self, index: int) -> tuple[tuple[str, ...], list[list[float]]]:
+        if not self.known.routes:
+            return (), []
+        route = self.known.route_record(index)
+        return route.vertices, route.waypoints_xy.tolist()
 
     @property
     def midpoint_xy(self) -> tuple[float, float]:
@@ -185,12 +140,13 @@ class RunReplay:
             blocked_until_s = record.sim_time_s if record is not None else -1.0
         blocked = [edge for t, edge in self.blocks if t <= blocked_until_s + 1e-6]
         left, right = self.feet["left"], self.feet["right"]
-        return overlay_state(self.graph, names, waypoints, blocked, record, self.footholds, self.midpoint_xy,
+        return overlay_state(self.known.graph, names, waypoints, blocked, record, self.known.footholds,
+                             self.midpoint_xy,
                              _yaw(left, right), (left.z_m + right.z_m) / 2, text)
 
     def title(self, recorder: VideoRecorder) -> None:
         """The title card: the world, its first route and the options."""
-        lines = title_lines(self.world.name, self.options, self.world.description)
+        lines = title_lines(self.world.name, self.known.options, self.world.description)
         recorder.card(self.state(None, 0, ""), lines, recorder.config.title_s)
 
     def cycle(self, recorder: VideoRecorder, record: CycleRecord) -> None:
@@ -200,13 +156,13 @@ class RunReplay:
         text = hud_text(record.step, record.sim_time_s, record.state)
         n = recorder.config.frames_per_step
         poses = []
-        if record.executed is not None:
-            to = _foothold(record.executed)
+        to = record.executed_foothold()
+        if to is not None:
             stance = self.feet["right" if to.side == "left" else "left"]
             poses = self.biped.step_poses(stance, self.feet[to.side], to, None, n, lift_m=record.swing_lift_m)
             self.biped.apply(poses[-1])
             self.feet[to.side] = to
-            self.footholds.append(list(record.executed))
+            self.known.footholds.append(to.as_list())
         if not poses:
             for _ in range(n):
                 recorder.frame(self.state(record, record.route_index, text))
@@ -214,9 +170,9 @@ class RunReplay:
             self.biped.apply(pose)
             recorder.frame(self.state(record, record.route_index, text))
 
-    def end(self, recorder: VideoRecorder, report: dict[str, Any]) -> None:
+    def end(self, recorder: VideoRecorder, report: RunReport) -> None:
         """The end card: outcome, steps, path length and replans of the finished ``report``."""
-        last = max(0, len(self.routes) - 1)
+        last = max(0, len(self.known.routes) - 1)
         recorder.card(self.state(None, last, "", math.inf), end_lines(report), recorder.config.end_s)
 
     def play(self, run: RecordedRun, recorder: VideoRecorder,
