@@ -511,12 +511,11 @@ def exp4(out: Path, s: Setup, reps: dict[str, Any], truth: Truth) -> tuple[Secti
                      ratio(r["path_length_m"], fk.plan.path_length_m), u.on_route, u.on_route_too_high,
                      f"{u.stepped_onto} ({u.steps_onto} steps)", f"{u.stepped_over} ({u.steps_over} steps)",
                      u.walked_around, u.footholds_inside_tall, u.swings_through_tall])
-    fk_use = pm.obstacle_use(world, {"start_footholds": [fk.plan.start.left.as_list(), fk.plan.start.right.as_list()],
-                                     "footholds": [f.as_list() for f in fk.plan.footholds],
-                                     "routes": reps["exp4/vertex"]["routes"][:1] if reps["exp4/vertex"] else [["goal"]],
-                                     "graph": reps["exp4/vertex"]["graph"] if reps["exp4/vertex"] else
-                                     {"vertices": {}}, "goal_xy": list(world.goal.position_xy)},
-                             robot.max_step_up_m, robot.step_over_height_m)
+    fk_start = fk.plan.start
+    fk_route = (pm.route_polyline_xy(reps["exp4/vertex"], 0, fk_start.midpoint_xy) if reps["exp4/vertex"]
+                else np.array([fk_start.midpoint_xy, world.goal.position_xy]))
+    fk_use = pm.walk_obstacle_use(world, (fk_start.left, fk_start.right), fk.plan.footholds, fk_route,
+                                  robot.max_step_up_m, robot.step_over_height_m)
     rows.append(["full knowledge", fk.plan.status.value, "-", fk.plan.path_length_m, 1.0, fk_use.on_route,
                  fk_use.on_route_too_high, f"{fk_use.stepped_onto} ({fk_use.steps_onto} steps)",
                  f"{fk_use.stepped_over} ({fk_use.steps_over} steps)", fk_use.walked_around,
