@@ -31,13 +31,19 @@ def heightmap_rgb(hm: HeightMap, vmax_m: float | None = None) -> np.ndarray:
     return rgb
 
 
-def draw_heightmap(ax: Any, hm: HeightMap, vmax_m: float | None = None) -> None:
-    """Draw the map into ``ax`` in world coordinates, with a colour bar for heights."""
+def show_heightmap(ax: Any, hm: HeightMap, vmax_m: float | None = None, alpha: float | None = None) -> None:
+    """Show the map's image (:func:`heightmap_rgb`) in ``ax`` in world coordinates, without axes decoration."""
     x0, y0 = hm.origin_xy
     sx, sy = hm.size_xy
+    ax.imshow(heightmap_rgb(hm, vmax_m), origin="lower", extent=(x0, x0 + sx, y0, y0 + sy), interpolation="nearest",
+              alpha=alpha)
+
+
+def draw_heightmap(ax: Any, hm: HeightMap, vmax_m: float | None = None) -> None:
+    """Draw the map into ``ax`` in world coordinates, with a colour bar for heights."""
     known = hm.known
     top = vmax_m if vmax_m is not None else max(0.3, float(hm.heights_m[known].max()) if known.any() else 0.3)
-    ax.imshow(heightmap_rgb(hm, top), origin="lower", extent=(x0, x0 + sx, y0, y0 + sy), interpolation="nearest")
+    show_heightmap(ax, hm, top)
     sm = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(0, top))
     plt.colorbar(sm, ax=ax, fraction=0.03, pad=0.02, label="height [m]")
     ax.set_xlabel("x [m]")
@@ -56,7 +62,12 @@ def save_heightmap_png(hm: HeightMap, path: str | Path, title: str = "",
         ax.plot([x], [y], "o", color="white", ms=6, mec="black")
         ax.arrow(x, y, 0.6 * math.cos(yaw), 0.6 * math.sin(yaw), color="white", width=0.04)
     ax.set_title(title + "\n(grey: unknown, red: seen only from the side)", fontsize=9)
+    save_png(fig, path)
+
+
+def save_png(fig: Any, path: str | Path, dpi: float | None = None) -> None:
+    """Lay out ``fig``, write it to ``path`` as a PNG (atomically) at ``dpi`` (None: the figure's) and close it."""
     fig.tight_layout()
     with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
+        fig.savefig(tmp, format="png", dpi=dpi)
     plt.close(fig)

@@ -44,15 +44,25 @@ class GraphPanel:
 _KIND_COLORS = {"junction": "tab:blue", "end": "tab:green", "door": "tab:orange", "bend": "tab:gray"}
 
 
-def draw_floorplan(ax: Any, world: World) -> None:
-    """Walls as filled rectangles, start and goal as markers, in world coordinates."""
+def draw_wall_footprints(ax: Any, world: World, color: Any = WALL_RGB) -> None:
+    """Walls as filled rectangles (the footprints their meshes are built from), in world coordinates."""
     for w in world.walls:
         poly = wall_polygon(w)
-        ax.add_patch(PolygonPatch(list(poly.exterior.coords), closed=True, color=WALL_RGB, lw=0))
+        ax.add_patch(PolygonPatch(list(poly.exterior.coords), closed=True, color=color, lw=0))
+
+
+def draw_start_goal(ax: Any, world: World, zorder: float = 5, labelled: bool = True) -> None:
+    """The world's start (green dot) and goal (gold star), labelled ``start`` and ``goal`` for a legend or not."""
     sx, sy = world.start.position_xy
     gx, gy = world.goal.position_xy
-    ax.plot([sx], [sy], "o", color="limegreen", mec="black", ms=8, zorder=5, label="start")
-    ax.plot([gx], [gy], "*", color="gold", mec="black", ms=13, zorder=5, label="goal")
+    ax.plot([sx], [sy], "o", color="limegreen", mec="black", ms=8, zorder=zorder, label="start" if labelled else None)
+    ax.plot([gx], [gy], "*", color="gold", mec="black", ms=13, zorder=zorder, label="goal" if labelled else None)
+
+
+def draw_floorplan(ax: Any, world: World) -> None:
+    """Walls as filled rectangles, start and goal as markers, in world coordinates."""
+    draw_wall_footprints(ax, world)
+    draw_start_goal(ax, world)
     ax.set_xlim(-0.5, world.size_xy[0] + 0.5)
     ax.set_ylim(-0.5, world.size_xy[1] + 0.5)
     ax.set_aspect("equal")

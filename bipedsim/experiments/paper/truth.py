@@ -1,0 +1,50 @@
+"""Ground truth for the experiments: the exact height map of a building and full-knowledge plans on it, timed."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+from bipedsim.planning.full_knowledge import FullKnowledgePlan, plan_with_full_knowledge
+from bipedsim.robot.spec import load_robot
+from bipedsim.sensing.ground_truth import ground_truth_heightmap
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world.scene import BuildingScene
+from bipedsim.world.spec import World
+
+log = logging.getLogger(__name__)
+
+
+class FullKnowledge:
+    """Ground-truth height maps (one per building geometry, computed once) and full-knowledge plans on them.
+
+    Args:
+        quick: cap every plan at 10 s instead of 300 s.
+    """
+
+    def __init__(self, quick: bool) -> None:
+        self.quick = quick
+        self.robot = load_robot("biped")
+        self._maps: dict[str, HeightMap] = {}
+        #: Geometry -> seconds its ground-truth map took.
+        self.map_s: dict[str, float] = {}
+
+    def heightmap(self, world: World, geometry: str) -> HeightMap:
+        """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
+        if geometry not in self._maps:
+            t0 = time.perf_counter()
+            with BuildingScene.create(world) as scene:
+                self._maps[geometry] = ground_truth_heightmap(scene)
+            self.map_s[geometry] = time.perf_counter() - t0
+        return self._maps[geometry]
+
+    def plan(self, world: World, geometry: str, weight: float | str = 1.0,
+             body_radius_m: float | None = None) -> FullKnowledgePlan:
+        """Plan from the world's start to its goal knowing the whole map (see ``plan_with_full_knowledge``)."""
+        hm = self.heightmap(world, geometry)
+        fk = plan_with_full_knowledge(world, hm, self.robot, heuristic_weight=weight, body_radius_m=body_radius_m,
+                                      budget_s=10.0 if self.quick else 300.0)
+        log.info("  full knowledge %s (weight %.3g): %s, %d steps, %.2f m, %d expansions, %.2f s", world.name,
+                 fk.heuristic_weight, fk.plan.status.value, fk.plan.steps, fk.plan.path_length_m, fk.plan.expansions,
+                 fk.total_s)
+        return fk
