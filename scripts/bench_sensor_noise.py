@@ -4,8 +4,9 @@ Usage: python scripts/bench_sensor_noise.py [--worlds cluttered office office_de
 
 Every run is deterministic (``footsteps.budget_expansions``) and changes one sensor setting from the defaults
 (exact ranges, 1 degree between rays). ``office_dense`` is the office corner of the paper reproduction
-(``scripts/reproduce_paper.py``, south-west office 1 to north-west office 3). Prints, per run: reached, failure,
-path length, replans, and the median per-cycle sensing and planning (cost-to-go + footstep search) times.
+(``bipedsim.experiments.paper.fig7_office``, south-west office 1 to north-west office 3). Prints, per run:
+reached, failure, path length, replans, and the median per-cycle sensing and planning (cost-to-go + footstep
+search) times.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from typing import Any
 import bipedsim  # noqa: F401
 from bipedsim.experiments import world_variants as wv
 
-#: The office corner of the paper reproduction (``DENSE_PAIR`` in scripts/reproduce_paper.py).
+#: The office corner of the paper reproduction (``DENSE_PAIR`` in bipedsim/experiments/paper/fig7_office.py).
 OFFICE_DENSE = ((7.1, 4.0), (16.6, 17.0), math.pi / 2)
 #: (label, option overrides) of each setting.
 SETTINGS: list[tuple[str, dict[str, float]]] = [
