@@ -45,13 +45,16 @@ def main() -> int:
     args = ap.parse_args()
     if args.jobs < 1:
         ap.error("--jobs must be at least 1")
-    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    # Problems go to stderr; the experiments' progress (their INFO records) to stdout, as plain lines.
+    problems = logging.StreamHandler()
+    problems.setLevel(logging.WARNING)
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s", handlers=[problems])
     progress = logging.StreamHandler(sys.stdout)
     progress.setFormatter(logging.Formatter("%(message)s"))
+    progress.addFilter(lambda record: record.levelno < logging.WARNING)
     paper_log = logging.getLogger("bipedsim.experiments.paper")
     paper_log.setLevel(logging.INFO)
     paper_log.addHandler(progress)
-    paper_log.propagate = False
     out = Path(args.out or ("results/quick" if args.quick else "results"))
     work = Path(args.work or ("runs/paper-quick" if args.quick else "runs/paper"))
     reproduce(out, work, quick=args.quick, jobs=args.jobs)
