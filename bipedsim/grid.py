@@ -103,3 +103,22 @@ class GridFrame:
         ix0, iy0 = self.cell_of(xmin_m, ymin_m)
         ix1, iy1 = self.cell_of(xmax_m, ymax_m)
         return (max(0, ix0), max(0, iy0), min(self.nx, ix1 + 1), min(self.ny, iy1 + 1))
+
+    def box_rect_xy(self, box: tuple[int, int, int, int]) -> tuple[float, float, float, float]:
+        """World rectangle ``(xmin, ymin, xmax, ymax)`` [m] of the half-open cell box ``(ix0, iy0, ix1, iy1)``."""
+        ix0, iy0, ix1, iy1 = box
+        c = self.cell_size_m
+        x0, y0 = self.origin_xy
+        return (x0 + ix0 * c, y0 + iy0 * c, x0 + ix1 * c, y0 + iy1 * c)
+
+    def box_overlapping(self, xmin_m: float, ymin_m: float, xmax_m: float,
+                        ymax_m: float) -> tuple[int, int, int, int]:
+        """Half-open cell box ``(ix0, iy0, ix1, iy1)`` of the cells overlapping a world rectangle, clipped.
+
+        Unlike :meth:`box_of`, a rectangle whose upper edge falls on a cell border stops at that border.
+        """
+        ix0, iy0 = self.cell_of(xmin_m, ymin_m)
+        c = self.cell_size_m
+        ix1 = int(math.ceil((xmax_m - self.origin_xy[0]) / c))
+        iy1 = int(math.ceil((ymax_m - self.origin_xy[1]) / c))
+        return (max(0, ix0), max(0, iy0), min(self.nx, ix1), min(self.ny, iy1))

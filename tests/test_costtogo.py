@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.costtogo import CostToGo, CostToGoConfig, CostToGoPlanner
+from bipedsim.errors import BipedsimError
+from bipedsim.grid import GridFrame
+from bipedsim.planning.costtogo import (CostToGo, CostToGoConfig, CostToGoPlanner, CostToGoRegionError,
+                                        HeuristicProvider)
 from bipedsim.planning.heuristic import Heuristic
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
@@ -237,10 +240,33 @@ def test_goal_outside_region_raises(robot: RobotSpec) -> None:
         p.compute(hm, (2.5, 1.0), region_xy=(0.0, 0.0, 1.0, 1.0))
     r = p.compute(hm, (0.5, 0.5), region_xy=(0.0, 0.0, 1.0, 1.0))
     assert r.values_m.shape == (10, 10)
+    with pytest.raises(CostToGoRegionError) as err:
+        p.compute(hm, (0.5, 0.5), region_xy=(5.0, 5.0, 6.0, 6.0))
+    assert isinstance(err.value, BipedsimError) and err.value.region_xy == (5.0, 5.0, 6.0, 6.0)
+
+
+def test_planner_is_a_heuristic_provider_on_the_region_frame(robot: RobotSpec) -> None:
+    hm = flat_map(3.0, 2.0)
+    p = CostToGoPlanner(robot)
+    assert isinstance(p, HeuristicProvider)
+    ctg = p.compute(hm, (1.25, 0.75), region_xy=(0.42, 0.3, 2.0, 5.0))
+    assert ctg.frame == GridFrame((0.42, 0.3), 0.1, (17, 16)) == ctg.terrain.frame
+    assert ctg.origin_xy == (0.42, 0.3) and ctg.cell_size_m == 0.1
+    ix, iy = ctg.frame.cell_of(*ctg.goal_xy)
+    assert ctg.values_m[iy, ix] == 0.0
+
+
+def test_grid_frame_boxes() -> None:
+    f = GridFrame((1.0, -2.0), 0.5, (4, 6))
+    assert f.box_rect_xy((1, 2, 3, 4)) == (1.5, -1.0, 2.5, 0.0)
+    # An upper edge on a cell border stops there (box_of takes the next cell too); clipped to the raster.
+    assert f.box_overlapping(1.5, -1.0, 2.5, 0.0) == (1, 2, 3, 4)
+    assert f.box_of(1.5, -1.0, 2.5, 0.0) == (1, 2, 4, 4)
+    assert f.box_overlapping(0.0, -9.0, 9.0, -1.2) == (0, 0, 6, 2)
 
 
 def test_square_opening_matches_brute_force() -> None:
-    from bipedsim.planning.kernels.grid_search import square_opening
+    from bipedsim.planning.kernels.cell_rules import square_opening
 
     rng = np.random.default_rng(1)
     for _ in range(30):

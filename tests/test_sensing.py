@@ -123,3 +123,20 @@ def test_sense_command_writes_png(tmp_path: Path) -> None:
     bad = subprocess.run([sys.executable, "-m", "bipedsim", "sense", "terrain", "--at", "100,2,0"],
                          capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "outside" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_height_map_lies_on_a_grid_frame() -> None:
+    from bipedsim.grid import GridFrame
+
+    hm = HeightMap.empty((1.0, 0.5), 0.1, origin_xy=(-1.0, 2.0))
+    assert hm.frame == GridFrame((-1.0, 2.0), 0.1, (5, 10))
+    assert hm.origin_xy == (-1.0, 2.0) and hm.cell_size_m == 0.1 and hm.shape == (5, 10)
+    hm.fuse(np.array([[-0.95, 2.05, 0.3], [5.0, 5.0, 1.0]]), np.array([True, True]))
+    assert hm.state[0, 0] == SURFACE and hm.version == 1 and hm.changed_box == (0, 0, 1, 1)
+    other = hm.copy()
+    assert other.frame == hm.frame and other.version == hm.version and other.changed_box == hm.changed_box
+    other.heights_m[0, 0] = 0.0
+    assert hm.heights_m[0, 0] == pytest.approx(0.3)
+    assert math.isnan(hm.height_at(np.array([[5.0, 5.0]]))[0])
+    with pytest.raises(ValueError):
+        HeightMap(GridFrame((0.0, 0.0), 0.1, (3, 3)), np.zeros((3, 4), np.float32), np.zeros((3, 4), np.uint8))

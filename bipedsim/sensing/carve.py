@@ -65,8 +65,9 @@ def carve_free_space(heightmap: HeightMap, origins_xyz: np.ndarray, points_xyz: 
     org = np.ascontiguousarray(np.broadcast_to(origins_xyz, pts.shape), dtype=np.float64)
     if len(pts) == 0:
         return 0
-    carved = _carve(heightmap.heights_m, heightmap.state, heightmap.variance_m2, heightmap.origin_xy[0],
-                    heightmap.origin_xy[1], heightmap.cell_size_m, org, pts, margin_m, CARVE_SIGMAS)
+    frame = heightmap.frame
+    carved = _carve(heightmap.heights_m, heightmap.state, heightmap.variance_m2, frame.origin_xy[0],
+                    frame.origin_xy[1], frame.cell_size_m, org, pts, margin_m, CARVE_SIGMAS)
     assert UNKNOWN == 0
     if carved:
         heightmap.version += 1

@@ -19,7 +19,7 @@ def ground_truth_heightmap(scene: BuildingScene, cell_size_m: float = DEFAULT_CE
     """
     world = scene.world
     hm = HeightMap.empty(world.size_xy, cell_size_m)
-    xs, ys = hm.cell_centers()
+    xs, ys = hm.frame.cell_centers()
     gx, gy = np.meshgrid(xs, ys)
     top = world.max_height_m + 1.0
     bottom = -0.05

@@ -1,7 +1,6 @@
 """The 2.5D height map: a grid of heights with a per-cell observation state.
 
-Cell ``[iy, ix]`` covers ``x in [x0 + ix*c, x0 + (ix+1)*c)`` and ``y in [y0 + iy*c, y0 + (iy+1)*c)`` with
-``(x0, y0) = origin_xy`` and ``c = cell_size_m``.
+The map lies on a :class:`bipedsim.grid.GridFrame` (cell ``[iy, ix]`` as documented there).
 
 States:
     UNKNOWN: never hit. Never stand on it.
@@ -29,6 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bipedsim.grid import GridFrame
+
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
 SIDE = np.uint8(2)
@@ -46,8 +47,8 @@ class HeightMap:
     """A height grid over a rectangle of the world.
 
     Attributes:
-        origin_xy: (2,) world position of the outer corner of cell [0, 0] [m].
-        cell_size_m: edge length of a cell [m].
+        frame: where the grid lies in the world (origin, cell size, shape); cell ``[iy, ix]`` as in
+            :mod:`bipedsim.grid`.
         heights_m: (ny, nx) float32 heights above the floor [m]; 0 where unknown.
         state: (ny, nx) uint8, one of UNKNOWN, SURFACE, SIDE.
         variance_m2: (ny, nx) float32 variance of each cell's height estimate [m^2]; 0 for exact sensing.
@@ -55,8 +56,7 @@ class HeightMap:
         changed_box: (ix0, iy0, ix1, iy1) half-open cell box the last change touched, or None.
     """
 
-    origin_xy: tuple[float, float]
-    cell_size_m: float
+    frame: GridFrame
     heights_m: np.ndarray
     state: np.ndarray
     version: int = 0
@@ -64,6 +64,9 @@ class HeightMap:
     variance_m2: np.ndarray = None  # type: ignore[assignment]  # zeros when not given
 
     def __post_init__(self) -> None:
+        if self.heights_m.shape != self.frame.shape or self.state.shape != self.frame.shape:
+            raise ValueError(f"height map arrays {self.heights_m.shape}, {self.state.shape} do not match the "
+                             f"frame's shape {self.frame.shape}")
         if self.variance_m2 is None:
             self.variance_m2 = np.zeros(self.heights_m.shape, np.float32)
 
@@ -71,20 +74,28 @@ class HeightMap:
     def empty(cls, size_xy: tuple[float, float], cell_size_m: float,
               origin_xy: tuple[float, float] = (0.0, 0.0)) -> HeightMap:
         """An all-unknown map covering ``origin..origin+size``."""
-        nx = int(np.ceil(size_xy[0] / cell_size_m - 1e-9))
-        ny = int(np.ceil(size_xy[1] / cell_size_m - 1e-9))
-        return cls(origin_xy=(float(origin_xy[0]), float(origin_xy[1])), cell_size_m=float(cell_size_m),
-                   heights_m=np.zeros((ny, nx), np.float32), state=np.zeros((ny, nx), np.uint8))
+        frame = GridFrame.covering(size_xy, cell_size_m, origin_xy)
+        return cls(frame, heights_m=np.zeros(frame.shape, np.float32), state=np.zeros(frame.shape, np.uint8))
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """(2,) world position of the outer corner of cell [0, 0] [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge length of a cell [m]."""
+        return self.frame.cell_size_m
 
     @property
     def shape(self) -> tuple[int, int]:
         """(ny, nx)."""
-        return (int(self.heights_m.shape[0]), int(self.heights_m.shape[1]))
+        return self.frame.shape
 
     @property
     def size_xy(self) -> tuple[float, float]:
-        ny, nx = self.shape
-        return (nx * self.cell_size_m, ny * self.cell_size_m)
+        """Extent of the map [m]."""
+        return self.frame.size_xy
 
     @property
     def known(self) -> np.ndarray:
@@ -97,8 +108,9 @@ class HeightMap:
         return self.state != UNKNOWN
 
     def copy(self) -> HeightMap:
-        return HeightMap(self.origin_xy, self.cell_size_m, self.heights_m.copy(), self.state.copy(),
-                         self.version, self.changed_box, self.variance_m2.copy())
+        """An independent copy (arrays copied; the same version and changed box)."""
+        return HeightMap(self.frame, self.heights_m.copy(), self.state.copy(), self.version, self.changed_box,
+                         self.variance_m2.copy())
 
     def height_std_m(self, box: tuple[int, int, int, int] | None = None, quantile: float = 0.9) -> float:
         """A high quantile of the height standard deviation over the SURFACE cells of ``box`` (0 if none) [m]."""
@@ -110,26 +122,21 @@ class HeightMap:
         return float(np.sqrt(np.quantile(var, quantile)))
 
     def cell_index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2); may be out of range."""
-        pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        ix = np.floor((pts[:, 0] - self.origin_xy[0]) / self.cell_size_m).astype(np.int64)
-        iy = np.floor((pts[:, 1] - self.origin_xy[1]) / self.cell_size_m).astype(np.int64)
-        return ix, iy
+        """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2); see :meth:`GridFrame.cell_index`."""
+        return self.frame.cell_index(xy)
 
     def cell_centers(self) -> tuple[np.ndarray, np.ndarray]:
-        """World x (nx,) and y (ny,) of cell centres."""
-        ny, nx = self.shape
-        c = self.cell_size_m
-        return (self.origin_xy[0] + (np.arange(nx) + 0.5) * c, self.origin_xy[1] + (np.arange(ny) + 0.5) * c)
+        """World x (nx,) and y (ny,) of cell centres; see :meth:`GridFrame.cell_centers`."""
+        return self.frame.cell_centers()
 
     def in_bounds(self, ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
-        ny, nx = self.shape
-        return (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
+        """bool: the cells lie on the map; see :meth:`GridFrame.in_bounds`."""
+        return self.frame.in_bounds(ix, iy)
 
     def height_at(self, xy: np.ndarray) -> np.ndarray:
         """Heights (n,) at world points; NaN where unknown or outside the map."""
-        ix, iy = self.cell_index(xy)
-        ok = self.in_bounds(ix, iy)
+        ix, iy = self.frame.cell_index(xy)
+        ok = self.frame.in_bounds(ix, iy)
         out = np.full(len(ix), np.nan)
         out[ok] = np.where(self.state[iy[ok], ix[ok]] == SURFACE, self.heights_m[iy[ok], ix[ok]], np.nan)
         return out
@@ -149,8 +156,8 @@ class HeightMap:
         pts = np.asarray(points_xyz, dtype=np.float64).reshape(-1, 3)
         if len(pts) == 0:
             return 0
-        ix, iy = self.cell_index(pts[:, :2])
-        ok = self.in_bounds(ix, iy)
+        ix, iy = self.frame.cell_index(pts[:, :2])
+        ok = self.frame.in_bounds(ix, iy)
         var_all = np.broadcast_to(np.asarray(variance_m2, dtype=np.float64), (len(pts),))
         ix, iy, z, up, var = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
         if len(ix) == 0:

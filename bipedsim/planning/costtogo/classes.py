@@ -1,0 +1,194 @@
+"""Coarse terrain classes of the cost-to-go grid: impassable, unknown and straddle cells, and their weights.
+
+Terrain rules, at the height map's own resolution (fine cells):
+    * ``relief = height - (lowest known height within +-floor_window_m)``: how far a cell stands above the
+      floor around it. Unknown and SIDE cells give no floor evidence.
+    * ``raised``: relief > ``raised_tolerance_m``. A raised cell is *narrow* when it is not covered by any
+      raised square of side ``straddle_width_m`` plus one cell (a square opening); the default straddle width
+      is the longest forward step minus the foot length: the widest obstacle the swing foot can clear.
+    * ``straddle`` (passable at a cost): narrow and relief <= ``step_over_height``.
+    * ``blocked``: SIDE cells (only a vertical face was seen: a wall or tall box) whose height, a lower
+      bound, stands more than ``step_over_height`` above the local floor or that have no floor near, narrow
+      cells too high to step over, and wide cells with relief > ``max_step_up`` (too high to step onto).
+      A lower SIDE cell is ruled like a surface of that height: the head's fan hits any face in range up
+      high, so a face seen only up to a few centimetres is a low obstacle's (the front of a bar to step
+      over, a platform's edge). Everything else, including low wide obstacles (platforms, stairs), is floor.
+
+Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
+    * impassable: a blocked fine cell centre within the clearance radius
+      ``max(body_radius_m, cell_size_m / sqrt(2))`` of the coarse centre (an exact distance test at the
+      fine resolution, so a thin wall grows by the body radius, not by whole coarse cells);
+    * unknown: more than half of the cell's fine cells are unknown; costs ``unknown_cost_factor`` per metre;
+    * straddle: the cell holds a straddle fine cell; costs ``straddle_cost_factor`` per metre, and crossing a
+      straddle band costs ``step_over_penalty_m`` once (half on entering, half on leaving).
+
+The compiled parts are in :mod:`bipedsim.planning.kernels.cell_rules`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from bipedsim.grid import GridFrame
+from bipedsim.planning.costtogo.config import CostToGoConfig
+from bipedsim.planning.kernels.cell_rules import clearance_blocked, coarsen_flags, fine_rules
+from bipedsim.robot.spec import RobotSpec
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+
+CellBox = tuple[int, int, int, int]
+
+
+@dataclass(frozen=True)
+class TerrainClasses:
+    """Coarse terrain classes over a region.
+
+    Attributes:
+        frame: the coarse grid (origin, cell edge, shape ``(ny, nx)``).
+        impassable: (ny, nx) bool.
+        unknown: (ny, nx) bool (passable at ``unknown_cost_factor``).
+        straddle: (ny, nx) bool (a low narrow obstacle to step over).
+        weight: (ny, nx) float64 cost per metre of each cell.
+    """
+
+    frame: GridFrame
+    impassable: np.ndarray
+    unknown: np.ndarray
+    straddle: np.ndarray
+    weight: np.ndarray
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """World corner of coarse cell [0, 0] [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Coarse cell edge [m]."""
+        return self.frame.cell_size_m
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(ny, nx)."""
+        return self.frame.shape
+
+
+class TerrainClassifier:
+    """Classifies a height map into :class:`TerrainClasses` (rules in the module doc).
+
+    Args:
+        robot: the robot (step-over height, step-up limit, body radius, footsteps).
+        config: the cost-to-go settings.
+
+    Attributes:
+        body_radius_m: clearance kept from blocked cells [m].
+        straddle_width_m: widest obstacle that can be stepped over [m].
+        clearance_m: the clearance radius around coarse cell centres [m].
+    """
+
+    def __init__(self, robot: RobotSpec, config: CostToGoConfig) -> None:
+        self.robot = robot
+        self.config = config
+        c = config
+        self.body_radius_m = robot.body_radius_m if c.body_radius_m is None else c.body_radius_m
+        if c.straddle_width_m is None:
+            longest = max(f.dx_m for f in robot.footsteps)
+            self.straddle_width_m = max(longest - robot.foot_length_m, 0.0)
+        else:
+            self.straddle_width_m = c.straddle_width_m
+        self.clearance_m = max(self.body_radius_m, c.cell_size_m / math.sqrt(2.0))
+
+    @property
+    def margin_m(self) -> float:
+        """Reach of the rules [m]: how far a fine cell can change the class of a coarse cell, plus slack."""
+        return self.config.floor_window_m + self.straddle_width_m + self.clearance_m + \
+            2.0 * self.config.cell_size_m
+
+    def classify(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
+        """Coarse terrain classes of every cell of the coarse grid ``frame``."""
+        ny, nx = frame.shape
+        imp, unk, strad = self.classify_box(heightmap, frame, (0, 0, nx, ny))
+        return self.terrain(frame, imp, unk, strad)
+
+    def update(self, heightmap: HeightMap, old: TerrainClasses,
+               changed_box: CellBox) -> tuple[TerrainClasses, CellBox, bool]:
+        """Recompute the coarse classes near the changed fine cells ``changed_box`` of ``heightmap``.
+
+        Returns:
+            The new classes (``old`` itself when nothing changed), the coarse cell box recomputed
+            (``(0, 0, 0, 0)`` when it misses the grid) and whether any class changed.
+        """
+        margin = self.margin_m
+        bx0, by0, bx1, by1 = heightmap.frame.box_rect_xy(changed_box)
+        window = old.frame.box_overlapping(bx0 - margin, by0 - margin, bx1 + margin, by1 + margin)
+        ix0, iy0, ix1, iy1 = window
+        if ix0 >= ix1 or iy0 >= iy1:
+            return old, (0, 0, 0, 0), False
+        imp, unk, strad = self.classify_box(heightmap, old.frame, window)
+        sl = (slice(iy0, iy1), slice(ix0, ix1))
+        changed = not (np.array_equal(imp, old.impassable[sl]) and np.array_equal(unk, old.unknown[sl])
+                       and np.array_equal(strad, old.straddle[sl]))
+        if not changed:
+            return old, window, False
+        new_imp, new_unk, new_strad = old.impassable.copy(), old.unknown.copy(), old.straddle.copy()
+        new_imp[sl], new_unk[sl], new_strad[sl] = imp, unk, strad
+        return self.terrain(old.frame, new_imp, new_unk, new_strad), window, True
+
+    def terrain(self, frame: GridFrame, imp: np.ndarray, unk: np.ndarray, strad: np.ndarray) -> TerrainClasses:
+        """The classes with their per-cell weights (cost per metre)."""
+        c = self.config
+        weight = np.ones(imp.shape, np.float64)
+        weight[unk] = c.unknown_cost_factor
+        weight[strad] = np.maximum(weight[strad], c.straddle_cost_factor)
+        return TerrainClasses(frame, imp, unk, strad, weight)
+
+    def classify_box(self, hm: HeightMap, frame: GridFrame,
+                     box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Classes of the coarse cells ``[iy0:iy1, ix0:ix1]`` of ``frame`` (box = (ix0, iy0, ix1, iy1)).
+
+        Returns:
+            impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool.
+        """
+        ix0, iy0, ix1, iy1 = box
+        margin = self.margin_m
+        # Fine crop covering the coarse box plus the reach of the rules.
+        wx0, wy0, wx1, wy1 = frame.box_rect_xy(box)
+        crop = hm.frame.box_overlapping(wx0 - margin, wy0 - margin, wx1 + margin, wy1 + margin)
+        fx0, fy0, fx1, fy1 = crop
+        fine = hm.frame.window(crop)
+        heights = hm.heights_m[fy0:fy1, fx0:fx1]
+        state = hm.state[fy0:fy1, fx0:fx1]
+        f = fine.cell_size_m
+        blocked, straddle = self.fine_rules(heights, state, f)
+        cx0, cy0 = fine.origin_xy
+        xs, ys = frame.cell_center_xy(np.arange(ix0, ix1), np.arange(iy0, iy1))
+        impassable = clearance_blocked(blocked, cx0, cy0, f, xs, ys, float(self.clearance_m))
+        coarse = frame.window(box)
+        frac, strad = coarsen_flags(state == UNKNOWN, straddle, cx0, cy0, f, coarse.origin_xy[0],
+                                    coarse.origin_xy[1], coarse.cell_size_m, coarse.ny, coarse.nx)
+        unknown = (frac > 0.5) & ~impassable
+        strad = strad & ~impassable
+        return impassable, unknown, strad
+
+    def fine_rules(self, heights: np.ndarray, state: np.ndarray, f: float) -> tuple[np.ndarray, np.ndarray]:
+        """Blocked and straddle fine cells of a crop of ``f``-metre cells (rules in the module doc).
+
+        Args:
+            heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 cell states.
+            f: fine cell edge [m].
+
+        Returns:
+            blocked, straddle: (fy, fx) bool.
+        """
+        cfg = self.config
+        floor_src = np.where(state == SURFACE, heights, np.float32(np.inf)).astype(np.float32)
+        win = 2 * int(round(cfg.floor_window_m / f)) + 1
+        floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
+        k = int(round(self.straddle_width_m / f)) + 1
+        blocked, straddle = fine_rules(np.ascontiguousarray(heights, np.float32), np.ascontiguousarray(state),
+                                       floor, float(cfg.raised_tolerance_m), k,
+                                       float(self.robot.step_over_height_m), float(self.robot.max_step_up_m))
+        return blocked, straddle
