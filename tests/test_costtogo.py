@@ -8,11 +8,9 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from bipedsim.errors import OptionsError
-from bipedsim.errors import BipedsimError
+from bipedsim.errors import BipedsimError, OptionsError
 from bipedsim.grid import GridFrame
-from bipedsim.planning.costtogo import (CostToGo, CostToGoConfig, CostToGoPlanner, CostToGoRegionError,
-                                        HeuristicProvider)
+from bipedsim.planning.costtogo import CostToGo, CostToGoConfig, CostToGoPlanner, CostToGoRegionError, HeuristicProvider
 from bipedsim.planning.heuristic import Heuristic
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
