@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -122,3 +123,36 @@ class GridFrame:
         ix1 = int(math.ceil((xmax_m - self.origin_xy[0]) / c))
         iy1 = int(math.ceil((ymax_m - self.origin_xy[1]) / c))
         return (max(0, ix0), max(0, iy0), min(self.nx, ix1), min(self.ny, iy1))
+
+
+class FramedRaster:
+    """Mixin for a raster that holds ``frame: GridFrame``: its placement is read from the frame.
+
+    Gives ``origin_xy``, ``cell_size_m``, ``shape`` and ``size_xy`` as read-only properties, so readers of a
+    raster's placement need not reach into its frame.
+    """
+
+    if TYPE_CHECKING:  # a field or a property of the raster; declared here for type checkers only
+
+        @property
+        def frame(self) -> GridFrame: ...
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """(2,) world position of the outer corner of cell [0, 0] [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge length of a cell [m]."""
+        return self.frame.cell_size_m
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(ny, nx) cells."""
+        return self.frame.shape
+
+    @property
+    def size_xy(self) -> tuple[float, float]:
+        """Extent of the raster [m]."""
+        return self.frame.size_xy

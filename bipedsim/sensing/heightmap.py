@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -43,12 +43,12 @@ HEIGHT_EPS_M = 1e-6
 
 
 @dataclass
-class HeightMap:
+class HeightMap(FramedRaster):
     """A height grid over a rectangle of the world.
 
     Attributes:
         frame: where the grid lies in the world (origin, cell size, shape); cell ``[iy, ix]`` as in
-            :mod:`bipedsim.grid`.
+            :mod:`bipedsim.grid`. ``origin_xy``, ``cell_size_m``, ``shape`` and ``size_xy`` read from it.
         heights_m: (ny, nx) float32 heights above the floor [m]; 0 where unknown.
         state: (ny, nx) uint8, one of UNKNOWN, SURFACE, SIDE.
         variance_m2: (ny, nx) float32 variance of each cell's height estimate [m^2]; 0 for exact sensing.
@@ -76,26 +76,6 @@ class HeightMap:
         """An all-unknown map covering ``origin..origin+size``."""
         frame = GridFrame.covering(size_xy, cell_size_m, origin_xy)
         return cls(frame, heights_m=np.zeros(frame.shape, np.float32), state=np.zeros(frame.shape, np.uint8))
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """(2,) world position of the outer corner of cell [0, 0] [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Edge length of a cell [m]."""
-        return self.frame.cell_size_m
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        """(ny, nx)."""
-        return self.frame.shape
-
-    @property
-    def size_xy(self) -> tuple[float, float]:
-        """Extent of the map [m]."""
-        return self.frame.size_xy
 
     @property
     def known(self) -> np.ndarray:

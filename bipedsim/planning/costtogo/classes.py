@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import clearance_blocked, coarsen_flags, fine_rules
 from bipedsim.robot.spec import RobotSpec
@@ -43,11 +43,12 @@ CellBox = tuple[int, int, int, int]
 
 
 @dataclass(frozen=True)
-class TerrainClasses:
+class TerrainClasses(FramedRaster):
     """Coarse terrain classes over a region.
 
     Attributes:
-        frame: the coarse grid (origin, cell edge, shape ``(ny, nx)``).
+        frame: the coarse grid (origin, cell edge, shape ``(ny, nx)``); ``origin_xy``, ``cell_size_m`` and
+            ``shape`` read from it.
         impassable: (ny, nx) bool.
         unknown: (ny, nx) bool (passable at ``unknown_cost_factor``).
         straddle: (ny, nx) bool (a low narrow obstacle to step over).
@@ -59,21 +60,6 @@ class TerrainClasses:
     unknown: np.ndarray
     straddle: np.ndarray
     weight: np.ndarray
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """World corner of coarse cell [0, 0] [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Coarse cell edge [m]."""
-        return self.frame.cell_size_m
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        """(ny, nx)."""
-        return self.frame.shape
 
 
 class TerrainClassifier:

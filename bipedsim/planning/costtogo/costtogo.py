@@ -6,13 +6,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.classes import TerrainClasses
 from bipedsim.planning.heuristic import HeuristicGrid
 
 
 @dataclass(frozen=True)
-class CostToGo:
+class CostToGo(FramedRaster):
     """A cost-to-go grid: the footstep planner's heuristic (implements :class:`Heuristic`).
 
     Attributes:
@@ -40,16 +40,6 @@ class CostToGo:
     def frame(self) -> GridFrame:
         """The coarse grid the costs lie on."""
         return self.terrain.frame
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """World corner of cell [0, 0] [m]."""
-        return self.terrain.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Cell edge [m]."""
-        return self.terrain.frame.cell_size_m
 
     @property
     def impassable(self) -> np.ndarray:
