@@ -13,7 +13,7 @@ from bipedsim.pbclient import import_quietly
 import_quietly()
 
 from bipedsim.errors import BipedsimError, InputError, SpecError, WorldSpecError  # noqa: E402
-from bipedsim.world.spec import World, load_world  # noqa: E402
+from bipedsim.world import World, load_world  # noqa: E402
 
 if TYPE_CHECKING:
     from bipedsim.execution.executive import Executive, run

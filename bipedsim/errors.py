@@ -2,7 +2,16 @@
 
 Every failure a user can cause or meet derives from :class:`BipedsimError`. The CLI turns these into one
 clear line on stderr and exit status 2 (bad input) or 1 (a run that did not succeed); users never see a
-traceback for their own mistakes.
+traceback for their own mistakes. Everything a user can get wrong (a file, a key, an option) raises an
+:class:`InputError`::
+
+    BipedsimError
+        InputError                  bad input; the CLI exits with status 2
+            SpecError               a YAML or map file: path, key, line, reason
+                WorldSpecError, RobotSpecError, MapError, SweepSpecError, ReportError
+            OptionsError            a command-line option or an options/config value
+            RendererError           a renderer, encoder or display that is not available
+        SimulationError             not the user's input
 """
 
 from __future__ import annotations
@@ -49,6 +58,10 @@ class RobotSpecError(SpecError):
 
 class MapError(SpecError):
     """A floor-plan map (ROS map_server YAML or image, MovingAI ``.map`` or ``.scen``) is missing or invalid."""
+
+
+class SweepSpecError(SpecError):
+    """A sweep file (``SWEEP.yaml``) is invalid."""
 
 
 class ReportError(SpecError):

@@ -23,8 +23,8 @@ import numpy as np
 from bipedsim.planning.costtogo import CostToGoConfig, CostToGoPlanner
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 REGION = (0.0, 0.0, 20.0, 20.0)
 

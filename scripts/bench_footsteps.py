@@ -25,8 +25,8 @@ from bipedsim.planning.heuristic import EuclideanHeuristic
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 
 def peak_rss_mb() -> float:

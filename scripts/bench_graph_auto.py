@@ -10,7 +10,7 @@ import statistics
 import time
 
 from bipedsim.planning.route import AutoGraphConfig, RouteGraph, RoutePlanner, graph_from_world
-from bipedsim.world.spec import Wall, World, load_world
+from bipedsim.world import Wall, World, load_world
 
 
 def tiled(world: World, nx_: int, ny_: int) -> World:

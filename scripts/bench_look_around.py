@@ -24,7 +24,7 @@ from bipedsim.execution.executive import Executive
 from bipedsim.execution.options import RunOptions
 from bipedsim.maps.movingai import read_movingai_map, read_scenarios
 from bipedsim.maps.scenario_world import ScenarioMap
-from bipedsim.world.spec import Pose2D, World
+from bipedsim.world import Pose2D, World
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "movingai"
 

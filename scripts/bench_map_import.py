@@ -14,8 +14,8 @@ from pathlib import Path
 
 import bipedsim  # noqa: F401  (imports pybullet quietly)
 from bipedsim.maps.floorplan import load_map_grid
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 MAPS = ("rosmaps/willow-2010-02-18-0.10.yaml", "rosmaps/building_31.yaml", "rosmaps/stata_basement.yaml",
         "rosmaps/levine.yaml", "movingai/room-64-64-8.map", "movingai/8room_000.map")

@@ -27,8 +27,8 @@ from bipedsim.render.hud import hud_text
 from bipedsim.render.overlays import OverlayState
 from bipedsim.render.renderer import Renderer, egl_available
 from bipedsim.render.video import VideoConfig, VideoRecorder
+from bipedsim.world import World, load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World, load_world
 
 #: (width, height, render scale): the last renders at half size and scales up.
 SIZES = ((1280, 720, 1.0), (640, 480, 1.0), (1280, 720, 0.5))

@@ -20,8 +20,8 @@ from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig, fuse_scan
 from bipedsim.sensing.rays import MAX_RAYS_PER_BATCH, cast_rays
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 
 def main() -> None:

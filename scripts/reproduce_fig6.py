@@ -43,8 +43,8 @@ from bipedsim.render.figures import heightmap_rgb  # noqa: E402
 from bipedsim.robot.spec import load_robot  # noqa: E402
 from bipedsim.sensing.ground_truth import ground_truth_heightmap  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
+from bipedsim.world import load_world  # noqa: E402
 from bipedsim.world.scene import BuildingScene  # noqa: E402
-from bipedsim.world.spec import load_world  # noqa: E402
 
 PAPER = {"euclidean_full_s": 117.0, "costtogo_full_s": 0.560, "budget_s": 0.400}
 

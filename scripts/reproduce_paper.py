@@ -57,8 +57,8 @@ from bipedsim.planning.route import WallVisibility  # noqa: E402
 from bipedsim.robot.spec import load_robot  # noqa: E402
 from bipedsim.sensing.ground_truth import ground_truth_heightmap  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 from bipedsim.world.scene import BuildingScene  # noqa: E402
-from bipedsim.world.spec import World  # noqa: E402
 
 log = logging.getLogger("reproduce_paper")
 
@@ -121,7 +121,7 @@ class Setup:
 
     def bundled(self, name: str) -> str:
         from bipedsim.resources import resolve_world
-        from bipedsim.world.spec import load_world
+        from bipedsim.world import load_world
 
         self.worlds[name] = load_world(name)
         self.paths[name] = Path(resolve_world(name))

@@ -49,7 +49,7 @@ def walk(world_ref: str, overrides: dict[str, Any]) -> dict[str, Any]:
     """One headless run in this process; its figures and this process's peak RSS."""
     from bipedsim.execution.executive import Executive
     from bipedsim.execution.options import RunOptions
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     t0 = time.perf_counter()
     world = load_world(world_ref)

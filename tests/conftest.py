@@ -10,8 +10,8 @@ import pytest
 import bipedsim  # noqa: F401  (imports pybullet quietly)
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world import World, load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World, load_world
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -17,16 +17,18 @@ from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.robot.biped import BipedPose
 from bipedsim.sensing.rays import cast_rays
 from bipedsim.specio import SpecReader
-from bipedsim.world.events import (
+from bipedsim.world import (
     AddObstacle,
-    EventPlayer,
     GoalChange,
     MoveObstacle,
     RemoveObstacle,
+    World,
     footprint_contains,
+    load_world,
+    parse_world,
 )
+from bipedsim.world.event_player import EventPlayer
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World, load_world, parse_world
 
 CORRIDOR = """\
 name: corridor

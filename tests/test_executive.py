@@ -18,7 +18,7 @@ from bipedsim.execution.executive import Executive
 from bipedsim.execution.options import RunOptions
 from bipedsim.execution.report import RunReport
 from bipedsim.resources import bundled_worlds
-from bipedsim.world.spec import load_world
+from bipedsim.world import load_world
 
 DETERMINISTIC = world_runs_module.DETERMINISTIC
 

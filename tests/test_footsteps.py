@@ -219,7 +219,7 @@ def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
 
 
 def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, terrain_world: object) -> None:
-    from bipedsim.world.spec import World
+    from bipedsim.world import World
 
     assert isinstance(terrain_world, World)
     planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=20.0))

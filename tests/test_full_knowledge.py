@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from bipedsim.planning.full_knowledge import ADMISSIBLE, plan_with_full_knowledge
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world.spec import Pose2D, World
+from bipedsim.world import Pose2D, World
 
 
 def _short(world: World) -> World:

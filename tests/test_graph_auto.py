@@ -22,7 +22,7 @@ from bipedsim.planning.route import (
     graph_from_world,
     wall_polygon,
 )
-from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
+from bipedsim.world import GraphSpec, Pose2D, Wall, World, load_world
 
 
 @pytest.fixture(scope="module")

@@ -12,8 +12,8 @@ from bipedsim.execution.executive import Executive
 from bipedsim.execution.options import RunOptions
 from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
+from bipedsim.world import GraphSpec, Pose2D, Wall, World
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World
 
 #: The room's inner corners [m] and its door in the east wall (y range) [m].
 ROOM_X_M, ROOM_Y_M = (0.5, 3.5), (0.5, 3.5)

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import ast
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import networkx as nx
@@ -19,8 +22,8 @@ from bipedsim.maps.floorplan import load_map_grid
 from bipedsim.maps.movingai import check_scenarios, read_movingai_map, read_scenarios
 from bipedsim.maps.occupancy import OccupancyGrid, merge_rectangles, rasterise_rectangles
 from bipedsim.maps.rosmap import read_ros_map_info
+from bipedsim.world import load_world
 from bipedsim.world.building import walls_mesh
-from bipedsim.world.spec import load_world
 
 
 def _data_dir() -> Path:
@@ -227,7 +230,7 @@ def test_merge_rectangles_is_an_exact_disjoint_cover(ny: int, nx_: int, seed: in
 def test_coarsen_is_conservative() -> None:
     occ = np.zeros((5, 7), dtype=bool)
     occ[4, 6] = True
-    grid = OccupancyGrid(occ, 0.05).coarsen(2)
+    grid = OccupancyGrid.of(occ, 0.05).coarsen(2)
     assert grid.shape == (3, 4) and grid.cell_size_m == pytest.approx(0.1)
     assert grid.occupied.sum() == 1 and grid.occupied[2, 3]
 
@@ -381,3 +384,45 @@ def _segment_clear(grid: OccupancyGrid, a: tuple[float, float], b: tuple[float, 
     n = int(np.ceil(np.linalg.norm(pb - pa) / (0.25 * grid.cell_size_m))) + 2
     q = grid.cell_of(pa + np.linspace(0, 1, n)[:, None] * (pb - pa))
     return not bool(grid.occupied[q[:, 1], q[:, 0]].any())
+
+
+def _imports(path: Path) -> set[str]:
+    """Every bipedsim module a module imports, at its top or inside functions (``TYPE_CHECKING`` included)."""
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("bipedsim"):
+            out.add(node.module)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names if a.name.startswith("bipedsim"))
+    return out
+
+
+def test_no_import_circle_between_world_and_maps() -> None:
+    """The world model at the bottom, the map readers above it, world parsing above both; no cycle."""
+    root = Path(load_world.__code__.co_filename).resolve().parents[1]
+    graph = nx.DiGraph()
+    for folder in ("world", "maps"):
+        for path in (root / folder).glob("*.py"):
+            name = f"bipedsim.{folder}.{path.stem}".removesuffix(".__init__")
+            graph.add_node(name)
+            for target in _imports(path):
+                if target.startswith(("bipedsim.world", "bipedsim.maps")):
+                    graph.add_edge(name, target)
+    assert list(nx.simple_cycles(graph)) == []
+    assert set(graph.successors("bipedsim.world.model")) == set()
+    for name in graph:
+        if name.startswith("bipedsim.maps"):
+            world = {t for t in graph.successors(name) if t.startswith("bipedsim.world")}
+            assert world <= {"bipedsim.world.model"}, f"{name} imports {world}"
+    assert nx.has_path(graph, "bipedsim.world.parse", "bipedsim.maps.floorplan")
+
+
+@pytest.mark.parametrize("modules", [
+    "bipedsim.maps.floorplan, bipedsim.world", "bipedsim.world, bipedsim.maps.floorplan",
+    "bipedsim.maps.scenario_world", "bipedsim.maps.rosmap", "bipedsim.world.model",
+])
+def test_world_and_maps_import_in_any_order(modules: str) -> None:
+    """Each order works in a fresh interpreter, and the world model alone does not pull in numba."""
+    code = (f"import sys, {modules}; from bipedsim.world import World, load_world, parse_world; "
+            "assert 'numba' not in sys.modules or 'bipedsim.maps.occupancy' in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).resolve().parents[1])

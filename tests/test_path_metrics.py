@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from bipedsim.experiments import path_metrics as pm
-from bipedsim.world.spec import GraphSpec, Obstacle, Pose2D, World
+from bipedsim.world import GraphSpec, Obstacle, Pose2D, World
 
 
 def _world(obstacles: tuple[Obstacle, ...]) -> World:

@@ -109,7 +109,7 @@ def test_background_video_equals_the_in_process_recorder(short_run: Path, tmp_pa
     from bipedsim.render.renderer import Renderer, disconnect
     from bipedsim.render.run_video import RunVideo
     from bipedsim.render.video import VideoConfig, VideoRecorder
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     world = load_world("blocked_hallway")
     config = VideoConfig(width=160, height=128, fps=FPS, renderer="tiny", frames_per_step=FRAMES_PER_STEP)

@@ -20,7 +20,7 @@ from bipedsim.planning.route import (
     RoutePlanner,
     WallVisibility,
 )
-from bipedsim.world.spec import GraphSpec, Pose2D, Wall, World, load_world
+from bipedsim.world import GraphSpec, Pose2D, Wall, World, load_world
 
 
 def _world(walls: list[tuple[tuple[float, float], tuple[float, float]]], size: tuple[float, float],

@@ -9,9 +9,9 @@ import pybullet as p
 
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world import World, load_world
 from bipedsim.world.building import stairs_height_at
 from bipedsim.world.scene import BuildingScene, split_mesh
-from bipedsim.world.spec import World, load_world
 
 
 def analytic_heights(world: World, xy: np.ndarray) -> np.ndarray:

@@ -13,8 +13,8 @@ import pytest
 from bipedsim.errors import OptionsError
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 
 @pytest.fixture(scope="module")

@@ -15,8 +15,8 @@ from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
 from bipedsim.sensing.sparse_fill import fill_sparse_holes
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 #: Open floor of ``cluttered`` ahead of its start (1.5, 1.5), facing +x.
 START_XY = (1.5, 1.5)

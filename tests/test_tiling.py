@@ -11,7 +11,7 @@ import pytest
 
 from bipedsim.errors import OptionsError
 from bipedsim.planning.route import Route, RoutePlanner
-from bipedsim.world.spec import load_world
+from bipedsim.world import load_world
 from bipedsim.world.tiling import repeat_along_x
 
 

@@ -23,8 +23,8 @@ from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState
 from bipedsim.render.progress import Progress
 from bipedsim.render.renderer import Renderer, egl_available, render, resolve_renderer
 from bipedsim.render.video import VideoConfig, VideoRecorder, client_bounds_xy
+from bipedsim.world import load_world
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import load_world
 
 W, H = 320, 240
 MAGENTA = (1.0, 0.0, 1.0, 1.0)

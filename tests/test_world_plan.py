@@ -12,7 +12,7 @@ import bipedsim
 from bipedsim.cli import main as cli_main
 from bipedsim.errors import OptionsError
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 
 def test_plan_reaches_the_goal_of_the_terrain_corridor(terrain_world: World, terrain_truth: HeightMap) -> None:

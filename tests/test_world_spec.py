@@ -11,7 +11,7 @@ import pytest
 
 from bipedsim.errors import WorldSpecError
 from bipedsim.resources import bundled_worlds
-from bipedsim.world.spec import load_world
+from bipedsim.world import load_world
 
 GOOD = textwrap.dedent("""\
     name: tiny

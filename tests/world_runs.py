@@ -29,7 +29,7 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
     from bipedsim.planning.footsteps import Foothold, foothold_is_feasible, swing_is_clear
     from bipedsim.robot.biped import BipedPose
     from bipedsim.sensing.ground_truth import ground_truth_heightmap
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     options = RunOptions().with_overrides({**DETERMINISTIC, **(overrides or {})})
     ex = Executive(load_world(name), options)

@@ -52,7 +52,7 @@ def _row(world: Any, options: Any) -> dict[str, Any]:
 
 
 def main(args: argparse.Namespace) -> int:
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
     from bipedsim.world.tiling import repeat_along_x
 
     options = options_from_args(args)

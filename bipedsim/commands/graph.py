@@ -34,7 +34,7 @@ def main(args: argparse.Namespace) -> int:
         graph_from_world,
     )
     from bipedsim.render.graph_figure import GraphPanel, save_graph_png
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     world = load_world(args.world)
     directory = out_dir(args.out, f"runs/graph-{world.name}")

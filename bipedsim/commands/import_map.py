@@ -14,7 +14,7 @@ from bipedsim.commands.common import parse_pose, positive_float
 from bipedsim.errors import OptionsError
 
 if TYPE_CHECKING:
-    from bipedsim.world.spec import Wall
+    from bipedsim.world import Wall
 
 NAME = "import-map"
 HELP = "Import a ROS map_server (.yaml) or MovingAI (.map) floor plan as a world file."
@@ -86,7 +86,7 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.maps.endpoints import pick_far_apart
     from bipedsim.maps.floorplan import load_map_grid, map_kind
     from bipedsim.specio import SpecReader
-    from bipedsim.world.spec import parse_world
+    from bipedsim.world import parse_world
 
     src = Path(args.map)
     kind = map_kind(src)
@@ -106,7 +106,7 @@ def main(args: argparse.Namespace) -> int:
         x, y, yaw = value
         if args.map_frame:
             x, y = (float(v) for v in grid.map_to_world(np.array([x, y])))
-            yaw -= grid.frame.yaw_rad
+            yaw -= grid.map_frame.yaw_rad
         sx, sy = grid.size_xy
         if not (0 <= x <= sx and 0 <= y <= sy):
             raise OptionsError(f"--{opt} {value[0]:g},{value[1]:g}: outside the map (world frame "
@@ -128,7 +128,7 @@ def main(args: argparse.Namespace) -> int:
     ny, nx = grid.shape
     description = (f"Imported from {src.name}: {nx}x{ny} cells of {grid.cell_size_m:g} m, "
                    f"{int(grid.occupied.sum())} occupied cells in {len(walls)} wall boxes")
-    frame = (grid.frame.origin_xy, grid.frame.yaw_rad) if kind == "ros_map" else None
+    frame = (grid.map_frame.origin_xy, grid.map_frame.yaw_rad) if kind == "ros_map" else None
     text = world_yaml(name, description, grid.size_xy, args.wall_height, walls, poses["start"], poses["goal"],
                       frame)
     out = Path(args.out)

@@ -86,7 +86,7 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import disconnect
     from bipedsim.render.topdown import save_topdown_png
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     world = load_world(args.world)
     options = options_from_args(args)

@@ -34,8 +34,8 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.render.figures import save_heightmap_png
     from bipedsim.sensing.heightmap import HeightMap
     from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
+    from bipedsim.world import load_world
     from bipedsim.world.scene import BuildingScene
-    from bipedsim.world.spec import load_world
 
     world = load_world(args.world)
     x, y, yaw = args.at if args.at is not None else (*world.start.position_xy, world.start.yaw_rad)

@@ -19,7 +19,8 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from bipedsim.planning.route import NoRoute, edge_key
-from bipedsim.world.events import AppliedEvent, EventPlayer, GoalChange
+from bipedsim.world import AppliedEvent, GoalChange
+from bipedsim.world.event_player import EventPlayer
 
 if TYPE_CHECKING:
     from bipedsim.execution.executive import Executive

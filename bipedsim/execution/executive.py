@@ -41,8 +41,8 @@ from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor
 from bipedsim.sensing.rays import cast_rays
+from bipedsim.world import World
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World
 
 log = logging.getLogger(__name__)
 

@@ -15,7 +15,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
-from bipedsim.world.spec import Obstacle, World
+from bipedsim.world import Obstacle, World
 
 #: Tolerance for "standing on top of an obstacle": foothold height within this of the obstacle's top [m].
 ON_TOP_TOLERANCE_M = 0.02

@@ -36,7 +36,7 @@ _WORLDS: dict[str, Any] = {}
 def execute_run(spec: RunSpec) -> dict[str, Any]:
     """Run one sweep run headless and return its report as a dict (worlds are cached per process)."""
     from bipedsim.execution.executive import run
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     world = _WORLDS.get(spec.world_path)
     if world is None:

@@ -31,17 +31,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bipedsim.errors import InputError, SpecError
+from bipedsim.errors import InputError, SweepSpecError
 from bipedsim.execution.options import RunOptions, load_options
 from bipedsim.resources import resolve_world
 from bipedsim.specio import SpecReader, join
 
 TOP_KEYS = ("name", "worlds", "seeds", "config", "base_options", "options", "runs")
 RUN_KEYS = ("world", "seed", "options")
-
-
-class SweepSpecError(SpecError):
-    """A sweep file is invalid."""
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 generated long-hall buildings of any length, written as world files so any run (or sweep worker) can load them.
 
 Variants are plain world documents (the YAML mapping of the world format), edited and validated by loading
-them back with :func:`bipedsim.world.spec.load_world`.
+them back with :func:`bipedsim.world.load_world`.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import yaml
 from bipedsim.atomic import write_text_atomic
 from bipedsim.errors import OptionsError
 from bipedsim.resources import resolve_world
-from bipedsim.world.spec import World, load_world
+from bipedsim.world import World, load_world
 
 #: Width of a generated hall [m].
 HALL_WIDTH_M = 3.0

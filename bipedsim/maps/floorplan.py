@@ -10,7 +10,7 @@ from typing import Literal
 
 from bipedsim.errors import OptionsError
 from bipedsim.maps.occupancy import OccupancyGrid
-from bipedsim.world.spec import FloorplanSpec
+from bipedsim.world.model import FloorplanSpec
 
 MapKind = Literal["ros_map", "movingai"]
 

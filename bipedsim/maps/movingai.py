@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from bipedsim.errors import MapError
+from bipedsim.grid import GridFrame
 from bipedsim.maps.occupancy import OccupancyGrid
 
 FREE_CHARS = ".GS"
@@ -48,11 +49,16 @@ class MovingAIMap:
 
     def to_grid(self, cell_size_m: float = 1.0) -> OccupancyGrid:
         """The map as an :class:`OccupancyGrid` (rows flipped so row 0 is the world's min y)."""
-        return OccupancyGrid(np.ascontiguousarray(np.flipud(self.blocked)), float(cell_size_m), source=self.source)
+        return OccupancyGrid(np.ascontiguousarray(np.flipud(self.blocked)), self.frame(cell_size_m), source=self.source)
+
+    def frame(self, cell_size_m: float = 1.0) -> GridFrame:
+        """The world placement of :meth:`to_grid`'s grid: origin (0, 0), ``(height, width)`` cells."""
+        return GridFrame((0.0, 0.0), float(cell_size_m), (self.height, self.width))
 
     def cell_center_xy(self, x: int, y: int, cell_size_m: float = 1.0) -> tuple[float, float]:
         """World position [m] of the centre of cell (column ``x``, row ``y`` from the top)."""
-        return ((x + 0.5) * cell_size_m, (self.height - 1 - y + 0.5) * cell_size_m)
+        cx, cy = self.frame(cell_size_m).cell_center_xy(x, self.height - 1 - y)
+        return (float(cx), float(cy))
 
 
 def _read_lines(path: Path) -> list[str]:

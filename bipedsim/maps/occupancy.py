@@ -2,9 +2,10 @@
 
 Frames. An imported map's grid defines the world frame: cell ``(ix, iy)`` covers
 ``[ix*c, (ix+1)*c] x [iy*c, (iy+1)*c]`` (``c`` the cell size), so the floor spans ``(0, 0)..(nx*c, ny*c)``
-and every wall box is axis-aligned, whatever the map's own origin and yaw. Where the map came with a pose of
+and every wall box is axis-aligned, whatever the map's own origin and yaw (the grid's
+:class:`~bipedsim.grid.GridFrame` has its origin at the world origin). Where the map came with a pose of
 its own (a ROS map's ``origin: [x, y, yaw]``, the pose of its lower-left corner), that pose is kept as the
-world's :class:`~bipedsim.world.spec.MapFrame`: ``map_xy = origin_xy + R(yaw) @ world_xy``. Nothing is
+world's :class:`~bipedsim.world.model.MapFrame`: ``map_xy = origin_xy + R(yaw) @ world_xy``. Nothing is
 resampled, so a 180-degree map (MIT Stata, yaw 3.14) keeps its pixels exact.
 """
 
@@ -17,77 +18,114 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from bipedsim.world.spec import MapFrame, Wall
+from bipedsim.errors import OptionsError
+from bipedsim.grid import GridFrame
+from bipedsim.world.model import MapFrame, Wall
 
 log = logging.getLogger(__name__)
+
+
+#: The pose of a map without one of its own: the world frame is the map frame.
+IDENTITY_MAP_FRAME = MapFrame((0.0, 0.0), 0.0)
 
 
 @dataclass(frozen=True)
 class OccupancyGrid:
     """A boolean occupancy grid in the world frame.
 
+    Build one with :meth:`of` (the grid placed at the world origin, as every imported map is).
+
     Attributes:
         occupied: (ny, nx) bool; True where a wall stands. Row 0 is the world's min y (a map image is
             flipped on import: its top row is the last row here).
-        cell_size_m: edge of one square cell [m].
-        frame: the pose of the world frame in the map's own frame (identity when the map has none).
+        frame: where the grid lies in the world (origin, cell size, shape ``occupied.shape``).
+        map_frame: the pose of the world frame in the map's own frame (identity when the map has none).
         source: the file it was read from, if any.
     """
 
     occupied: np.ndarray
-    cell_size_m: float
-    frame: MapFrame = MapFrame((0.0, 0.0), 0.0)
+    frame: GridFrame
+    map_frame: MapFrame = IDENTITY_MAP_FRAME
     source: Path | None = None
 
     def __post_init__(self) -> None:
         if self.occupied.ndim != 2 or self.occupied.dtype != np.bool_:
             raise ValueError(f"occupied must be a 2-D bool array, got {self.occupied.dtype} {self.occupied.shape}")
-        if not self.cell_size_m > 0:
-            raise ValueError(f"cell_size_m must be positive, got {self.cell_size_m}")
+        if not self.frame.cell_size_m > 0:
+            raise OptionsError(f"cell size must be positive, got {self.frame.cell_size_m:g} m")
+        if tuple(self.frame.shape) != self.occupied.shape:
+            raise ValueError(f"frame shape {self.frame.shape} differs from the grid's {self.occupied.shape}")
+
+    @classmethod
+    def of(cls, occupied: np.ndarray, cell_size_m: float, map_frame: MapFrame = IDENTITY_MAP_FRAME,
+           source: Path | None = None) -> OccupancyGrid:
+        """The grid of ``occupied`` (ny, nx) bool with square cells of ``cell_size_m`` [m] from the world origin.
+
+        Raises:
+            OptionsError: ``cell_size_m`` is not positive.
+        """
+        shape = (int(occupied.shape[0]), int(occupied.shape[1])) if occupied.ndim == 2 else (0, 0)
+        frame = GridFrame((0.0, 0.0), float(cell_size_m), shape)
+        return cls(occupied, frame, map_frame, source)
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge of one square cell [m]."""
+        return self.frame.cell_size_m
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """World position of the outer corner of cell [0, 0] [m]."""
+        return self.frame.origin_xy
 
     @property
     def shape(self) -> tuple[int, int]:
         """(ny, nx)."""
-        return (int(self.occupied.shape[0]), int(self.occupied.shape[1]))
+        return (self.frame.ny, self.frame.nx)
 
     @property
     def size_xy(self) -> tuple[float, float]:
         """Extent of the grid in the world frame [m]: (nx*c, ny*c)."""
-        ny, nx = self.shape
-        return (nx * self.cell_size_m, ny * self.cell_size_m)
+        return self.frame.size_xy
 
     def cell_center_xy(self, ix: np.ndarray | int, iy: np.ndarray | int) -> np.ndarray:
         """World coordinates of cell centres: ``(..., 2)`` float64 for integer indices ``ix``, ``iy``."""
-        c = self.cell_size_m
-        return np.stack([(np.asarray(ix) + 0.5) * c, (np.asarray(iy) + 0.5) * c], axis=-1).astype(np.float64)
+        x, y = self.frame.cell_center_xy(ix, iy)
+        return np.stack(np.broadcast_arrays(x, y), axis=-1).astype(np.float64)
 
     def cell_of(self, xy: np.ndarray) -> np.ndarray:
         """Cell ``(ix, iy)`` holding each world point: ``xy`` (n, 2) float -> (n, 2) int64 (may be outside)."""
-        return np.floor(np.asarray(xy, dtype=np.float64) / self.cell_size_m).astype(np.int64)
+        pts = np.asarray(xy, dtype=np.float64)
+        ix, iy = self.frame.cell_index(pts)
+        return np.stack([ix, iy], axis=-1).reshape(pts.shape[:-1] + (2,))
 
     def world_to_map(self, xy: np.ndarray) -> np.ndarray:
         """World points (n, 2) -> the map's own frame (n, 2) float64."""
-        return self.frame.to_map(xy)
+        return self.map_frame.to_map(xy)
 
     def map_to_world(self, xy: np.ndarray) -> np.ndarray:
         """Points in the map's own frame (n, 2) -> world frame (n, 2) float64."""
-        return self.frame.to_world(xy)
+        return self.map_frame.to_world(xy)
 
     def coarsen(self, factor: int) -> OccupancyGrid:
         """A grid with cells ``factor`` times larger; a coarse cell is occupied if any fine cell is.
 
         The grid is padded with free cells up to a multiple of ``factor``. Conservative: walls thicken by up
         to one coarse cell, so narrow doors may close.
+
+        Raises:
+            OptionsError: ``factor`` is below 1.
         """
         if factor < 1:
-            raise ValueError(f"factor must be at least 1, got {factor}")
+            raise OptionsError(f"coarsening factor must be at least 1, got {factor}")
         if factor == 1:
             return self
         ny, nx = self.shape
         py, px = -ny % factor, -nx % factor
         fine = np.pad(self.occupied, ((0, py), (0, px)), constant_values=False)
         occ = fine.reshape(fine.shape[0] // factor, factor, fine.shape[1] // factor, factor).any(axis=(1, 3))
-        return OccupancyGrid(np.asarray(occ, dtype=bool), self.cell_size_m * factor, self.frame, self.source)
+        frame = GridFrame(self.frame.origin_xy, self.cell_size_m * factor, (int(occ.shape[0]), int(occ.shape[1])))
+        return OccupancyGrid(np.asarray(occ, dtype=bool), frame, self.map_frame, self.source)
 
     def rectangles(self) -> np.ndarray:
         """Occupied cells merged greedily into disjoint axis-aligned rectangles.
@@ -105,15 +143,15 @@ class OccupancyGrid:
         ``extend_ends=False`` so the box is not lengthened by half its thickness at each end.
         """
         rects = self.rectangles() if rectangles is None else rectangles
-        return rectangles_to_walls(rects, self.cell_size_m, height_m)
+        return rectangles_to_walls(rects, self.frame, height_m)
 
 
-def rectangles_to_walls(rects: np.ndarray, cell_size_m: float, height_m: float) -> tuple[Wall, ...]:
-    """Wall boxes for cell rectangles ``rects`` (k, 4) int ``(ix0, iy0, ix1, iy1)`` half-open."""
-    c = float(cell_size_m)
+def rectangles_to_walls(rects: np.ndarray, frame: GridFrame, height_m: float) -> tuple[Wall, ...]:
+    """Wall boxes for cell rectangles ``rects`` (k, 4) int ``(ix0, iy0, ix1, iy1)`` half-open of ``frame``."""
+    (ox, oy), c = frame.origin_xy, float(frame.cell_size_m)
     walls: list[Wall] = []
     for ix0, iy0, ix1, iy1 in np.asarray(rects, dtype=np.int64).tolist():
-        x0, y0, x1, y1 = ix0 * c, iy0 * c, ix1 * c, iy1 * c
+        x0, y0, x1, y1 = ox + ix0 * c, oy + iy0 * c, ox + ix1 * c, oy + iy1 * c
         if ix1 - ix0 >= iy1 - iy0:
             ym = (y0 + y1) / 2
             walls.append(Wall((x0, ym), (x1, ym), y1 - y0, height_m, extend_ends=False))

@@ -13,7 +13,7 @@ Meaning of the YAML keys (as in ROS map_server and Nav2's nav2_map_server):
   ``v`` as occupancy in percent (``v > 100`` unknown).
 
 The grid becomes the world frame (see :mod:`bipedsim.maps.occupancy`); the origin pose is kept as its
-:class:`~bipedsim.world.spec.MapFrame`.
+:class:`~bipedsim.world.model.MapFrame`.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ import numpy as np
 from bipedsim.errors import MapError
 from bipedsim.maps.occupancy import OccupancyGrid
 from bipedsim.specio import SpecReader
-from bipedsim.world.spec import MapFrame
+from bipedsim.world.model import MapFrame
 
 log = logging.getLogger(__name__)
 
@@ -68,7 +68,8 @@ class RosMapInfo:
     mode: str = "trinary"
 
     @property
-    def frame(self) -> MapFrame:
+    def map_frame(self) -> MapFrame:
+        """The pose of the world frame (the grid) in the map frame: the image's lower-left corner."""
         return MapFrame(self.origin_xy, self.origin_yaw_rad)
 
 
@@ -173,4 +174,4 @@ def load_ros_map(path: str | Path, unknown: UnknownPolicy = "wall", floor_only: 
         occupied |= states == UNKNOWN
     log.debug("%s: %dx%d px at %g m, %d occupied", path, states.shape[1], states.shape[0], info.resolution_m,
               int(occupied.sum()))
-    return OccupancyGrid(occupied, info.resolution_m, info.frame, Path(path))
+    return OccupancyGrid.of(occupied, info.resolution_m, info.map_frame, Path(path))

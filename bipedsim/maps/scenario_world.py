@@ -15,7 +15,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from bipedsim.maps.movingai import MovingAIMap, Scenario
-from bipedsim.world.spec import FloorplanSpec, GraphSpec, Pose2D, Wall, World
+from bipedsim.world.model import FloorplanSpec, GraphSpec, Pose2D, Wall, World
 
 #: Height of the walls built from blocked cells [m].
 WALL_HEIGHT_M = 2.5

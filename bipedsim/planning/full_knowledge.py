@@ -19,7 +19,7 @@ from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner, FootstepP
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 FullKnowledgeHeuristic = Literal["costtogo", "euclidean"]
 

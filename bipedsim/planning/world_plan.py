@@ -16,7 +16,7 @@ from bipedsim.planning.footsteps import FootstepPlan, FootstepPlannerConfig, Sta
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 PlanHeuristic = Literal["euclidean", "costtogo"]
 

@@ -28,7 +28,7 @@ from bipedsim.errors import RendererError
 from bipedsim.execution.report import CycleRecord
 from bipedsim.render.video import BoundsXY, VideoConfig, write_video_info
 from bipedsim.robot.biped import BipedPose
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 log = logging.getLogger(__name__)
 

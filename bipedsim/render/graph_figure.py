@@ -19,7 +19,7 @@ from bipedsim.planning.route import (  # noqa: E402
     RouteGraph,
     wall_polygon,  # noqa: E402
 )
-from bipedsim.world.spec import World  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 WALL_RGB = (0.45, 0.40, 0.32)
 

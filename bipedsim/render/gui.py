@@ -31,9 +31,9 @@ from bipedsim.render.renderer import quiet_fds
 from bipedsim.render.run_video import executive_state
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.world.events import EventPlayer
+from bipedsim.world import World
+from bipedsim.world.event_player import EventPlayer
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World
 
 log = logging.getLogger(__name__)
 

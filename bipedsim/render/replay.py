@@ -28,9 +28,9 @@ from bipedsim.render.run_video import overlay_state
 from bipedsim.render.video import VideoRecorder
 from bipedsim.robot.biped import KinematicBiped
 from bipedsim.robot.spec import load_robot
-from bipedsim.world.events import EventPlayer
+from bipedsim.world import World, load_world
+from bipedsim.world.event_player import EventPlayer
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World, load_world
 
 log = logging.getLogger(__name__)
 

@@ -15,7 +15,7 @@ from matplotlib.patches import Polygon  # noqa: E402
 from bipedsim.atomic import atomic_path  # noqa: E402
 from bipedsim.render.figures import heightmap_rgb  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
-from bipedsim.world.spec import World  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 LEFT_COLOR = "#1f5fd6"
 RIGHT_COLOR = "#d62728"

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from bipedsim.world.spec import Obstacle, Stairs, Wall, World
+from bipedsim.world.model import Obstacle, Stairs, Wall, World
 
 FLOOR_THICKNESS_M = 0.1
 

@@ -20,7 +20,7 @@ import trimesh
 
 from bipedsim.pbclient import connect
 from bipedsim.world.building import COLORS, BuildingMeshes, build_meshes, obstacle_mesh_local, obstacle_pose
-from bipedsim.world.spec import Obstacle, World
+from bipedsim.world.model import Obstacle, World
 
 log = logging.getLogger(__name__)
 

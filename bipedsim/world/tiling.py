@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from bipedsim.errors import OptionsError
-from bipedsim.world.spec import GraphSpec, Obstacle, Pose2D, Stairs, Wall, World
+from bipedsim.world.model import GraphSpec, Obstacle, Pose2D, Stairs, Wall, World
 
 _ON_BOUNDARY_M = 1e-6
 

@@ -20,7 +20,7 @@ from scipy import ndimage
 from bipedsim.planning.kernels.grid_search import dijkstra_grid
 from bipedsim.planning.route.graph_auto import OccupancyRaster
 from bipedsim.planning.route.visibility import WallVisibility
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 # 8-neighbourhood (dy, dx); the first four are the straight moves.
 _MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))

@@ -27,7 +27,7 @@ import numpy as np
 from scipy import ndimage, sparse
 
 from bipedsim.errors import OptionsError
-from bipedsim.world.spec import GraphSpec, Wall, World
+from bipedsim.world import GraphSpec, Wall, World
 
 log = logging.getLogger(__name__)
 

@@ -31,7 +31,7 @@ import shapely
 from bipedsim.errors import OptionsError
 from bipedsim.planning.route.floor_geodesic import FloorGeodesics
 from bipedsim.planning.route.visibility import WallVisibility
-from bipedsim.world.spec import GraphSpec, World
+from bipedsim.world import GraphSpec, World
 
 if TYPE_CHECKING:
     from bipedsim.planning.route.graph_auto import AutoGraphConfig

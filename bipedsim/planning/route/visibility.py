@@ -15,7 +15,7 @@ import shapely
 from shapely import LineString, Polygon
 from shapely.strtree import STRtree
 
-from bipedsim.world.spec import Wall, World
+from bipedsim.world import Wall, World
 
 
 def wall_polygon(wall: Wall, inflate_m: float = 0.0) -> Polygon:

@@ -1,0 +1,101 @@
+"""The world file format (YAML, version 1), read into the validated world model (:mod:`bipedsim.world.model`).
+
+Units are metres and radians; yaw is about +z from +x. The floor spans ``(0, 0)..size`` at height 0.
+See ``README.md`` ("World format") for every key. The parts of a document are read by
+:mod:`bipedsim.world.element_parse`, its ``events`` by :mod:`bipedsim.world.event_parse`; walls of a
+``floorplan`` map come from :mod:`bipedsim.maps`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from bipedsim.errors import OptionsError, WorldSpecError
+from bipedsim.specio import SpecReader, join
+from bipedsim.world.element_parse import (
+    parse_floorplan,
+    parse_graph,
+    parse_map_frame,
+    parse_obstacle,
+    parse_pose,
+    parse_stairs,
+    parse_wall,
+)
+from bipedsim.world.event_parse import parse_events
+from bipedsim.world.model import Wall, World
+
+TOP_KEYS = (
+    "name", "version", "description", "size", "wall_height", "wall_thickness", "walls", "obstacles",
+    "stairs", "graph", "start", "goal", "floorplan", "map_frame", "events",
+)
+
+
+def load_world(path: str | Path) -> World:
+    """Load and validate a world file; a bundled world may be named without a path (``"office"``).
+
+    Raises:
+        WorldSpecError: the file is missing or any value is invalid (the message names file, key and line).
+    """
+    from bipedsim.resources import resolve_world
+
+    return parse_world(SpecReader.from_file(resolve_world(path), WorldSpecError))
+
+
+def parse_world(r: SpecReader) -> World:
+    """Validate a parsed world document.
+
+    Raises:
+        WorldSpecError: (or the reader's error) any value is invalid, naming file, key and line.
+    """
+    d = r.mapping(r.data, "", TOP_KEYS)
+    version = d.get("version", 1)
+    if version != 1:
+        r.fail("version", f"unsupported world format version {version!r} (this bipedsim reads version 1)")
+    name = r.string(r.require(d, "name"), "name")
+    wall_h = r.number(d.get("wall_height", 2.5), "wall_height", positive=True)
+    wall_t = r.number(d.get("wall_thickness", 0.2), "wall_thickness", positive=True)
+    floorplan = parse_floorplan(r, d["floorplan"]) if "floorplan" in d else None
+    plan_walls: tuple[Wall, ...] = ()
+    map_frame = parse_map_frame(r, d["map_frame"]) if "map_frame" in d else None
+    if floorplan is not None:
+        # Imported here, not at the top: the map readers sit above the world model (they import it, so
+        # bipedsim.world must be importable before them) and pull in numba, which plain worlds never need.
+        from bipedsim.maps.floorplan import load_floorplan_grid
+
+        if map_frame is not None:
+            r.fail("map_frame", "taken from the floorplan map; remove one of floorplan and map_frame")
+        try:
+            grid = load_floorplan_grid(floorplan)
+        except OptionsError as exc:
+            r.fail("floorplan.cell_size", str(exc))
+        plan_walls = grid.walls(wall_h)
+        map_frame = grid.map_frame if floorplan.kind == "ros_map" else None
+        if "size" in d:
+            size = r.vector(d["size"], "size", 2, positive=True)
+            if size[0] < grid.size_xy[0] - 1e-9 or size[1] < grid.size_xy[1] - 1e-9:
+                r.fail("size", f"smaller than the floorplan map ({grid.size_xy[0]:g}, {grid.size_xy[1]:g})")
+        else:
+            size = grid.size_xy
+    else:
+        size = r.vector(r.require(d, "size"), "size", 2, positive=True)
+
+    walls = plan_walls + tuple(parse_wall(r, w, join("walls", i), wall_t, wall_h)
+                               for i, w in enumerate(r.sequence(d.get("walls", []) or [], "walls")))
+    obstacles = tuple(parse_obstacle(r, o, join("obstacles", i))
+                      for i, o in enumerate(r.sequence(d.get("obstacles", []) or [], "obstacles")))
+    ids = [o.id for o in obstacles if o.id is not None]
+    for i, o in enumerate(obstacles):
+        if o.id is not None and ids.count(o.id) > 1:
+            r.fail(join(join("obstacles", i), "id"), f"duplicate obstacle id {o.id!r}")
+    stairs = tuple(parse_stairs(r, s, join("stairs", i))
+                   for i, s in enumerate(r.sequence(d.get("stairs", []) or [], "stairs")))
+    graph = parse_graph(r, d.get("graph", "auto"), size)
+    start = parse_pose(r, r.require(d, "start"), "start", size)
+    goal = parse_pose(r, r.require(d, "goal"), "goal", size)
+    events = parse_events(r, d.get("events", []), obstacles, size)
+    return World(
+        name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
+        obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
+        description=str(d.get("description", "")), source=r.path, map_frame=map_frame, floorplan=floorplan,
+        events=events,
+    )
