@@ -118,3 +118,27 @@ def test_cli_bad_world_exits_2_without_traceback(tmp_path: Path) -> None:
     assert "Traceback" not in proc.stderr
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and "obstacles[1].shape" in lines[0] and ":8:" in lines[0]
+
+
+def test_package_exports_the_model_and_loading() -> None:
+    import bipedsim.world as world
+    from bipedsim.world import model
+
+    for name in world.__all__:
+        assert getattr(world, name) is not None
+    for name in ("World", "Wall", "Obstacle", "Stairs", "GraphSpec", "Pose2D", "MapFrame", "FloorplanSpec",
+                 "AddObstacle", "RemoveObstacle", "MoveObstacle", "GoalChange", "AppliedEvent"):
+        assert getattr(world, name) is getattr(model, name)
+    assert {"load_world", "parse_world", "parse_events"} <= set(world.__all__)
+
+
+def test_parsing_helpers_read_one_part(tmp_path: Path) -> None:
+    from bipedsim.specio import SpecReader
+    from bipedsim.world import Obstacle, Pose2D, parse_obstacle, parse_pose
+
+    r = SpecReader.from_text("o: {shape: cylinder, center: [1, 2], radius: 0.5, height: 1, id: bin}\n"
+                             "p: {position: [3, 4]}\n", tmp_path / "x.yaml", WorldSpecError)
+    assert parse_obstacle(r, r.data["o"], "o") == Obstacle("cylinder", (1.0, 2.0), (1.0, 1.0, 1.0), 0.0, 0.0, "bin")
+    assert parse_pose(r, r.data["p"], "p", (5.0, 5.0)) == Pose2D((3.0, 4.0))
+    with pytest.raises(WorldSpecError, match=r"x.yaml:2: p.position: \(3, 4\) is outside"):
+        parse_pose(r, r.data["p"], "p", (2.0, 2.0))
