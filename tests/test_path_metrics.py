@@ -10,7 +10,7 @@ import pytest
 from bipedsim.errors import ReportError
 from bipedsim.execution.report import RunReport
 from bipedsim.experiments import path_metrics as pm
-from bipedsim.world.spec import GraphSpec, Obstacle, Pose2D, World
+from bipedsim.world import GraphSpec, Obstacle, Pose2D, World
 
 
 def _world(obstacles: tuple[Obstacle, ...]) -> World:

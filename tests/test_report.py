@@ -22,7 +22,7 @@ OLD_REPORT = Path(__file__).parent / "fixtures" / "report_0_1_0_trap.json"
 def run_report() -> RunReport:
     from bipedsim.execution.executive import run
     from bipedsim.execution.options import RunOptions
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     options = RunOptions().with_overrides({"max_steps": 5, "footsteps.budget_expansions": 5000, "seed": 1})
     return run(load_world("trap"), options)
@@ -58,7 +58,7 @@ def test_a_runs_report_reads_back_the_same(run_report: RunReport, tmp_path: Path
 
 def test_a_report_of_bipedsim_0_1_0_loads_and_renders_a_topdown(tmp_path: Path) -> None:
     from bipedsim.render.topdown import save_topdown_png
-    from bipedsim.world.spec import load_world
+    from bipedsim.world import load_world
 
     raw = json.loads(OLD_REPORT.read_text())
     report = RunReport.load(OLD_REPORT)

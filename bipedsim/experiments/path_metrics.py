@@ -18,7 +18,7 @@ from shapely.geometry import LineString, Point, Polygon
 
 from bipedsim.execution.report import RunReport, foothold_of, polyline_length_m
 from bipedsim.planning.footsteps import Foothold
-from bipedsim.world.spec import Obstacle, World
+from bipedsim.world import Obstacle, World
 
 __all__ = ["ON_TOP_TOLERANCE_M", "ObstacleUse", "backtracked_m", "midpoints_xy", "obstacle_footprint",
            "obstacle_use", "polyline_length_m", "replan_steps", "route_polyline_xy", "walk_obstacle_use"]

@@ -19,7 +19,7 @@ from bipedsim.execution.report import RunReport  # noqa: E402
 from bipedsim.planning.footsteps import Foothold  # noqa: E402
 from bipedsim.render.figures import heightmap_rgb  # noqa: E402
 from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
-from bipedsim.world.spec import World  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 LEFT_COLOR = "#1f5fd6"
 RIGHT_COLOR = "#d62728"

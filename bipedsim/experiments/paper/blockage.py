@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import blocked_lines, draw_path, draw_world, endpoints, run_xy, save  # noqa: E402
 from bipedsim.experiments.paper.runs import PaperRuns, Report  # noqa: E402
-from bipedsim.world.spec import World  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 
 def blind_run(name: str) -> str:

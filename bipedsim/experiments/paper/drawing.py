@@ -20,7 +20,7 @@ from bipedsim.experiments.paper.runs import Report  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 from bipedsim.render.figures import save_png  # noqa: E402
 from bipedsim.render.graph_figure import draw_start_goal, draw_wall_footprints  # noqa: E402
-from bipedsim.world.spec import World  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 WALL_COLOR = "#444444"
 #: Obstacles taller than this are drawn brown, lower ones yellow [m].

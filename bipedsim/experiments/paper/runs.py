@@ -19,7 +19,7 @@ from bipedsim.experiments.sweep import load_records, run_sweep
 from bipedsim.experiments.sweep_engines import LocalEngine
 from bipedsim.experiments.sweep_spec import RunSpec, SweepSpec, run_id
 from bipedsim.resources import resolve_world
-from bipedsim.world.spec import World, load_world
+from bipedsim.world import World, load_world
 
 log = logging.getLogger(__name__)
 

@@ -9,8 +9,8 @@ from bipedsim.planning.full_knowledge import FullKnowledgePlan, plan_with_full_k
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world import World
 from bipedsim.world.scene import BuildingScene
-from bipedsim.world.spec import World
 
 log = logging.getLogger(__name__)
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from bipedsim.errors import OptionsError
 from bipedsim.planning.route.graph_auto import AutoGraphConfig, graph_from_world
-from bipedsim.world.spec import GraphSpec, World
+from bipedsim.world import GraphSpec, World
 
 #: Names of the pseudo-vertices a route starts and ends at. Graph vertices may not use them.
 START = "start"

@@ -28,7 +28,7 @@ from scipy import ndimage, sparse
 
 from bipedsim.errors import OptionsError
 from bipedsim.grid import GridFrame
-from bipedsim.world.spec import GraphSpec, Wall, World
+from bipedsim.world import GraphSpec, Wall, World
 
 log = logging.getLogger(__name__)
 

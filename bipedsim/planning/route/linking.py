@@ -32,7 +32,7 @@ from bipedsim.planning.route.blocks import Stretch, crosses
 from bipedsim.planning.route.floor_geodesic import FloorGeodesics
 from bipedsim.planning.route.graph import RouteGraph
 from bipedsim.planning.route.visibility import WallVisibility
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 log = logging.getLogger(__name__)
 

@@ -28,7 +28,7 @@ from bipedsim.planning.route.graph import GOAL, PSEUDO_VERTICES, START, RouteGra
 from bipedsim.planning.route.linking import FloorPathLinking, LinkingStrategy, floor_geodesics, linking_strategy
 from bipedsim.planning.route.route import NoRoute, Route
 from bipedsim.planning.route.visibility import WallVisibility
-from bipedsim.world.spec import World
+from bipedsim.world import World
 
 log = logging.getLogger(__name__)
 
