@@ -3,28 +3,29 @@
 At the start of every cycle the executive calls :meth:`DynamicWorld.before_cycle`, which
 
 - applies the world events due by the cycle's simulated time to the scene (the robot learns of obstacle
-  changes only by sensing them) and records them in the report's ``events``;
-- on a goal event replaces the goal and replans the route from where the robot stands at once;
-- when a blocked edge's block has just expired, replans the route too, so the route planner may try the edge
+  changes only by sensing them); the executive records them in the report's ``events``;
+- on a goal event asks for the new goal and a new route from where the robot stands at once;
+- when a blocked edge's block has just expired, asks for a new route too, so the route planner may try the edge
   again (the robot comes back to it when it is now the shorter way).
 
-At the end :meth:`DynamicWorld.finish` writes, for every block, when it was made, when its edge was retried
-and when the robot went through the blocked stretch and on after a retry (``cleared_at_s``) into ``edge_history``.
+It changes nothing of the run itself: it returns intents (:mod:`bipedsim.execution.intents`) that the
+executive's loop applies. At the end :meth:`DynamicWorld.edge_history` gives, for every block, when it was made,
+when its edge was retried and when the robot went through the blocked stretch and on after a retry
+(``cleared_at_s``).
 """
 
 from __future__ import annotations
 
 import logging
 import math
-from typing import TYPE_CHECKING, Any
+from dataclasses import dataclass
+from typing import Any
 
-from bipedsim.planning.route import NoRoute, edge_key
+from bipedsim.execution.intents import ChangeGoal, Escalate, Intent, Replan
+from bipedsim.planning.route import BlockedEdge, RoutePlanner, edge_key
 from bipedsim.world.events import AppliedEvent, EventPlayer, GoalChange
-
-if TYPE_CHECKING:
-    from bipedsim.execution.executive import Executive
-    from bipedsim.execution.report import RunReport
-    from bipedsim.planning.route import BlockedEdge
+from bipedsim.world.scene import BuildingScene
+from bipedsim.world.spec import World
 
 log = logging.getLogger(__name__)
 
@@ -32,62 +33,70 @@ log = logging.getLogger(__name__)
 CLEARED_SLACK_M = 0.5
 
 
+@dataclass(frozen=True)
+class WorldUpdate:
+    """What changed in the world at the start of a cycle.
+
+    Attributes:
+        applied: the world events applied to the scene.
+        intents: a goal change and its replan, or the replan after a block expired (empty: nothing to do).
+    """
+
+    applied: list[AppliedEvent]
+    intents: tuple[Intent, ...] = ()
+
+
 class DynamicWorld:
-    """World events and block expiry for one :class:`~bipedsim.execution.executive.Executive`.
+    """World events and block expiry for one run.
 
     Args:
-        executive: the run it serves (its scene, routes, goal and report).
+        world: the world run (its events).
+        scene: the scene the events change.
+        routes: the run's route planner (its blocks and retries).
 
     Attributes:
         player: the world's event player.
-        track: ``(sim_time_s, midpoint_xy)`` at the start of every cycle.
+        track: ``(sim_time_s, midpoint_xy)`` at the start of every cycle, and at the end.
     """
 
-    def __init__(self, executive: Executive) -> None:
-        self.ex = executive
-        self.player = EventPlayer(executive.world.events, executive.scene)
+    def __init__(self, world: World, scene: BuildingScene, routes: RoutePlanner) -> None:
+        self.player = EventPlayer(world.events, scene)
+        self.routes = routes
         self.track: list[tuple[float, tuple[float, float]]] = []
         self._active: set[tuple[str, str]] = set()
 
-    def before_cycle(self) -> list[AppliedEvent]:
-        """Apply due events and react to goal changes and expired blocks; returns the events applied."""
-        ex = self.ex
-        now = ex.sim_time_s
-        self.track.append((now, ex.midpoint_xy))
+    def before_cycle(self, sim_time_s: float, midpoint_xy: tuple[float, float], has_route: bool) -> WorldUpdate:
+        """Apply the events due by ``sim_time_s``; goal changes and expired blocks become intents.
+
+        Args:
+            sim_time_s: the simulated time at the start of the cycle [s].
+            midpoint_xy: the feet's midpoint [m].
+            has_route: whether the run follows a route yet (before it, an expired block needs no replan).
+        """
+        now = sim_time_s
+        self.track.append((now, midpoint_xy))
         applied = self.player.apply_due(now)
-        ex.report.events.extend(a.to_json() for a in applied)
         goals = [a.event for a in applied if isinstance(a.event, GoalChange)]
-        active = {b.key for b in ex.routes.blocked_edges(now)}
+        active = {b.key for b in self.routes.blocked_edges(now)}
         expired = self._active - active
         self._active = active
+        intents: tuple[Intent, ...] = ()
         if goals:
             goal = goals[-1].goal.position_xy
-            ex.goal_xy = (float(goal[0]), float(goal[1]))
-            ex.report.goal_xy = list(ex.goal_xy)
-            ex._escalation("goal_change", goal_xy=[round(ex.goal_xy[0], 3), round(ex.goal_xy[1], 3)])
-            self._replan("goal_change")
-        elif expired and ex.route is not None:
-            ex._escalation("block_expired", edges=[list(k) for k in sorted(expired)])
-            self._replan("block_expired")
-        return applied
+            goal_xy = (float(goal[0]), float(goal[1]))
+            intents = (ChangeGoal(goal_xy),
+                       Escalate("goal_change", {"goal_xy": [round(goal_xy[0], 3), round(goal_xy[1], 3)]}),
+                       Replan("goal_change"))
+        elif expired and has_route:
+            intents = (Escalate("block_expired", {"edges": [list(k) for k in sorted(expired)]}),
+                       Replan("block_expired"))
+        return WorldUpdate(applied, intents)
 
-    def _replan(self, why: str) -> None:
-        ex = self.ex
-        if ex.route is None or ex.done:
-            return  # the first route is planned by start(), towards the current goal
-        result = ex._plan_route()
-        ex.plan = None
-        if isinstance(result, NoRoute):
-            ex._fail("no_route")
-            return
-        ex.report.replans += 1
-        ex._escalation("replan", route=list(result.vertices), why=why)
-
-    def finish(self, report: RunReport) -> None:
-        """Write ``edge_history``: per block edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s."""
-        self.track.append((self.ex.sim_time_s, self.ex.midpoint_xy))
-        history = self.ex.routes.block_history
-        retries = self.ex.routes.retries
+    def edge_history(self, sim_time_s: float, midpoint_xy: tuple[float, float]) -> list[dict[str, Any]]:
+        """Per block: edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s (call once, at the end)."""
+        self.track.append((sim_time_s, midpoint_xy))
+        history = self.routes.block_history
+        retries = self.routes.retries
         entries: list[dict[str, Any]] = []
         for i, b in enumerate(history):
             mine = [t for t in retries if edge_key(t.u, t.v) == b.key and t.blocked_at_s == b.blocked_at_s]
@@ -98,14 +107,14 @@ class DynamicWorld:
             cleared = self._cleared_at(b, retried, reblocked)
             entries.append({"edge": [b.u, b.v], "blocked_at_s": b.blocked_at_s, "reason": b.reason,
                             "expires_at_s": b.expires_at_s, "retried_at_s": retried, "cleared_at_s": cleared})
-        report.edge_history = entries
+        return entries
 
     def _cleared_at(self, block: BlockedEdge, retried_s: float | None, until_s: float) -> float | None:
         """When the robot, after the retry and before any new block of the edge, went through the blocked
         stretch and on to ``block_stretch_m`` beyond it (it had stood still there before the block)."""
         if retried_s is None or block.stretch_xy is None:
             return None
-        cfg = self.ex.routes.config
+        cfg = self.routes.config
         (x0, y0), (x1, y1) = block.stretch_xy
         inside = False
         for t, xy in self.track:

@@ -1,46 +1,55 @@
-"""The step-cycle executive: the three tiers and the monitor, one footstep per cycle.
+"""The step-cycle executive: a loop over named stages, one footstep per cycle.
 
-Each cycle: sense (raycast scan from the head; a look-around, the head panned over a full turn, before the first
-step and after each monitor escalation) -> fuse into the sensed height map -> choose the subgoal on the
-route -> cost-to-go from the subgoal on the sensed map -> footstep search from the current stance, seeded with
-the rest of the previous plan, within the cycle's budget -> execute the first step -> monitor progress. The
-robot plans only on what it has sensed, plus the cells under its own soles (it stands on them).
+Each cycle, after the world's due events: perception (raycast scan from the head; a look-around, the head panned
+over a full turn, before the first step and after escalations; the cells under the soles) -> subgoal on the route
+-> heuristic (cost-to-go from the subgoal on the sensed map) -> footstep search from the current stance, towards a
+receding-horizon goal, within the cycle's budget -> step (the first foothold) -> monitor (goal, progress,
+escalations). The stages live in :mod:`bipedsim.execution.stages`; what they and the world's events ask of the
+run comes back as intents (:mod:`bipedsim.execution.intents`) that :meth:`Executive.apply` carries out, and the
+:class:`~bipedsim.execution.recorder.Recorder` builds the report.
 """
 
 from __future__ import annotations
 
 import logging
-import math
-import time
-from collections.abc import Callable
-from dataclasses import dataclass, field, replace
-from typing import Any
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 
 import numpy as np
 
-from bipedsim import __version__
 from bipedsim.execution.dynamic import DynamicWorld
-from bipedsim.execution.local_goal import descend
-from bipedsim.execution.monitor import Escalation, ProgressMonitor
-from bipedsim.execution.options import RunOptions, default_max_steps
-from bipedsim.execution.report import CycleRecord, RunReport, timing_summary
-from bipedsim.planning.costtogo import CostToGo, CostToGoPlanner
-from bipedsim.planning.footsteps import (
-    Foothold,
-    FootstepPlan,
-    FootstepPlanner,
-    FootstepPlannerConfig,
-    PlanStatus,
-    Stance,
-    TerrainConfig,
+from bipedsim.execution.intents import (
+    BlockEdge,
+    ChangeGoal,
+    Escalate,
+    Fail,
+    GoalReached,
+    Intent,
+    LookAround,
+    Replan,
+    RestartProgressWindow,
 )
-from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
-from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal, SubgoalSelector
+from bipedsim.execution.options import RunOptions, default_max_steps
+from bipedsim.execution.recorder import Recorder
+from bipedsim.execution.report import CycleRecord, RunReport
+from bipedsim.execution.stages import (
+    FootstepSearchStage,
+    HeuristicStage,
+    MonitorStage,
+    PerceptionStage,
+    StepStage,
+    SubgoalStage,
+    footstep_planner,
+    subgoal_xy,
+)
+from bipedsim.execution.stance import initial_stance, stance_yaw_rad
+from bipedsim.planning.costtogo import CostToGoPlanner
+from bipedsim.planning.footsteps import FootstepPlan
+from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
-from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.sensing.raycast import RaycastSensor
-from bipedsim.sensing.rays import cast_rays
 from bipedsim.world.scene import BuildingScene
 from bipedsim.world.spec import World
 
@@ -50,12 +59,16 @@ log = logging.getLogger(__name__)
 CycleObserver = Callable[["Executive", CycleRecord, list[BipedPose]], None]
 
 
-@dataclass
-class _Timers:
-    sense: list[float] = field(default_factory=list)
-    costtogo: list[float] = field(default_factory=list)
-    footstep: list[float] = field(default_factory=list)
-    cycle: list[float] = field(default_factory=list)
+@dataclass(frozen=True)
+class Stages:
+    """The stages of one run, in loop order."""
+
+    perception: PerceptionStage
+    subgoal: SubgoalStage
+    heuristic: HeuristicStage
+    footstep_search: FootstepSearchStage
+    step: StepStage
+    monitor: MonitorStage
 
 
 class Executive:
@@ -69,6 +82,15 @@ class Executive:
         observers: called after every cycle.
         client: a PyBullet client to build the scene in (e.g. one with a renderer already attached); None:
             a new DIRECT client owned by the executive.
+
+    Attributes:
+        scene, client, map, rng: the run's handles: the PyBullet scene and its client, the sensed height map,
+            the random generator of the sensor noise.
+        routes, costtogo, footsteps: the tiers' planners (route, cost-to-go, footstep).
+        biped: the kinematic biped in the scene.
+        stance, route, subgoal, plan: the current stance, route, subgoal and footstep plan.
+        step, sim_time_s, state: steps taken, simulated time [s], the state text of the last cycle.
+        stages: the loop's stages; dynamic: the world's events and block expiry; recorder: builds ``report``.
     """
 
     def __init__(self, world: World, options: RunOptions | None = None, robot: RobotSpec | None = None,
@@ -82,29 +104,22 @@ class Executive:
         self.observers = list(observers or [])
         self.scene = BuildingScene.create(world, client)
         self.client = self.scene.client
-        self.sensor = RaycastSensor(self.client, o.sensor)
         self.rng = np.random.default_rng(o.seed)
         self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
+        self.sensor = RaycastSensor(self.client, o.sensor)
         self.routes = RoutePlanner(world, o.route)
-        sub_cfg = o.subgoal
-        if sub_cfg.method == "carrot" and sub_cfg.sensor_range_m is None:
-            sub_cfg = replace(sub_cfg, sensor_range_m=o.sensor.range_m)
-        self.subgoals = SubgoalSelector(sub_cfg)
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
-        self._footstep_config = FootstepPlannerConfig(
-            budget_s=o.footsteps.budget_s, goal_tolerance_m=o.footsteps.goal_tolerance_m,
-            heuristic_weight=o.footsteps.heuristic_weight, window_m=o.footsteps.window_m)
-        # Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would
-        # otherwise block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts
-        # as a little below the step-over height. Footholds still never stand on unknown cells. Likewise the
-        # front face of a low bar, seen only from the side, is a low obstacle, not a wall.
-        terrain = TerrainConfig(unknown_swing_height_m=0.8 * self.robot.step_over_height_m,
-                                low_side_height_m=self.robot.step_over_height_m)
-        self.footsteps = FootstepPlanner(self.robot, self._footstep_config, terrain)
-        self.monitor = ProgressMonitor(o.monitor)
+        self.footsteps = footstep_planner(self.robot, o.footsteps)
         self.biped = KinematicBiped(self.client, self.robot)
+        self.stages = Stages(
+            perception=PerceptionStage(self.sensor, self.robot),
+            subgoal=SubgoalStage(o.subgoal, o.sensor.range_m),
+            heuristic=HeuristicStage(self.costtogo, o.footsteps.heuristic, o.footsteps.window_m, world.size_xy),
+            footstep_search=FootstepSearchStage(self.footsteps, o.footsteps),
+            step=StepStage(self.biped, self.frames_per_step),
+            monitor=MonitorStage(o.monitor, o.footsteps.goal_tolerance_m))
         self.goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-        self.stance = self._initial_stance()
+        self.stance = initial_stance(self.client, world, self.robot)
         self.biped.set_stance(self.stance.left, self.stance.right)
         self.route: Route | None = None
         self.subgoal: Subgoal | None = None
@@ -112,109 +127,97 @@ class Executive:
         self.step = 0
         self.sim_time_s = 0.0
         self.state = "walking"
-        self.report = RunReport(world=world.name, seed=o.seed, options=o.to_dict(), version=__version__,
-                                goal_xy=list(self.goal_xy),
-                                world_path=str(world.source) if world.source is not None else "")
-        self.report.start_footholds = [self.stance.left.as_list(), self.stance.right.as_list()]
-        self.report.graph = {"vertices": {n: list(self.routes.graph.position(n)) for n in self.routes.graph.names},
-                             "edges": [list(e) for e in self.routes.graph.edges()]}
-        self._timers = _Timers()
+        self.recorder = Recorder(world, o, self.goal_xy, self.stance, self.routes.graph)
+        self.dynamic = DynamicWorld(world, self.scene, self.routes)
         self._max_steps = o.max_steps
         self._done = False
-        # the first cycle looks around: a robot facing a wall has seen no floor to turn on
-        self._look_around_pending = o.sensor.look_around_at_start and o.sensor.look_around_scans > 1
-        self._t_start = time.perf_counter()
-        self.dynamic = DynamicWorld(self)
 
-    # -- setup ------------------------------------------------------------------------------------------
-    def _ground_z(self, x: float, y: float) -> float:
-        top = self.world.max_height_m + 1.0
-        hits = cast_rays(self.client, np.array([[x, y, top]]), np.array([[x, y, -0.05]]))
-        return float(hits.position[0, 2]) if hits.hit[0] else 0.0
+    # -- state ------------------------------------------------------------------------------------------
+    @property
+    def report(self) -> RunReport:
+        """The report so far (complete once :meth:`finish` has run)."""
+        return self.recorder.report
 
-    def _initial_stance(self) -> Stance:
-        (x, y), yaw = self.world.start.position_xy, self.world.start.yaw_rad
-        half = self.robot.stance_width_m / 2
-        lx, ly = x - half * math.sin(yaw), y + half * math.cos(yaw)
-        rx, ry = x + half * math.sin(yaw), y - half * math.cos(yaw)
-        return Stance(left=Foothold(lx, ly, self._ground_z(lx, ly), yaw, "left"),
-                      right=Foothold(rx, ry, self._ground_z(rx, ry), yaw, "right"), swing="left")
-
-    # -- helpers ----------------------------------------------------------------------------------------
     @property
     def midpoint_xy(self) -> tuple[float, float]:
-        s = self.stance
-        return ((s.left.x_m + s.right.x_m) / 2, (s.left.y_m + s.right.y_m) / 2)
+        """The feet's midpoint [m]."""
+        return self.stance.midpoint_xy
 
     @property
     def yaw_rad(self) -> float:
-        s = self.stance
-        return math.atan2(math.sin(s.left.yaw_rad) + math.sin(s.right.yaw_rad),
-                          math.cos(s.left.yaw_rad) + math.cos(s.right.yaw_rad))
+        """The stance's heading [rad]."""
+        return stance_yaw_rad(self.stance)
 
     @property
     def done(self) -> bool:
+        """Whether the run has ended (goal reached or failed)."""
         return self._done
 
-    def _stamp_soles(self, margin_m: float = 0.06) -> None:
-        """The robot feels the ground under its soles: those cells become known at the foot's height.
+    @property
+    def max_steps(self) -> int | None:
+        """The step cap now (it grows with every new route when ``options.max_steps`` is None)."""
+        return self._max_steps
 
-        Cells within ``margin_m`` around a sole that are still UNKNOWN get the foot's height too (at the start
-        the head cannot see its own feet, and the swing check needs a little room around the old foothold).
-        """
-        hm = self.map
-        c = hm.cell_size_m
-        for f in (self.stance.left, self.stance.right):
-            for margin, overwrite in ((margin_m, False), (0.0, True)):
-                hl, hw = self.robot.foot_length_m / 2 + margin, self.robot.foot_width_m / 2 + margin
-                u = np.arange(-hl + c / 4, hl, c / 2)
-                v = np.arange(-hw + c / 4, hw, c / 2)
-                uu, vv = np.meshgrid(u, v)
-                cy, sy = math.cos(f.yaw_rad), math.sin(f.yaw_rad)
-                xy = np.stack([f.x_m + cy * uu.ravel() - sy * vv.ravel(), f.y_m + sy * uu.ravel() + cy * vv.ravel()],
-                              1)
-                ix, iy = hm.cell_index(xy)
-                ok = hm.in_bounds(ix, iy)
-                ix, iy = ix[ok], iy[ok]
-                if not overwrite:
-                    keep = hm.state[iy, ix] == UNKNOWN
-                    ix, iy = ix[keep], iy[keep]
-                hm.heights_m[iy, ix] = np.float32(f.z_m)
-                hm.state[iy, ix] = SURFACE
-        hm.version += 1
+    # -- intents ----------------------------------------------------------------------------------------
+    def apply(self, intents: Iterable[Intent]) -> None:
+        """Carry out ``intents`` in order; those after the run has ended are dropped."""
+        for intent in intents:
+            if self._done:
+                return
+            match intent:
+                case Escalate(kind=kind, data=data):
+                    self.recorder.escalation(kind, data, self.step, self.sim_time_s)
+                case ChangeGoal(goal_xy=goal_xy):
+                    self.goal_xy = goal_xy
+                    self.recorder.goal(goal_xy)
+                case BlockEdge(u=u, v=v, at_xy=at_xy, reason=reason):
+                    self.routes.block_edge(u, v, self.sim_time_s, reason=reason, at_xy=at_xy)
+                    self.recorder.blocked_edge(u, v)
+                    self.recorder.escalation("block_edge", {"edge": [u, v]}, self.step, self.sim_time_s)
+                case Replan(why=why):
+                    self._replan(why)
+                case LookAround():
+                    self.stages.perception.request_look_around()
+                case RestartProgressWindow():
+                    self.stages.monitor.restart_window()
+                case GoalReached():
+                    self.recorder.reached_goal()
+                    self._done = True
+                case Fail(reason=reason):
+                    self._fail(reason)
 
     def _plan_route(self) -> Route | NoRoute:
         result = self.routes.plan(self.midpoint_xy, self.goal_xy, self.sim_time_s)
         if isinstance(result, Route):
             self.route = result
-            self.report.routes.append(list(result.vertices))
-            self.report.route_waypoints_xy.append([[round(float(x), 4), round(float(y), 4)]
-                                                   for x, y in result.waypoints_xy])
-            self.report.route_lengths_m.append(round(result.length_m, 3))
-            self.subgoals.reset(result)
-            self.monitor.reset()
+            self.recorder.route(result)
+            self.stages.subgoal.reset(result)
+            self.stages.monitor.reset()
             if self.options.max_steps is None:
                 # the cap grows with every new route: the steps so far plus what the new route may need
-                needed = len(self.report.cycles) + default_max_steps(result.length_m)
+                needed = self.recorder.cycles_recorded + default_max_steps(result.length_m)
                 self._max_steps = needed if self._max_steps is None else max(self._max_steps, needed)
         return result
 
+    def _replan(self, why: str | None) -> None:
+        if self.route is None:
+            return  # the first route is planned by start(), towards the current goal
+        result = self._plan_route()
+        self.plan = None
+        if isinstance(result, NoRoute):
+            self._fail("no_route")
+            return
+        self.recorder.replanned()
+        data: dict[str, object] = {"route": list(result.vertices)}
+        if why is not None:
+            data["why"] = why
+        self.recorder.escalation("replan", data, self.step, self.sim_time_s)
+
     def _fail(self, reason: str) -> None:
-        self.report.failure = reason
+        self.recorder.failed(reason)
         self.state = f"failed: {reason}"
         self._done = True
         log.info("run ends at step %d: %s", self.step, reason)
-
-    def _escalation(self, kind: str, **data: Any) -> None:
-        entry = {"step": self.step, "sim_time_s": round(self.sim_time_s, 3), "kind": kind, **data}
-        self.report.escalations.append(entry)
-        log.info("step %d: %s %s", self.step, kind, data or "")
-
-    def _region(self, subgoal_xy: tuple[float, float]) -> tuple[float, float, float, float]:
-        m = self.options.footsteps.window_m / 2 + 1.0
-        (x, y), (gx, gy) = self.midpoint_xy, subgoal_xy
-        sx, sy = self.world.size_xy
-        return (max(0.0, min(x, gx) - m), max(0.0, min(y, gy) - m), min(sx, max(x, gx) + m), min(sy, max(y, gy) + m))
 
     # -- the cycle --------------------------------------------------------------------------------------
     def start(self) -> None:
@@ -226,159 +229,60 @@ class Executive:
         """Run one step cycle; returns its record, or None when the run has ended."""
         if self._done:
             return None
-        self.dynamic.before_cycle()  # world events, goal changes, expired blocks
-        if self._done:
-            return None
+        update = self.dynamic.before_cycle(self.sim_time_s, self.midpoint_xy, self.route is not None)
+        self.recorder.events(update.applied)
+        self.apply(update.intents)
         if self.route is None:
             self.start()
-            if self._done:
-                return None
+        if self._done:
+            return None
         assert self.route is not None
-        o = self.options
-        t0 = time.perf_counter()
-        # sense
-        ground_z = (self.stance.left.z_m + self.stance.right.z_m) / 2
-        x, y = self.midpoint_xy
-        self.sensor.sense_into(self.map, x, y, self.yaw_rad, ground_z, self.rng)
-        look_scans = self._look_around(x, y, ground_z) if self._look_around_pending else 0
-        self._stamp_soles()
-        t1 = time.perf_counter()
-        # subgoal and mid tier
-        self.subgoal = self.subgoals.update(self.midpoint_xy)
-        sg = (float(self.subgoal.position_xy[0]), float(self.subgoal.position_xy[1]))
-        ctg: CostToGo = self.costtogo.compute(self.map, sg, self._region(sg))
-        heuristic: Heuristic = ctg if o.footsteps.heuristic == "costtogo" else EuclideanHeuristic(sg)
-        t2 = time.perf_counter()
-        # low tier: a receding-horizon goal when the subgoal lies beyond the horizon
-        target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
-        weight = o.footsteps.heuristic_weight
-        if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
-            local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m, self.map)
-            # a local goal at the robot's feet (the sensed frontier is right here) would stop it: then search
-            # towards the subgoal itself, greedier, and take the best partial plan
-            if local is not None and math.dist(local, self.midpoint_xy) > 0.6:
-                target, tolerance = local, 0.4
-            else:
-                weight = o.footsteps.far_heuristic_weight
-        self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance, heuristic_weight=weight)
-        factor = self.monitor.budget_factor
-        budget_exp = o.footsteps.budget_expansions
-        seed = self.plan.remainder() if self.plan is not None else None
-        plan = self.footsteps.plan(
-            self.map, self.stance, target, heuristic,
-            budget_s=None if budget_exp is not None else o.footsteps.budget_s * factor,
-            max_expansions=int(budget_exp * factor) if budget_exp is not None else None,
-            seed=seed)
-        t3 = time.perf_counter()
-        self.plan = plan
-        self.report.expansions += plan.expansions
-        # execute the first step
-        executed: Foothold | None = None
-        poses: list[BipedPose] = []
-        if plan.status == PlanStatus.START_INVALID and self.step == 0:
-            self._fail("start_invalid")
-        elif plan.footholds:
-            executed = plan.footholds[0]
-            stance_foot = self.stance.right if executed.side == "left" else self.stance.left
-            swing_from = self.stance.left if executed.side == "left" else self.stance.right
-            poses = self.biped.step_poses(stance_foot, swing_from, executed, self.map, self.frames_per_step)
-            self.biped.apply(poses[-1])
-            self.stance = self.stance.after(executed)
-            self.report.footholds.append(executed.as_list())
-            self.step += 1
-        self.sim_time_s += o.step_duration_s
-        state = "looking around" if look_scans else "longer search" if self.monitor.level >= 1 else "walking"
-        # monitor
-        if not self._done:
-            if math.dist(self.midpoint_xy, self.goal_xy) <= o.footsteps.goal_tolerance_m:
-                self.report.reached_goal = True
-                self._done = True
-                state = "goal reached"
-            else:
-                state = self._monitor(state)
-        if not self._done and self._max_steps is not None and self._cycles_run() >= self._max_steps:
-            self._fail("max_steps")
-        if self._done and self.report.failure:
-            state = f"failed: {self.report.failure}"
-        t4 = time.perf_counter()
+        s, rec = self.stages, self.recorder
+        with rec.timed("cycle"):
+            with rec.timed("perception"):
+                sensed = s.perception(self.map, self.stance, self.rng)
+                self.apply(sensed.intents)
+            with rec.timed("subgoal"):
+                self.subgoal = s.subgoal(self.midpoint_xy)
+                sg = subgoal_xy(self.subgoal)
+            with rec.timed("heuristic"):
+                h = s.heuristic(self.map, self.midpoint_xy, sg)
+            with rec.timed("footstep_search"):
+                search = s.footstep_search(self.map, self.stance, sg, self.subgoal.is_goal, h.costtogo.grid(),
+                                           h.heuristic, s.monitor.budget_factor, self.plan)
+                self.plan = plan = search.plan
+                rec.searched(plan)
+            with rec.timed("step"):
+                stepped = s.step(plan, self.stance, self.map, self.step)
+                self.apply(stepped.intents)
+                if stepped.executed is not None:
+                    self.stance = stepped.stance
+                    rec.stepped(stepped.executed)
+                    self.step += 1
+                self.sim_time_s += self.options.step_duration_s
+            with rec.timed("monitor"):
+                state = "walking"
+                if not self._done:
+                    judged = s.monitor(self.midpoint_xy, self.goal_xy, self.route, sensed.look_around_scans > 0)
+                    state = judged.state
+                    self.apply(judged.intents)
+                if not self._done and self._max_steps is not None and rec.cycles_recorded + 1 >= self._max_steps:
+                    self._fail("max_steps")
+                if self._done and self.report.failure:
+                    state = f"failed: {self.report.failure}"
         self.state = state
-        for timer, dt in ((self._timers.sense, t1 - t0), (self._timers.costtogo, t2 - t1),
-                          (self._timers.footstep, t3 - t2), (self._timers.cycle, t4 - t0)):
-            timer.append(dt)
-        record = CycleRecord(
-            step=self.step, sim_time_s=round(self.sim_time_s, 3), state=state, status=plan.status.value,
-            partial=plan.status != PlanStatus.COMPLETE, plan=[f.as_list() for f in plan.footholds],
-            executed=executed.as_list() if executed is not None else None,
-            subgoal_xy=[round(sg[0], 3), round(sg[1], 3)], route_index=len(self.report.routes) - 1,
-            expansions=plan.expansions,
-            swing_lift_m=self.biped.last_lift_m if executed is not None else None, look_around_scans=look_scans)
-        self.report.cycles.append(record)
+        record = rec.cycle(step=self.step, sim_time_s=self.sim_time_s, state=state, plan=plan,
+                           executed=stepped.executed, subgoal_xy=sg, swing_lift_m=stepped.swing_lift_m,
+                           look_around_scans=sensed.look_around_scans)
         for observer in self.observers:
-            observer(self, record, poses)
+            observer(self, record, stepped.poses)
         return record
-
-    def _look_around(self, x_m: float, y_m: float, ground_z_m: float) -> int:
-        """Pan the head over a full turn from the stance midpoint ``(x_m, y_m)``; returns the extra scans taken."""
-        self._look_around_pending = False
-        scans = self.sensor.look_around_into(self.map, x_m, y_m, self.yaw_rad, ground_z_m, self.rng)
-        offsets = [round(float(a), 4) for a in self.sensor.config.look_around_offsets_rad()]
-        self._escalation("look_around", head_yaw_offsets_rad=offsets)
-        self.monitor.restart_window()
-        return len(scans)
-
-    def _request_look_around(self) -> None:
-        """Look around in the next cycle, when the options ask for it after escalations."""
-        cfg = self.options.sensor
-        self._look_around_pending = cfg.look_around_on_escalation and cfg.look_around_scans > 1
-
-    def _cycles_run(self) -> int:
-        return len(self.report.cycles) + 1
-
-    def _monitor(self, state: str) -> str:
-        assert self.route is not None
-        escalation = self.monitor.record(self.route.cost_to_go_m(self.midpoint_xy))
-        if escalation == Escalation.LONGER_SEARCH:
-            self._escalation("longer_search", budget_factor=self.options.monitor.longer_search_factor)
-            self._request_look_around()
-            return "longer search"
-        if escalation == Escalation.BLOCK_EDGE:
-            u, v = self.route.edge_at(self.midpoint_xy)
-            self.routes.block_edge(u, v, self.sim_time_s, reason="no progress", at_xy=self.midpoint_xy)
-            self.report.blocked_edges.append([u, v])
-            self._escalation("block_edge", edge=[u, v])
-            result = self._plan_route()
-            self.plan = None
-            if isinstance(result, NoRoute):
-                self._fail("no_route")
-                return state
-            self.report.replans += 1
-            self._escalation("replan", route=list(result.vertices))
-            self._request_look_around()
-            return f"replanning: edge {u}-{v} blocked"
-        return state
 
     # -- whole run --------------------------------------------------------------------------------------
     def finish(self) -> RunReport:
         """Fill the report's summary fields (call once the loop has ended or was interrupted)."""
-        r = self.report
-        r.steps = self.step
-        mids = []
-        feet = {"left": r.start_footholds[0], "right": r.start_footholds[1]}
-        mids.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
-        for f in r.footholds:
-            feet[f[4]] = f
-            mids.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
-        r.path_length_m = round(float(sum(math.dist(a, b) for a, b in zip(mids, mids[1:], strict=False))), 4)
-        r.edge_history = [
-            {"edge": [b.u, b.v], "blocked_at_s": b.blocked_at_s, "reason": b.reason, "expires_at_s": b.expires_at_s}
-            for b in self.routes.block_history]
-        self.dynamic.finish(r)  # adds retried_at_s and cleared_at_s
-        t = self._timers
-        r.timing_ms = {"sense": timing_summary(t.sense), "costtogo": timing_summary(t.costtogo),
-                       "footstep": timing_summary(t.footstep), "cycle": timing_summary(t.cycle)}
-        r.sim_time_s = round(self.sim_time_s, 3)
-        r.wall_time_s = round(time.perf_counter() - self._t_start, 3)
-        return r
+        edge_history = self.dynamic.edge_history(self.sim_time_s, self.midpoint_xy)
+        return self.recorder.finish(steps=self.step, sim_time_s=self.sim_time_s, edge_history=edge_history)
 
     def run(self, stop: Callable[[], bool] | None = None) -> RunReport:
         """Cycle until the goal, a failure or ``stop()``; Ctrl-C ends the loop cleanly with a report."""

@@ -17,6 +17,7 @@ from typing import Any, Literal, get_args, get_origin
 
 from bipedsim.errors import OptionsError, SpecError
 from bipedsim.planning.costtogo import CostToGoConfig
+from bipedsim.planning.footsteps import SearchBudget
 from bipedsim.planning.route import RouteConfig, SubgoalConfig
 from bipedsim.sensing.raycast import SensorConfig
 from bipedsim.specio import SpecReader, join
@@ -47,6 +48,10 @@ class FootstepOptions:
         far_heuristic_weight: the weight when the search aims at a subgoal beyond the horizon (the sensed
             frontier is at the robot's feet, so there is no local goal): only a partial plan can come back,
             and a greedier search reaches farther within the budget.
+        local_goal_tolerance_m: goal radius of a search towards anything but the final goal (a route subgoal
+            or a receding-horizon local goal) [m].
+        min_local_goal_distance_m: a local goal closer than this to the robot (the sensed frontier is at its
+            feet) is not used; the search then aims at the subgoal with ``far_heuristic_weight`` [m].
     """
 
     heuristic: HeuristicName = "costtogo"
@@ -57,13 +62,25 @@ class FootstepOptions:
     goal_tolerance_m: float = 0.25
     heuristic_weight: float = 1.0
     far_heuristic_weight: float = 1.5
+    local_goal_tolerance_m: float = 0.4
+    min_local_goal_distance_m: float = 0.6
+
+    @property
+    def budget(self) -> SearchBudget:
+        """The per-cycle search budget: expansions when ``budget_expansions`` is set, else seconds."""
+        if self.budget_expansions is not None:
+            return SearchBudget.of_expansions(self.budget_expansions)
+        return SearchBudget.of_seconds(self.budget_s)
 
     def __post_init__(self) -> None:
         if self.heuristic not in ("costtogo", "euclidean"):
             raise OptionsError(f"footsteps.heuristic must be costtogo or euclidean, got {self.heuristic!r}")
-        for name in ("budget_s", "window_m", "horizon_m", "goal_tolerance_m"):
+        for name in ("budget_s", "window_m", "horizon_m", "goal_tolerance_m", "local_goal_tolerance_m"):
             if not getattr(self, name) > 0:
                 raise OptionsError(f"footsteps.{name} must be positive, got {getattr(self, name)}")
+        if not self.min_local_goal_distance_m >= 0:
+            raise OptionsError(
+                f"footsteps.min_local_goal_distance_m must be >= 0, got {self.min_local_goal_distance_m}")
         if self.budget_expansions is not None and self.budget_expansions < 1:
             raise OptionsError(f"footsteps.budget_expansions must be at least 1, got {self.budget_expansions}")
         for name in ("heuristic_weight", "far_heuristic_weight"):

@@ -15,6 +15,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from bipedsim.execution.midpoints import foot_midpoints_xy
 from bipedsim.world.spec import Obstacle, World
 
 #: Tolerance for "standing on top of an obstacle": foothold height within this of the obstacle's top [m].
@@ -27,12 +28,7 @@ def midpoints_xy(report: dict[str, Any]) -> np.ndarray:
     Returns:
         (steps + 1, 2) float64 [m].
     """
-    feet = {"left": report["start_footholds"][0], "right": report["start_footholds"][1]}
-    out = [((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2)]
-    for f in report["footholds"]:
-        feet[f[4]] = f
-        out.append(((feet["left"][0] + feet["right"][0]) / 2, (feet["left"][1] + feet["right"][1]) / 2))
-    return np.asarray(out, dtype=np.float64)
+    return foot_midpoints_xy(report["start_footholds"], report["footholds"])
 
 
 def polyline_length_m(xy: np.ndarray) -> float:

@@ -3,6 +3,7 @@
 The public interface of the tier; everything outside ``planning/footsteps`` imports from here.
 """
 
+from bipedsim.planning.footsteps.config import SearchBudget
 from bipedsim.planning.footsteps.planner import (
     Foothold,
     FootstepPlan,
@@ -18,6 +19,7 @@ from bipedsim.planning.footsteps.planner import (
 from bipedsim.planning.footsteps.terrain import TerrainConfig, build_terrain_model
 
 __all__ = [
-    "Foothold", "FootstepPlan", "FootstepPlanner", "FootstepPlannerConfig", "PlanStatus", "Stance", "TerrainConfig",
+    "Foothold", "FootstepPlan", "FootstepPlanner", "FootstepPlannerConfig", "PlanStatus", "SearchBudget", "Stance",
+    "TerrainConfig",
     "build_terrain_model", "foothold_cost", "foothold_is_feasible", "lattice_transitions", "swing_is_clear",
 ]

@@ -43,6 +43,7 @@ from typing import Literal
 
 import numpy as np
 
+from bipedsim.planning.footsteps.config import SearchBudget
 from bipedsim.planning.footsteps.terrain import (
     TerrainConfig,
     TerrainModel,
@@ -385,8 +386,9 @@ class FootstepPlanner:
         return model
 
     def plan(self, heightmap: HeightMap, start: Stance, goal_xy: tuple[float, float], heuristic: Heuristic,
-             *, budget_s: float | None = None, max_expansions: int | None = None,
-             seed: FootstepPlan | None = None,
+             *, budget: SearchBudget | None = None, goal_tolerance_m: float | None = None,
+             heuristic_weight: float | None = None, budget_s: float | None = None,
+             max_expansions: int | None = None, seed: FootstepPlan | None = None,
              window_box_xy: tuple[float, float, float, float] | None = None) -> FootstepPlan:
         """Plan footholds from ``start`` until the feet's midpoint is within the goal tolerance.
 
@@ -395,8 +397,12 @@ class FootstepPlanner:
             start: the current stance; its swing foot moves first.
             goal_xy: goal position for the midpoint between the feet [m].
             heuristic: cost-to-go estimate in metres; ``heuristic.grid()`` None means Euclidean to ``goal_xy``.
-            budget_s: wall-clock budget, default ``config.budget_s``.
-            max_expansions: expansion cap, default ``config.max_expansions``.
+            budget: the search budget; seconds: ``budget_s`` with ``config.max_expansions`` as the cap;
+                expansions: that many at most and no wall-clock cap. None: ``budget_s`` and ``max_expansions``.
+            goal_tolerance_m: goal radius for the feet's midpoint [m], default ``config.goal_tolerance_m``.
+            heuristic_weight: weight of the heuristic, default ``config.heuristic_weight``.
+            budget_s: wall-clock budget, default ``config.budget_s`` (ignored with ``budget``).
+            max_expansions: expansion cap, default ``config.max_expansions`` (ignored with ``budget``).
             seed: the previous plan's unused remainder (module docstring, "Seeding").
             window_box_xy: (xmin, ymin, xmax, ymax) planning window [m], overriding ``config.window_m``.
 
@@ -408,8 +414,13 @@ class FootstepPlanner:
 
         t0 = time.perf_counter()
         cfg, tcfg = self.cfg, self.tcfg
-        budget = cfg.budget_s if budget_s is None else budget_s
+        if budget is not None:
+            budget_s = math.inf if budget.expansions is not None else budget.seconds
+            max_expansions = budget.expansions
+        wall_s = cfg.budget_s if budget_s is None else budget_s
         cap = cfg.max_expansions if max_expansions is None else max_expansions
+        tolerance_m = cfg.goal_tolerance_m if goal_tolerance_m is None else goal_tolerance_m
+        weight = cfg.heuristic_weight if heuristic_weight is None else heuristic_weight
         box = self.window_box(heightmap, start, window_box_xy)
         model = self.prepare(heightmap, box)
         assert self._index is not None
@@ -451,8 +462,8 @@ class FootstepPlanner:
         p[fs.P_STEP_OVER] = self.robot.step_over_height_m
         gx, gy = model.to_cells(goal_xy[0], goal_xy[1])
         p[fs.P_GOAL_X], p[fs.P_GOAL_Y] = gx, gy
-        p[fs.P_GOAL_TOL] = cfg.goal_tolerance_m / c
-        p[fs.P_H_SCALE] = cfg.heuristic_weight * self.cost_per_m * c
+        p[fs.P_GOAL_TOL] = tolerance_m / c
+        p[fs.P_H_SCALE] = weight * self.cost_per_m * c
         p[fs.P_H_UNREACHABLE] = cfg.unreachable_penalty
         grid = heuristic.grid()
         if grid is not None:
@@ -463,7 +474,7 @@ class FootstepPlanner:
             p[fs.P_HG_INV_C] = 1.0 / c
         else:
             hvals = np.zeros((1, 1), np.float64)
-        p[fs.P_BUDGET_S] = max(0.0, budget - (time.perf_counter() - t0))
+        p[fs.P_BUDGET_S] = max(0.0, wall_s - (time.perf_counter() - t0))
 
         (status, expansions, _elapsed, cost, path_i, path_z, generated, n_seeds,
          exhausted) = fs.footstep_astar(

@@ -1,0 +1,118 @@
+"""Footstep search stage (tier 3): the receding-horizon goal, the budget policy and the search itself.
+
+Every cycle replans, so the search only needs to reach a few metres ahead: when the subgoal lies beyond
+``horizon_m``, the search aims at a local goal ``horizon_m`` down the cost-to-go descent (on sensed floor). A local
+goal at the robot's feet (the sensed frontier is right here) would stop it: then the search aims at the subgoal
+itself, greedier (``far_heuristic_weight``), and the best partial plan is taken. The budget is the configured one
+times the monitor's factor (a longer search after an escalation); the search is seeded with the rest of the
+previous plan.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from bipedsim.execution.local_goal import descend
+from bipedsim.execution.options import FootstepOptions as FootstepConfig
+from bipedsim.planning.footsteps import (
+    FootstepPlan,
+    FootstepPlanner,
+    FootstepPlannerConfig,
+    SearchBudget,
+    Stance,
+    TerrainConfig,
+)
+from bipedsim.planning.heuristic import Heuristic, HeuristicGrid
+from bipedsim.robot.spec import RobotSpec
+from bipedsim.sensing.heightmap import HeightMap
+
+
+@dataclass(frozen=True)
+class SearchGoal:
+    """What the footstep search aims at this cycle.
+
+    Attributes:
+        target_xy: the goal for the feet's midpoint [m].
+        goal_tolerance_m: its radius [m].
+        heuristic_weight: the A* heuristic weight.
+        local: True when ``target_xy`` is a receding-horizon local goal, not the subgoal.
+    """
+
+    target_xy: tuple[float, float]
+    goal_tolerance_m: float
+    heuristic_weight: float
+    local: bool = False
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """The footstep search of one cycle: its goal, its budget and the plan found."""
+
+    plan: FootstepPlan
+    goal: SearchGoal
+    budget: SearchBudget
+
+
+class FootstepSearchStage:
+    """Plans footholds from the current stance towards this cycle's search goal.
+
+    Args:
+        planner: the footstep planner (keeps its terrain model between cycles).
+        config: the footstep settings (horizon, tolerances, weights, budget).
+    """
+
+    def __init__(self, planner: FootstepPlanner, config: FootstepConfig) -> None:
+        self.planner = planner
+        self.config = config
+
+    def search_goal(self, midpoint_xy: tuple[float, float], subgoal_xy: tuple[float, float], subgoal_is_goal: bool,
+                    costtogo: HeuristicGrid | None, known: HeightMap) -> SearchGoal:
+        """The goal of the search: the subgoal, or a local goal down ``costtogo`` when the subgoal is far.
+
+        Args:
+            midpoint_xy: the feet's midpoint [m].
+            subgoal_xy: this cycle's subgoal [m].
+            subgoal_is_goal: whether the subgoal is the final goal (then ``goal_tolerance_m`` applies).
+            costtogo: the cost-to-go grid from the subgoal (None: no local goal).
+            known: the sensed map (the descent stops at the sensed frontier).
+        """
+        cfg = self.config
+        tolerance = cfg.goal_tolerance_m if subgoal_is_goal else cfg.local_goal_tolerance_m
+        if math.dist(midpoint_xy, subgoal_xy) <= cfg.horizon_m:
+            return SearchGoal(subgoal_xy, tolerance, cfg.heuristic_weight)
+        local = descend(costtogo, midpoint_xy, cfg.horizon_m, known) if costtogo is not None else None
+        if local is not None and math.dist(local, midpoint_xy) > cfg.min_local_goal_distance_m:
+            return SearchGoal(local, cfg.local_goal_tolerance_m, cfg.heuristic_weight, local=True)
+        return SearchGoal(subgoal_xy, tolerance, cfg.far_heuristic_weight)
+
+    def budget(self, factor: float) -> SearchBudget:
+        """The configured budget times ``factor``."""
+        return self.config.budget.scaled(factor)
+
+    def __call__(self, heightmap: HeightMap, stance: Stance, subgoal_xy: tuple[float, float], subgoal_is_goal: bool,
+                 costtogo: HeuristicGrid | None, heuristic: Heuristic, budget_factor: float,
+                 previous: FootstepPlan | None) -> SearchResult:
+        """Search from ``stance`` on ``heightmap``, seeded with the unused rest of the ``previous`` plan."""
+        goal = self.search_goal(stance.midpoint_xy, subgoal_xy, subgoal_is_goal, costtogo, heightmap)
+        budget = self.budget(budget_factor)
+        seed = previous.remainder() if previous is not None else None
+        plan = self.planner.plan(heightmap, stance, goal.target_xy, heuristic, budget=budget,
+                                 goal_tolerance_m=goal.goal_tolerance_m, heuristic_weight=goal.heuristic_weight,
+                                 seed=seed)
+        return SearchResult(plan, goal, budget)
+
+
+def footstep_planner(robot: RobotSpec, config: FootstepConfig) -> FootstepPlanner:
+    """The footstep planner for ``robot`` with the run's footstep settings.
+
+    Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would otherwise
+    block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts as a little below
+    the step-over height. Footholds still never stand on unknown cells. Likewise the front face of a low bar,
+    seen only from the side, is a low obstacle, not a wall.
+    """
+    planner_config = FootstepPlannerConfig(budget_s=config.budget_s, goal_tolerance_m=config.goal_tolerance_m,
+                                           heuristic_weight=config.heuristic_weight, window_m=config.window_m)
+    terrain = TerrainConfig(unknown_swing_height_m=0.8 * robot.step_over_height_m,
+                            low_side_height_m=robot.step_over_height_m)
+    return FootstepPlanner(robot, planner_config, terrain)
