@@ -14,9 +14,8 @@ from contextlib import contextmanager
 from typing import Any
 
 from bipedsim import __version__
-from bipedsim.execution.midpoints import foot_midpoints_xy, path_length_m
 from bipedsim.execution.options import RunOptions
-from bipedsim.execution.report import CycleRecord, RunReport, timing_summary
+from bipedsim.execution.report import CycleRecord, RunReport, foot_midpoints_xy, polyline_length_m, timing_summary
 from bipedsim.planning.footsteps import Foothold, FootstepPlan, PlanStatus, Stance
 from bipedsim.planning.route import Route, RouteGraph
 from bipedsim.world import AppliedEvent, World
@@ -116,7 +115,7 @@ class Recorder:
         """Fill the summary fields: steps, path length, edge history, timings, simulated and wall time."""
         r = self.report
         r.steps = steps
-        r.path_length_m = round(path_length_m(foot_midpoints_xy(r.start_footholds, r.footholds)), 4)
+        r.path_length_m = round(polyline_length_m(foot_midpoints_xy(r.start_footholds, r.footholds)), 4)
         r.edge_history = edge_history
         t = self.timings_s
         costtogo = [a + b for a, b in zip(t["subgoal"], t["heuristic"], strict=True)]
