@@ -103,3 +103,8 @@ class GridFrame:
         ix0, iy0 = self.cell_of(xmin_m, ymin_m)
         ix1, iy1 = self.cell_of(xmax_m, ymax_m)
         return (max(0, ix0), max(0, iy0), min(self.nx, ix1 + 1), min(self.ny, iy1 + 1))
+
+    def cell_coords(self, x_m: float, y_m: float) -> tuple[float, float]:
+        """Continuous cell coordinates ``((x - x0) / c, (y - y0) / c)`` of a world point (cell ``[iy, ix]``
+        spans ``[ix, ix + 1) x [iy, iy + 1)``); may be out of range."""
+        return ((x_m - self.origin_xy[0]) / self.cell_size_m, (y_m - self.origin_xy[1]) / self.cell_size_m)

@@ -19,7 +19,7 @@ import statistics
 import time
 from typing import Any
 
-from bipedsim.planning.footsteps import FootstepPlanner, FootstepPlannerConfig, Stance
+from bipedsim.planning.footsteps import FootstepConfig, FootstepPlanner, SearchBudget, Stance, TerrainConfig
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
 from bipedsim.planning.heuristic import EuclideanHeuristic
 from bipedsim.robot.spec import load_robot
@@ -28,6 +28,9 @@ from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world.scene import BuildingScene
 from bipedsim.world.spec import load_world
 
+#: Heuristic weight of the benchmark's plans (greedier than a run's 1.0, so that Euclidean plans finish).
+BENCH_WEIGHT = 1.2
+
 
 def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
@@ -35,7 +38,7 @@ def peak_rss_mb() -> float:
 
 def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget_s: float,
               repeat: int, weight: float | None) -> dict[str, Any]:
-    w = FootstepPlannerConfig().heuristic_weight if weight is None else weight
+    w = BENCH_WEIGHT if weight is None else weight
     times, rates, ctg_times = [], [], []
     plan = None
     for r in range(repeat):  # a fresh planner each time: its terrain model is built every time
@@ -58,7 +61,8 @@ def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget
 def cycle_loop(hm: HeightMap, world: Any, robot: Any, cycles: int, budget_s: float, window_m: float,
                lookahead_m: float) -> dict[str, Any]:
     """Replan every step on a local window towards a carrot ``lookahead_m`` ahead along start->goal."""
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=budget_s, window_m=window_m))
+    planner = FootstepPlanner(robot, FootstepConfig(budget_s=budget_s, window_m=window_m, heuristic_weight=BENCH_WEIGHT,
+                                                    terrain=TerrainConfig.strict_swing()))
     stance = Stance.initial(world.start.position_xy[0], world.start.position_xy[1], world.start.yaw_rad,
                             robot.stance_width_m, hm)
     gx, gy = world.goal.position_xy
@@ -110,7 +114,7 @@ def main() -> None:
     warm = HeightMap.empty((1.0, 1.0), 0.02)
     warm.state[:] = 1
     FootstepPlanner(robot).plan(warm, Stance.initial(0.3, 0.5, 0.0, robot.stance_width_m), (0.8, 0.5),
-                                EuclideanHeuristic((0.8, 0.5)))
+                                EuclideanHeuristic((0.8, 0.5)), budget=SearchBudget.of_seconds(1.0))
     results: dict[str, Any] = {}
     for name in args.worlds:
         world = load_world(name)

@@ -32,10 +32,12 @@ import numpy as np  # noqa: E402
 from bipedsim.atomic import atomic_path  # noqa: E402
 from bipedsim.planning.costtogo import CostToGo, CostToGoConfig, CostToGoPlanner  # noqa: E402
 from bipedsim.planning.footsteps import (  # noqa: E402
+    FootstepConfig,
     FootstepPlan,
     FootstepPlanner,
-    FootstepPlannerConfig,
+    SearchBudget,
     Stance,
+    TerrainConfig,
 )
 from bipedsim.planning.heuristic import EuclideanHeuristic  # noqa: E402
 from bipedsim.render.costtogo_figure import save_costtogo_png  # noqa: E402
@@ -87,11 +89,12 @@ def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
     goal = world.goal.position_xy
     start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
     truth = CostToGoPlanner(robot, CostToGoConfig(cell_size_m=0.05, body_radius_m=0.0)).compute(hm, goal)
-    big = FootstepPlannerConfig(budget_s=cap_s, max_expansions=2_000_000_000)
+    big = FootstepConfig(budget_s=cap_s, max_expansions=2_000_000_000, heuristic_weight=1.2, window_m=None,
+                         terrain=TerrainConfig.strict_swing())
 
     # Warm up the compiled kernels so that no timing below includes compilation.
     warm = CostToGoPlanner(robot).compute(hm, goal)
-    FootstepPlanner(robot, big).plan(hm, start, goal, warm, budget_s=0.05)
+    FootstepPlanner(robot, big).plan(hm, start, goal, warm, budget=SearchBudget.of_seconds(0.05))
 
     rows: list[dict[str, Any]] = []
     t = time.perf_counter()
@@ -105,13 +108,15 @@ def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
     rows.append(summarize("costtogo, unlimited", c_full, time.perf_counter() - t, truth, ctg_s))
 
     t = time.perf_counter()
-    e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal), budget_s=budget_s)
+    e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal),
+                                              budget=SearchBudget.of_seconds(budget_s))
     rows.append(summarize(f"euclidean, {budget_s:g} s", e_part, time.perf_counter() - t, truth))
 
     t = time.perf_counter()
     ctg_b = CostToGoPlanner(robot).compute(hm, goal)
     ctg_b_s = time.perf_counter() - t
-    c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b, budget_s=max(budget_s - ctg_b_s, 1e-3))
+    c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b,
+                                                  budget=SearchBudget.of_seconds(max(budget_s - ctg_b_s, 1e-3)))
     rows.append(summarize(f"costtogo, {budget_s:g} s", c_part, time.perf_counter() - t, truth, ctg_b_s))
 
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), dpi=110)

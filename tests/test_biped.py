@@ -10,10 +10,11 @@ import numpy as np
 import pybullet as p
 import pytest
 
+from bipedsim.angles import wrap_angle
 from bipedsim.errors import RobotSpecError
 from bipedsim.pbclient import connect
 from bipedsim.robot.biped import BipedPose, KinematicBiped
-from bipedsim.robot.footpose import FootPose, as_foot_pose, wrap_angle
+from bipedsim.robot.footpose import FootPose, as_foot_pose
 from bipedsim.robot.leg_ik import leg_forward_kinematics, leg_inverse_kinematics, rot_z
 from bipedsim.robot.spec import LegGeometry, RobotSpec, load_robot
 from bipedsim.robot.swing import SwingConfig, swing_trajectory

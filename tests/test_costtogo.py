@@ -255,14 +255,16 @@ def test_square_opening_matches_brute_force() -> None:
 
 
 def test_footstep_plan_crosses_thin_obstacle_with_costtogo(robot: RobotSpec) -> None:
-    fsp = pytest.importorskip("bipedsim.planning.footsteps.planner")
+    fsp = pytest.importorskip("bipedsim.planning.footsteps")
     hm = flat_map(3.0, 2.0)
     put_box(hm, 1.5, 0.0, 1.56, 2.0, 0.08)  # the only way: step over the bar
     goal = (2.5, 1.0)
     ctg = CostToGoPlanner(robot).compute(hm, goal)
     assert math.isfinite(ctg.estimate_m(0.6, 1.0))
     start = fsp.Stance.initial(0.6, 1.0, 0.0, robot.stance_width_m, hm)
-    plan = fsp.FootstepPlanner(robot, fsp.FootstepPlannerConfig(budget_s=20.0)).plan(hm, start, goal, ctg)
+    plan = fsp.FootstepPlanner(robot, fsp.FootstepConfig(budget_s=20.0, window_m=None, heuristic_weight=1.2,
+                                                         terrain=fsp.TerrainConfig.strict_swing())).plan(
+        hm, start, goal, ctg)
     assert plan.reached_goal
     for side in ("left", "right"):
         xs = [f.x_m for f in plan.footholds if f.side == side]

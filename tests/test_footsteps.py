@@ -13,18 +13,20 @@ from hypothesis import strategies as st
 
 from bipedsim.planning.footsteps import (
     Foothold,
+    FootstepConfig,
     FootstepPlan,
     FootstepPlanner,
-    FootstepPlannerConfig,
     PlanStatus,
+    SearchBudget,
     Stance,
+    TerrainConfig,
     foothold_cost,
     foothold_is_feasible,
     lattice_transitions,
     swing_is_clear,
 )
-from bipedsim.planning.footsteps.terrain import TerrainConfig, eval_foothold, swing_clear
 from bipedsim.planning.heuristic import EuclideanHeuristic
+from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 
@@ -32,6 +34,13 @@ from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 @pytest.fixture(scope="module")
 def robot() -> RobotSpec:
     return load_robot()
+
+
+def whole_map(**kw: object) -> FootstepConfig:
+    """Planner settings for these tests: the whole map as the window, weight 1.2, swings blocked by unknown and
+    SIDE cells (overridden by ``kw``)."""
+    base: dict[str, object] = {"window_m": None, "heuristic_weight": 1.2, "terrain": TerrainConfig.strict_swing()}
+    return FootstepConfig(**{**base, **kw})  # type: ignore[arg-type]
 
 
 def flat_map(size_xy: tuple[float, float], cell: float = 0.02) -> HeightMap:
@@ -50,7 +59,7 @@ def add_box(hm: HeightMap, x0: float, y0: float, x1: float, y1: float, h: float)
 def check_plan(plan: FootstepPlan, hm: HeightMap, robot: RobotSpec, planner: FootstepPlanner) -> None:
     """Every step is a transition of the set, feet alternate, footholds feasible, swings clear, limits hold."""
     assert plan.start is not None
-    tcfg = planner.tcfg
+    tcfg = planner.terrain
     lat = tcfg.lattice_cells * hm.cell_size_m
     stance = plan.start
     for n, f in enumerate(plan.footholds):
@@ -94,7 +103,7 @@ def terrains(draw: st.DrawFn) -> HeightMap:
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(hm=terrains(), yaw=st.sampled_from([0.0, 0.3, -0.2]))
 def test_property_plans_are_valid(robot: RobotSpec, hm: HeightMap, yaw: float) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, max_expansions=100_000))
+    planner = FootstepPlanner(robot, whole_map(budget_s=5.0, max_expansions=100_000))
     start = Stance.initial(0.3, 0.6, yaw, robot.stance_width_m, hm)
     plan = planner.plan(hm, start, (1.8, 0.6), EuclideanHeuristic((1.8, 0.6)))
     assert plan.status in (PlanStatus.COMPLETE, PlanStatus.PARTIAL, PlanStatus.NO_PLAN)
@@ -114,7 +123,7 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
 
     ``path``, when given, receives the optimal lattice states ``(i, j, bin, side)``.
     """
-    robot, tcfg = planner.robot, planner.tcfg
+    robot, tcfg = planner.robot, planner.terrain
     model = planner.prepare(hm, (0, 0, hm.shape[1], hm.shape[0]))
     c = hm.cell_size_m
     k = tcfg.lattice_cells
@@ -147,7 +156,7 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
         i, j = model.lattice_index(sf.x_m + cy * f.dx_m - sy * sgn * f.dy_m, sf.y_m + sy * f.dx_m + cy * sgn * f.dy_m)
         root_succ.append((i, j, tcfg.yaw_bin(sf.yaw_rad + sgn * f.dyaw_rad)))
     gx, gy = goal[0] / c, goal[1] / c
-    tol = planner.cfg.goal_tolerance_m / c
+    tol = planner.config.goal_tolerance_m / c
     best: dict[object, float] = {"root": 0.0}
     parent: dict[object, object] = {}
     info: dict[object, tuple[tuple[float, ...], tuple[float, float, float]]] = {"root": root}
@@ -203,16 +212,16 @@ def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
     add_box(hm, 0.5 + 0.05 * case, 0.0, 0.56 + 0.05 * case, 0.5 + 0.1 * case, [0.08, 0.3, 0.11][case])
     if case == 2:
         add_box(hm, 0.7, 0.5, 0.8, 0.8, 0.1)
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=0.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=60.0))
     start = Stance.initial(0.2, 0.4, 0.0, robot.stance_width_m, hm)
     goal = (1.0, 0.4)
     ref = reference_cost(planner, hm, start, goal)
-    plan = planner.plan(hm, start, goal, EuclideanHeuristic(goal))
+    plan = planner.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=0.0)  # uniform-cost search
     assert math.isfinite(ref) and plan.reached_goal
     assert plan.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
     # an admissible heuristic finds the same optimal cost with fewer expansions
-    fast = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=planner.admissible_weight))
-    plan2 = fast.plan(hm, start, goal, EuclideanHeuristic(goal))
+    fast = FootstepPlanner(robot, whole_map(budget_s=60.0))
+    plan2 = fast.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=planner.admissible_weight)
     assert plan2.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
     assert plan2.expansions <= plan.expansions
     check_plan(plan, hm, robot, planner)
@@ -222,7 +231,7 @@ def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, te
     from bipedsim.world.spec import World
 
     assert isinstance(terrain_world, World)
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=20.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=20.0))
     start = Stance.initial(*terrain_world.start.position_xy, terrain_world.start.yaw_rad, robot.stance_width_m,
                            terrain_truth)
     goal = terrain_world.goal.position_xy
@@ -240,7 +249,7 @@ def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, te
 
 
 def test_steps_onto_platform(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=10.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=10.0))
     start = Stance.initial(12.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     plan = planner.plan(terrain_truth, start, (13.5, 2.0), EuclideanHeuristic((13.5, 2.0)), )
     assert plan.reached_goal
@@ -250,12 +259,13 @@ def test_steps_onto_platform(robot: RobotSpec, terrain_truth: HeightMap) -> None
 
 
 def test_budget_honoured(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=0.1, heuristic_weight=0.5))
+    planner = FootstepPlanner(robot, whole_map(budget_s=0.1))
     start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     goal = (15.8, 2.0)
-    planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget_s=0.05)  # warm-up
+    planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget=SearchBudget.of_seconds(0.05),
+                 heuristic_weight=0.5)  # warm-up
     t0 = time.perf_counter()
-    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=0.5)
     wall = time.perf_counter() - t0
     assert wall <= 0.15, wall
     assert plan.status is PlanStatus.PARTIAL and plan.steps >= 1
@@ -264,7 +274,7 @@ def test_budget_honoured(robot: RobotSpec, terrain_truth: HeightMap) -> None:
 
 
 def test_seed_is_reused_and_window_cached(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, window_m=4.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=5.0, window_m=4.0))
     start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     goal = (2.6, 2.2)
     first = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
@@ -292,7 +302,7 @@ def test_seed_is_reused_and_window_cached(robot: RobotSpec, terrain_truth: Heigh
 
 def test_start_invalid_and_no_plan(robot: RobotSpec) -> None:
     hm = flat_map((1.0, 1.0))
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=1.0, check_start_feasible=True))
+    planner = FootstepPlanner(robot, whole_map(budget_s=1.0, check_start_feasible=True))
     outside = Stance.initial(5.0, 5.0, 0.0, robot.stance_width_m)
     assert planner.plan(hm, outside, (0.5, 0.5), EuclideanHeuristic((0.5, 0.5))).status is PlanStatus.START_INVALID
     hm.state[:, :] = UNKNOWN
@@ -333,23 +343,27 @@ def test_partial_plans_never_end_in_a_dead_end(robot: RobotSpec, yaw_deg: int) -
     goal, back = (2.5, 1.0), (0.2, 1.0)
     start = Stance.initial(0.6, 1.0, math.radians(yaw_deg), robot.stance_width_m, hm)
     for budget in (50, 200, 1000, 5000):
-        plan = FootstepPlanner(robot).plan(hm, start, goal, EuclideanHeuristic(goal), max_expansions=budget)
+        plan = FootstepPlanner(robot, whole_map()).plan(hm, start, goal, EuclideanHeuristic(goal),
+                                                   budget=SearchBudget.of_expansions(budget))
         assert plan.status is PlanStatus.PARTIAL and plan.footholds
         end = start
         for f in plan.footholds:
             end = end.after(f)
-        onward = FootstepPlanner(robot).plan(hm, end, back, EuclideanHeuristic(back), max_expansions=200)
+        onward = FootstepPlanner(robot, whole_map()).plan(hm, end, back, EuclideanHeuristic(back),
+                                                            budget=SearchBudget.of_expansions(200))
         assert onward.status is not PlanStatus.NO_PLAN, f"budget {budget}: the plan ends in a dead end"
 
 
 def test_swing_over_a_low_face_seen_from_the_side(robot: RobotSpec) -> None:
-    """With ``low_side_height_m`` a SIDE cell seen no higher than that is no wall for the swing; a tall one is."""
+    """With ``low_side_fraction`` a SIDE cell seen no higher than that is no wall for the swing; a tall one is."""
     left = Foothold(0.3, 0.5, 0.0, 0.0, "left")
     ahead = Foothold(0.7, 0.5, 0.0, 0.0, "left")
     for face_m, clear in ((0.08, True), (0.5, False)):
         hm = flat_map((1.0, 1.0))
         add_box(hm, 0.48, 0.0, 0.52, 1.0, face_m)
         hm.state[:, 24:26] = SIDE
-        low = TerrainConfig(unknown_swing_height_m=0.096, low_side_height_m=robot.step_over_height_m)
+        low = TerrainConfig(unknown_swing_fraction=0.8, low_side_fraction=1.0)
         assert swing_is_clear(hm, left, ahead, robot, low) == clear, face_m
-        assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig())  # by default SIDE is a wall
+        assert swing_is_clear(hm, left, ahead, robot, TerrainConfig()) == clear, face_m  # a run's settings
+        assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig.strict_swing())  # SIDE is a wall
+        assert not swing_is_clear(hm, left, ahead, robot)  # the strict settings by default

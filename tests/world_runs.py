@@ -45,7 +45,7 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
             truth["events"] = len(ex.report.events)
         x, y, z, yaw, side = record.executed
         new = Foothold(float(x), float(y), float(z), float(yaw), side)
-        if not foothold_is_feasible(truth["map"], new, ex.robot, ex.footsteps.tcfg):
+        if not foothold_is_feasible(truth["map"], new, ex.robot, ex.footsteps.terrain):
             violations.append(f"step {record.step}: foothold {record.executed} infeasible on the true map")
         if not swing_is_clear(truth["map"], feet[side], new, ex.robot):
             violations.append(f"step {record.step}: swing to {record.executed} does not clear the true terrain")

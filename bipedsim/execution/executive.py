@@ -25,15 +25,7 @@ from bipedsim.execution.monitor import Escalation, ProgressMonitor
 from bipedsim.execution.options import RunOptions, default_max_steps
 from bipedsim.execution.report import CycleRecord, RunReport, timing_summary
 from bipedsim.planning.costtogo import CostToGo, CostToGoPlanner
-from bipedsim.planning.footsteps import (
-    Foothold,
-    FootstepPlan,
-    FootstepPlanner,
-    FootstepPlannerConfig,
-    PlanStatus,
-    Stance,
-    TerrainConfig,
-)
+from bipedsim.planning.footsteps import Foothold, FootstepPlan, FootstepPlanner, PlanStatus, Stance
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
 from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal, SubgoalSelector
 from bipedsim.robot.biped import BipedPose, KinematicBiped
@@ -91,16 +83,7 @@ class Executive:
             sub_cfg = replace(sub_cfg, sensor_range_m=o.sensor.range_m)
         self.subgoals = SubgoalSelector(sub_cfg)
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
-        self._footstep_config = FootstepPlannerConfig(
-            budget_s=o.footsteps.budget_s, goal_tolerance_m=o.footsteps.goal_tolerance_m,
-            heuristic_weight=o.footsteps.heuristic_weight, window_m=o.footsteps.window_m)
-        # Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would
-        # otherwise block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts
-        # as a little below the step-over height. Footholds still never stand on unknown cells. Likewise the
-        # front face of a low bar, seen only from the side, is a low obstacle, not a wall.
-        terrain = TerrainConfig(unknown_swing_height_m=0.8 * self.robot.step_over_height_m,
-                                low_side_height_m=self.robot.step_over_height_m)
-        self.footsteps = FootstepPlanner(self.robot, self._footstep_config, terrain)
+        self.footsteps = FootstepPlanner(self.robot, o.footsteps)
         self.monitor = ProgressMonitor(o.monitor)
         self.biped = KinematicBiped(self.client, self.robot)
         self.goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
@@ -134,11 +117,7 @@ class Executive:
 
     def _initial_stance(self) -> Stance:
         (x, y), yaw = self.world.start.position_xy, self.world.start.yaw_rad
-        half = self.robot.stance_width_m / 2
-        lx, ly = x - half * math.sin(yaw), y + half * math.cos(yaw)
-        rx, ry = x + half * math.sin(yaw), y - half * math.cos(yaw)
-        return Stance(left=Foothold(lx, ly, self._ground_z(lx, ly), yaw, "left"),
-                      right=Foothold(rx, ry, self._ground_z(rx, ry), yaw, "right"), swing="left")
+        return Stance.initial(x, y, yaw, self.robot.stance_width_m, self._ground_z)
 
     # -- helpers ----------------------------------------------------------------------------------------
     @property
@@ -211,9 +190,10 @@ class Executive:
         log.info("step %d: %s %s", self.step, kind, data or "")
 
     def _region(self, subgoal_xy: tuple[float, float]) -> tuple[float, float, float, float]:
-        m = self.options.footsteps.window_m / 2 + 1.0
-        (x, y), (gx, gy) = self.midpoint_xy, subgoal_xy
+        window_m = self.options.footsteps.window_m
         sx, sy = self.world.size_xy
+        m = (window_m if window_m is not None else 2.0 * max(sx, sy)) / 2 + 1.0  # None: the footstep window is the map
+        (x, y), (gx, gy) = self.midpoint_xy, subgoal_xy
         return (max(0.0, min(x, gx) - m), max(0.0, min(y, gy) - m), min(sx, max(x, gx) + m), min(sy, max(y, gy) + m))
 
     # -- the cycle --------------------------------------------------------------------------------------
@@ -250,25 +230,21 @@ class Executive:
         heuristic: Heuristic = ctg if o.footsteps.heuristic == "costtogo" else EuclideanHeuristic(sg)
         t2 = time.perf_counter()
         # low tier: a receding-horizon goal when the subgoal lies beyond the horizon
-        target, tolerance = sg, (o.footsteps.goal_tolerance_m if self.subgoal.is_goal else 0.4)
+        fo = o.footsteps
+        target, tolerance = sg, (fo.goal_tolerance_m if self.subgoal.is_goal else fo.local_goal_tolerance_m)
         weight = o.footsteps.heuristic_weight
         if math.dist(self.midpoint_xy, sg) > o.footsteps.horizon_m:
             local = descend(ctg.grid(), self.midpoint_xy, o.footsteps.horizon_m, self.map)
             # a local goal at the robot's feet (the sensed frontier is right here) would stop it: then search
             # towards the subgoal itself, greedier, and take the best partial plan
-            if local is not None and math.dist(local, self.midpoint_xy) > 0.6:
-                target, tolerance = local, 0.4
+            if local is not None and math.dist(local, self.midpoint_xy) > fo.min_local_goal_distance_m:
+                target, tolerance = local, fo.local_goal_tolerance_m
             else:
                 weight = o.footsteps.far_heuristic_weight
-        self.footsteps.config = replace(self._footstep_config, goal_tolerance_m=tolerance, heuristic_weight=weight)
-        factor = self.monitor.budget_factor
-        budget_exp = o.footsteps.budget_expansions
         seed = self.plan.remainder() if self.plan is not None else None
-        plan = self.footsteps.plan(
-            self.map, self.stance, target, heuristic,
-            budget_s=None if budget_exp is not None else o.footsteps.budget_s * factor,
-            max_expansions=int(budget_exp * factor) if budget_exp is not None else None,
-            seed=seed)
+        plan = self.footsteps.plan(self.map, self.stance, target, heuristic,
+                                   budget=fo.budget.scaled(self.monitor.budget_factor), goal_tolerance_m=tolerance,
+                                   heuristic_weight=weight, seed=seed)
         t3 = time.perf_counter()
         self.plan = plan
         self.report.expansions += plan.expansions

@@ -1,8 +1,8 @@
 """Run options: one frozen object holding every setting of a run, loadable from YAML and echoed into reports.
 
-Each component keeps its settings under its own key (``sensor``, ``costtogo``, ``footsteps``, ``subgoal``,
-``route``, ``monitor``) plus top-level run settings. A dotted override such as ``sensor.range_m=2`` changes
-one field (the sweep engine and ``--set`` use it).
+Each component keeps its settings under its own key (``sensor``, ``costtogo``, ``footsteps`` with its nested
+``footsteps.terrain``, ``subgoal``, ``route``, ``monitor``) plus top-level run settings. A dotted override such
+as ``sensor.range_m=2`` changes one field (the sweep engine and ``--set`` use it).
 """
 
 from __future__ import annotations
@@ -17,58 +17,15 @@ from typing import Any, Literal, get_args, get_origin
 
 from bipedsim.errors import OptionsError, SpecError
 from bipedsim.planning.costtogo import CostToGoConfig
+from bipedsim.planning.footsteps import FootstepConfig
 from bipedsim.planning.route import RouteConfig, SubgoalConfig
 from bipedsim.sensing.raycast import SensorConfig
 from bipedsim.specio import SpecReader, join
-
-HeuristicName = Literal["costtogo", "euclidean"]
 
 
 def default_max_steps(route_length_m: float) -> int:
     """Step cap when ``max_steps`` is not set: four times the steps a route of this length needs, plus 60."""
     return int(math.ceil(4.0 * route_length_m / 0.25)) + 60
-
-
-@dataclass(frozen=True)
-class FootstepOptions:
-    """How the executive calls the footstep planner each cycle.
-
-    Attributes:
-        heuristic: ``costtogo`` (the mid tier) or ``euclidean`` (straight line to the subgoal).
-        budget_s: wall-clock planning budget per cycle [s]; the best partial plan is used when it runs out.
-        budget_expansions: if set, an expansion budget replaces the wall-clock budget (deterministic mode).
-        window_m: side of the square window around the robot the search may use [m].
-        horizon_m: the search goal is a point this far ahead along the cost-to-go descent when the subgoal is
-            farther [m] (receding horizon: every cycle replans anyway).
-        goal_tolerance_m: tolerance of the final goal for the feet midpoint [m].
-        heuristic_weight: weight of the heuristic in the A* priority (1 = plain A*). Above 1 the search,
-            seeded with the previous plan, only extends that plan from its end (its deepest state always has
-            the lowest priority), so the walk keeps every lateral detour of earlier plans and zigzags.
-        far_heuristic_weight: the weight when the search aims at a subgoal beyond the horizon (the sensed
-            frontier is at the robot's feet, so there is no local goal): only a partial plan can come back,
-            and a greedier search reaches farther within the budget.
-    """
-
-    heuristic: HeuristicName = "costtogo"
-    budget_s: float = 1.0
-    budget_expansions: int | None = None
-    window_m: float = 6.0
-    horizon_m: float = 2.0
-    goal_tolerance_m: float = 0.25
-    heuristic_weight: float = 1.0
-    far_heuristic_weight: float = 1.5
-
-    def __post_init__(self) -> None:
-        if self.heuristic not in ("costtogo", "euclidean"):
-            raise OptionsError(f"footsteps.heuristic must be costtogo or euclidean, got {self.heuristic!r}")
-        for name in ("budget_s", "window_m", "horizon_m", "goal_tolerance_m"):
-            if not getattr(self, name) > 0:
-                raise OptionsError(f"footsteps.{name} must be positive, got {getattr(self, name)}")
-        if self.budget_expansions is not None and self.budget_expansions < 1:
-            raise OptionsError(f"footsteps.budget_expansions must be at least 1, got {self.budget_expansions}")
-        for name in ("heuristic_weight", "far_heuristic_weight"):
-            if not getattr(self, name) >= 1.0:
-                raise OptionsError(f"footsteps.{name} must be >= 1, got {getattr(self, name)}")
 
 
 @dataclass(frozen=True)
@@ -109,7 +66,7 @@ class RunOptions:
     robot: str = "biped"
     sensor: SensorConfig = field(default_factory=SensorConfig)
     costtogo: CostToGoConfig = field(default_factory=CostToGoConfig)
-    footsteps: FootstepOptions = field(default_factory=FootstepOptions)
+    footsteps: FootstepConfig = field(default_factory=FootstepConfig)
     subgoal: SubgoalConfig = field(default_factory=SubgoalConfig)
     route: RouteConfig = field(default_factory=RouteConfig)
     monitor: MonitorOptions = field(default_factory=MonitorOptions)

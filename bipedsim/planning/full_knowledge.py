@@ -15,7 +15,14 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bipedsim.planning.costtogo import CostToGoConfig, CostToGoPlanner
-from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner, FootstepPlannerConfig, Stance
+from bipedsim.planning.footsteps import (
+    FootstepConfig,
+    FootstepPlan,
+    FootstepPlanner,
+    SearchBudget,
+    Stance,
+    TerrainConfig,
+)
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import HeightMap
@@ -55,6 +62,14 @@ class FullKnowledgePlan:
         return self.heuristic_s + self.planning_s
 
 
+def full_knowledge_config(max_expansions: int = 50_000_000, check_start_feasible: bool = False) -> FootstepConfig:
+    """The footstep settings of a full-knowledge plan: the whole map as the window, the expansion cap, and
+    swings that never pass unknown or SIDE cells (a ground-truth map has no SIDE cells; its unknown cells are
+    where nothing lies below)."""
+    return FootstepConfig(window_m=None, max_expansions=max_expansions, check_start_feasible=check_start_feasible,
+                          terrain=TerrainConfig.strict_swing())
+
+
 def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpec | None = None, *,
                              heuristic: FullKnowledgeHeuristic = "costtogo",
                              heuristic_weight: float | str = 1.0, body_radius_m: float | None = None,
@@ -67,7 +82,8 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
         heightmap: the ground-truth map of the world (e.g. :func:`bipedsim.sensing.ground_truth_heightmap`).
         robot: the robot (default: the bundled biped).
         heuristic: ``costtogo`` (the mid tier's grid on the full map) or ``euclidean``.
-        heuristic_weight: the A* weight, or ``"admissible"`` for the planner's admissible weight.
+        heuristic_weight: the A* weight (any finite value >= 0; below 1 with the Euclidean heuristic gives
+            optimal plans), or ``"admissible"`` for the planner's admissible weight.
         body_radius_m: clearance of the cost-to-go grid [m]; None: the robot's (``0`` for optimal plans).
         budget_s: wall-clock cap of the search [s].
         max_expansions: expansion cap of the search.
@@ -79,9 +95,8 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     robot = robot or load_robot("biped")
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
     admissible = heuristic_weight == ADMISSIBLE
-    weight = FootstepPlanner(robot).admissible_weight if admissible else float(heuristic_weight)
-    config = FootstepPlannerConfig(budget_s=budget_s, max_expansions=max_expansions, heuristic_weight=weight,
-                                   window_m=None, check_start_feasible=check_start_feasible)
+    planner = FootstepPlanner(robot, full_knowledge_config(max_expansions, check_start_feasible))
+    weight = planner.admissible_weight if admissible else float(heuristic_weight)
     t0 = time.perf_counter()
     h: Heuristic
     if heuristic == "costtogo":
@@ -91,6 +106,7 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     t1 = time.perf_counter()
     (x, y), yaw = world.start.position_xy, world.start.yaw_rad
     start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
-    plan = FootstepPlanner(robot, config).plan(heightmap, start, goal_xy, h)
+    plan = planner.plan(heightmap, start, goal_xy, h, budget=SearchBudget.of_seconds(budget_s),
+                        heuristic_weight=weight)
     t2 = time.perf_counter()
     return FullKnowledgePlan(plan, heuristic, weight, admissible, t1 - t0, t2 - t1, start)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.footsteps import FootstepPlan, FootstepPlannerConfig, Stance
+from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
@@ -78,7 +78,7 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
         heuristic: ``euclidean`` (straight-line distance) or ``costtogo`` (the mid tier's grid on the full map).
         budget_s: wall-clock budget of the search [s].
         max_expansions: expansion cap of the search.
-        heuristic_weight: A* weight of the heuristic; None: the planner's default.
+        heuristic_weight: A* weight of the heuristic (finite, >= 0); None: ``FootstepConfig``'s (1).
         robot: the robot (default: the bundled biped).
         heightmap: the ground-truth map to plan on; None: built from the world's scene.
 
@@ -97,9 +97,9 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
     if max_expansions < 1:
         raise OptionsError(f"plan max_expansions must be at least 1, got {max_expansions}")
     if heuristic_weight is None:
-        heuristic_weight = FootstepPlannerConfig().heuristic_weight
-    elif not (heuristic_weight >= 0 and math.isfinite(heuristic_weight)):
-        raise OptionsError(f"plan heuristic_weight must be a non-negative number, got {heuristic_weight}")
+        heuristic_weight = FootstepConfig().heuristic_weight
+    else:
+        heuristic_weight = check_search_weight(heuristic_weight)
     if heightmap is None:
         from bipedsim.sensing.ground_truth import ground_truth_heightmap
         from bipedsim.world.scene import BuildingScene

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import pybullet as p
 
+from bipedsim.angles import wrap_angle
 from bipedsim.errors import OptionsError
 
 CAMERA_MODES = ("follow", "overhead", "both")
@@ -85,11 +86,6 @@ class FollowCameraConfig:
             raise OptionsError("follow camera smoothing time must be >= 0")
         if not 1.0 < self.fov_deg < 170.0:
             raise OptionsError(f"follow camera field of view {self.fov_deg} deg is out of (1, 170)")
-
-
-def wrap_angle(angle_rad: float) -> float:
-    """The angle in [-pi, pi)."""
-    return (angle_rad + math.pi) % (2 * math.pi) - math.pi
 
 
 #: ``clearance(from_xyz, to_xyz) -> fraction`` of the way from ``from_xyz`` to ``to_xyz`` that is free.

@@ -22,8 +22,9 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
+from bipedsim.angles import wrap_angle
 from bipedsim.errors import RobotSpecError
-from bipedsim.robot.footpose import FootPose, as_foot_pose, wrap_angle
+from bipedsim.robot.footpose import FootPose, as_foot_pose
 from bipedsim.robot.leg_ik import LEG_JOINTS, SIDES, leg_inverse_kinematics, rot_z
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.robot.swing import (

@@ -1,10 +1,13 @@
-"""A flat foot's pose on the ground: sole centre position and yaw, from tuples or foothold objects."""
+"""A flat foot's pose on the ground: sole centre position and yaw.
+
+The footstep planner's :class:`~bipedsim.planning.footsteps.Foothold` is a :class:`FootPose` with a side, so
+a foothold goes wherever a foot pose is asked for.
+"""
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -23,20 +26,19 @@ class FootPose:
         """(3,) float64 sole centre [m]."""
         return np.array([self.x_m, self.y_m, self.z_m])
 
+    @property
+    def pose(self) -> FootPose:
+        """The plain foot pose (a foothold without its side)."""
+        if type(self) is FootPose:
+            return self
+        return FootPose(float(self.x_m), float(self.y_m), float(self.z_m), float(self.yaw_rad))
 
-def as_foot_pose(foothold: Any) -> FootPose:
-    """A :class:`FootPose` from an ``(x, y, z, yaw)`` sequence or any object with ``x_m``, ``y_m``, ``z_m``
-    and ``yaw_rad`` attributes (such as the footstep planner's ``Foothold``)."""
-    if isinstance(foothold, FootPose):
-        return foothold
-    if all(hasattr(foothold, k) for k in ("x_m", "y_m", "z_m", "yaw_rad")):
-        return FootPose(float(foothold.x_m), float(foothold.y_m), float(foothold.z_m), float(foothold.yaw_rad))
-    values = [float(v) for v in foothold]
+
+def as_foot_pose(foot: FootPose | Sequence[float]) -> FootPose:
+    """The plain :class:`FootPose` of a foot pose or foothold, or of an ``(x, y, z, yaw)`` sequence."""
+    if isinstance(foot, FootPose):
+        return foot.pose
+    values = [float(v) for v in foot]
     if len(values) != 4:
         raise ValueError(f"a foothold needs (x, y, z, yaw), got {len(values)} values")
     return FootPose(*values)
-
-
-def wrap_angle(a: float | np.ndarray) -> Any:
-    """Angle(s) wrapped into [-pi, pi)."""
-    return (np.asarray(a) + math.pi) % (2 * math.pi) - math.pi

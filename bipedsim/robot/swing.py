@@ -20,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bipedsim.robot.footpose import FootPose, wrap_angle
+from bipedsim.angles import wrap_angle
+from bipedsim.robot.footpose import FootPose
 from bipedsim.robot.leg_ik import position_hip_in_pelvis
 from bipedsim.robot.spec import LegGeometry
 from bipedsim.sensing.heightmap import UNKNOWN, HeightMap

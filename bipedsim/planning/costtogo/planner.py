@@ -154,8 +154,8 @@ class CostToGo:
     _grid: HeuristicGrid = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "_grid", HeuristicGrid(self.terrain.origin_xy, self.terrain.cell_size_m,
-                                                        self.values_m))
+        object.__setattr__(self, "_grid", HeuristicGrid.at(self.terrain.origin_xy, self.terrain.cell_size_m,
+                                                           self.values_m))
 
     @property
     def origin_xy(self) -> tuple[float, float]:

@@ -19,37 +19,45 @@ Location cost (paper section 3.4, "location cost"), from the map cells whose cen
 Swing clearance: the swing foot's centre moves on the straight segment from its old to its new foothold; at
 samples one map cell apart, the highest terrain within ``swing_radius_m`` (a disc) must stay at most
 ``robot.step_over_height_m`` above the higher of the two footholds. UNKNOWN cells count as
-``unknown_swing_height_m`` (infinite by default: never swing through what has not been seen), SIDE cells as
-walls, except those seen no higher than ``low_side_height_m`` (when set), which count as their own height or
-as an unknown cell, whichever is higher: the front face of a low bar, seen from the side, is not a wall.
+``unknown_swing_fraction`` of the step-over height (sampling gaps in a sensed map, mostly at height edges
+that hole filling leaves alone, would otherwise block every swing over an obstacle edge; None: never swing
+through what has not been seen), SIDE cells as walls, except those seen no higher than ``low_side_fraction``
+of the step-over height (None: none), which count as their own height or as an unknown cell, whichever is
+higher: the front face of a low bar, seen from the side, is not a wall. Footholds never stand on unknown cells
+either way.
 
 Per window, :class:`TerrainModel` holds the map cells of the window, the swing grid (the disc max-filter of
 the heights, ``scipy.ndimage.maximum_filter``) and lazily filled per-yaw-bin foothold grids (feasibility,
 cost, height), filled by the compiled search on first use of a lattice point. A model is reused while the map
-version, the map object and the window are unchanged.
+version, the map object and the window are unchanged. The compiled rules are in
+:mod:`bipedsim.planning.kernels.foothold`; this module is their Python side.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-import numba
 import numpy as np
 from scipy import ndimage
 
+from bipedsim.errors import OptionsError
+from bipedsim.grid import GridFrame
+from bipedsim.planning.footsteps.types import Foothold
+from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
+from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
-
-#: Foothold cache states.
-FH_UNSEEN = np.int8(0)
-FH_OK = np.int8(1)
-FH_BAD = np.int8(2)
+from bipedsim.sensing.heightmap import SIDE, UNKNOWN, HeightMap
 
 #: Height used for walls (SIDE cells) and, by default, unknown cells in the swing grid [m].
 WALL_HEIGHT_M = 1.0e6
 #: The support tolerance widens by this many standard deviations of the sensed heights.
 NOISE_SUPPORT_SIGMAS = 3.0
+
+
+def map_frame(hm: HeightMap) -> GridFrame:
+    """The grid frame of a height map."""
+    return GridFrame(hm.origin_xy, hm.cell_size_m, hm.shape)
 
 
 def noise_support_tol_m(hm: HeightMap, config: TerrainConfig, box: tuple[int, int, int, int] | None = None) -> float:
@@ -59,7 +67,10 @@ def noise_support_tol_m(hm: HeightMap, config: TerrainConfig, box: tuple[int, in
 
 @dataclass(frozen=True)
 class TerrainConfig:
-    """Foothold and swing limits and weights.
+    """Foothold and swing limits and weights (settable from YAML as ``footsteps.terrain.*``).
+
+    Heights of the swing check are fractions of the robot's ``step_over_height_m``, so that one setting
+    suits every robot; :meth:`unknown_swing_height_for` and :meth:`low_side_height_for` give them in metres.
 
     Attributes:
         yaw_bins: number of discrete foot yaws (dyaw of the footstep set is rounded to these).
@@ -71,9 +82,10 @@ class TerrainConfig:
         roughness_weight: cost per metre of mean gap between the sole and the terrain.
         height_change_weight: step cost per metre of height change between stance and new foot.
         swing_radius_m: half-width of the swept swing corridor [m]; None = half the foot width + one cell.
-        unknown_swing_height_m: height assumed for unknown cells in the swing check [m] (inf: blocked).
-        low_side_height_m: SIDE cells seen no higher than this are low faces, not walls, in the swing check
-            [m]; None: every SIDE cell is a wall.
+        unknown_swing_fraction: unknown cells count as this fraction of the step-over height in the swing
+            check; None: unknown cells block every swing.
+        low_side_fraction: SIDE cells seen no higher than this fraction of the step-over height are low faces,
+            not walls, in the swing check; None: every SIDE cell is a wall.
     """
 
     yaw_bins: int = 16
@@ -85,14 +97,28 @@ class TerrainConfig:
     roughness_weight: float = 5.0
     height_change_weight: float = 1.0
     swing_radius_m: float | None = None
-    unknown_swing_height_m: float = math.inf
-    low_side_height_m: float | None = None
+    unknown_swing_fraction: float | None = 0.8
+    low_side_fraction: float | None = 1.0
 
     def __post_init__(self) -> None:
-        if self.yaw_bins < 1 or self.lattice_cells < 1:
-            raise ValueError("yaw_bins and lattice_cells must be at least 1")
-        if not 0.0 <= self.min_support_fraction <= 1.0 or not 0.0 <= self.max_unknown_fraction <= 1.0:
-            raise ValueError("fractions must lie in [0, 1]")
+        for name in ("yaw_bins", "lattice_cells"):
+            if getattr(self, name) < 1:
+                raise OptionsError(f"footsteps.terrain.{name} must be at least 1, got {getattr(self, name)}")
+        for name in ("min_support_fraction", "max_unknown_fraction"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise OptionsError(f"footsteps.terrain.{name} must lie in [0, 1], got {getattr(self, name)}")
+        for name in ("support_tol_m", "support_weight", "roughness_weight", "height_change_weight"):
+            if not getattr(self, name) >= 0.0:
+                raise OptionsError(f"footsteps.terrain.{name} must be >= 0, got {getattr(self, name)}")
+        for name in ("swing_radius_m", "unknown_swing_fraction", "low_side_fraction"):
+            value = getattr(self, name)
+            if value is not None and not value >= 0.0:
+                raise OptionsError(f"footsteps.terrain.{name} must be >= 0 or null, got {value}")
+
+    @classmethod
+    def strict_swing(cls) -> TerrainConfig:
+        """The settings with unknown cells and every SIDE cell blocking swings (used on ground-truth maps)."""
+        return cls(unknown_swing_fraction=None, low_side_fraction=None)
 
     @property
     def yaw_step_rad(self) -> float:
@@ -108,7 +134,20 @@ class TerrainConfig:
         return y - 2.0 * math.pi if y > math.pi + 1e-12 else y
 
     def swing_radius_for(self, robot: RobotSpec, cell_size_m: float) -> float:
+        """The swing corridor's half-width [m] for ``robot`` on a map of ``cell_size_m`` cells."""
         return self.swing_radius_m if self.swing_radius_m is not None else robot.foot_width_m / 2 + cell_size_m
+
+    def unknown_swing_height_for(self, robot: RobotSpec) -> float:
+        """Height of unknown cells in the swing check [m] (``inf``: they block)."""
+        if self.unknown_swing_fraction is None:
+            return math.inf
+        return self.unknown_swing_fraction * robot.step_over_height_m
+
+    def low_side_height_for(self, robot: RobotSpec) -> float | None:
+        """SIDE cells up to this height are low faces in the swing check [m]; None: every SIDE cell is a wall."""
+        if self.low_side_fraction is None:
+            return None
+        return self.low_side_fraction * robot.step_over_height_m
 
 
 def footprint_offsets(robot: RobotSpec, config: TerrainConfig, cell_size_m: float) -> tuple[np.ndarray, np.ndarray]:
@@ -176,84 +215,13 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
     return ndimage.maximum_filter(h, footprint=disc_footprint(radius_m, cell_size_m), mode="nearest")
 
 
-@numba.njit(cache=True)
-def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: int,
-                  fp_off: np.ndarray, fp_n: np.ndarray, support_tol: float, min_support: float,
-                  max_unknown: float, w_support: float, w_rough: float) -> tuple[bool, float, float]:
-    """Evaluate the sole centred on cell ``(cx, cy)`` of the given arrays at yaw bin ``b``.
-
-    Returns:
-        (feasible, z_m, location cost).
-    """
-    ny, nx = heights.shape
-    n = fp_n[b]
-    zmax = -1.0e30
-    total = 0.0
-    known = 0
-    unknown = 0
-    for m in range(n):
-        x = cx + fp_off[b, m, 0]
-        y = cy + fp_off[b, m, 1]
-        if x < 0 or y < 0 or x >= nx or y >= ny:
-            return False, 0.0, 0.0
-        s = state[y, x]
-        if s == 1:
-            h = heights[y, x]
-            known += 1
-            total += h
-            if h > zmax:
-                zmax = h
-        elif s == 2:
-            return False, 0.0, 0.0
-        else:
-            unknown += 1
-    if known == 0 or unknown > max_unknown * n:
-        return False, 0.0, 0.0
-    sup = 0
-    for m in range(n):
-        x = cx + fp_off[b, m, 0]
-        y = cy + fp_off[b, m, 1]
-        if state[y, x] == 1 and heights[y, x] >= zmax - support_tol:
-            sup += 1
-    frac = sup / n
-    if frac < min_support:
-        return False, 0.0, 0.0
-    cost = w_support * (1.0 - frac) + w_rough * (zmax - total / known)
-    return True, zmax, cost
-
-
-@numba.njit(cache=True)
-def swing_clear(swing: np.ndarray, ax: float, ay: float, bx: float, by: float, limit: float) -> bool:
-    """True when the swing grid stays at or below ``limit`` along the segment A->B.
-
-    Coordinates are in cells of ``swing`` (a point ``(x, y)`` lies in cell ``(floor(x), floor(y))``); samples
-    are at most one cell apart, endpoints included. Samples outside the grid count as blocked.
-    """
-    ny, nx = swing.shape
-    dx = bx - ax
-    dy = by - ay
-    n = int(math.ceil(math.sqrt(dx * dx + dy * dy)))
-    if n < 1:
-        n = 1
-    for i in range(n + 1):
-        t = i / n
-        x = int(math.floor(ax + dx * t))
-        y = int(math.floor(ay + dy * t))
-        if x < 0 or y < 0 or x >= nx or y >= ny:
-            return False
-        if swing[y, x] > limit:
-            return False
-    return True
-
-
 @dataclass
 class TerrainModel:
     """One planning window's terrain arrays (see the module docstring).
 
     Attributes:
         box: (ix0, iy0, ix1, iy1) half-open map-cell box of the window.
-        origin_xy: world position of the window's cell [0, 0] outer corner [m].
-        cell_size_m: map cell size [m].
+        frame: the window's grid frame (its cell [0, 0] is map cell ``(ix0, iy0)``).
         k: map cells per lattice cell.
         heights: (ny, nx) float32 window heights.
         state: (ny, nx) uint8 window states.
@@ -262,13 +230,12 @@ class TerrainModel:
         fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
         fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m].
         fh_cost: (yaw_bins, nly, nlx) float32 location costs.
-        support_tol_m: support tolerance of this window, widened for sensing noise [m].
         key: what the model was built from (map identity, version, box); equal key -> reuse.
+        support_tol_m: support tolerance of this window, widened for sensing noise [m].
     """
 
     box: tuple[int, int, int, int]
-    origin_xy: tuple[float, float]
-    cell_size_m: float
+    frame: GridFrame
     k: int
     heights: np.ndarray
     state: np.ndarray
@@ -280,6 +247,25 @@ class TerrainModel:
     fh_cost: np.ndarray
     key: tuple[object, ...]
     support_tol_m: float = 0.0
+    _arrays: WindowArrays | None = field(default=None, init=False, repr=False, compare=False)
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """World position of the window's cell [0, 0] outer corner [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Map cell size [m]."""
+        return self.frame.cell_size_m
+
+    @property
+    def arrays(self) -> WindowArrays:
+        """The window's arrays as the compiled search takes them."""
+        if self._arrays is None:
+            self._arrays = WindowArrays(self.heights, self.state, self.swing, self.fp_off, self.fp_n,
+                                        self.fh_status, self.fh_z, self.fh_cost, self.k)
+        return self._arrays
 
     @property
     def lattice_shape(self) -> tuple[int, int]:
@@ -292,15 +278,13 @@ class TerrainModel:
 
     def lattice_index(self, x_m: float, y_m: float) -> tuple[int, int]:
         """Nearest lattice point ``(i, j)`` of a world position (may be outside the lattice)."""
-        c = self.cell_size_m
-        fx = (x_m - self.origin_xy[0]) / c - 0.5
-        fy = (y_m - self.origin_xy[1]) / c - 0.5
-        return int(math.floor(fx / self.k + 0.5)), int(math.floor(fy / self.k + 0.5))
+        fx, fy = self.frame.cell_coords(x_m, y_m)
+        return int(math.floor((fx - 0.5) / self.k + 0.5)), int(math.floor((fy - 0.5) / self.k + 0.5))
 
     def lattice_xy(self, i: int, j: int) -> tuple[float, float]:
-        """World position of lattice point ``(i, j)`` [m]."""
-        c = self.cell_size_m
-        return (self.origin_xy[0] + (self.k * i + 0.5) * c, self.origin_xy[1] + (self.k * j + 0.5) * c)
+        """World position of lattice point ``(i, j)`` (the centre of window cell ``(k*i, k*j)``) [m]."""
+        x, y = self.frame.cell_center_xy(self.k * i, self.k * j)
+        return float(x), float(y)
 
     def in_lattice(self, i: int, j: int) -> bool:
         nly, nlx = self.lattice_shape
@@ -308,7 +292,7 @@ class TerrainModel:
 
     def to_cells(self, x_m: float, y_m: float) -> tuple[float, float]:
         """World position -> continuous window cell coordinates."""
-        return ((x_m - self.origin_xy[0]) / self.cell_size_m, (y_m - self.origin_xy[1]) / self.cell_size_m)
+        return self.frame.cell_coords(x_m, y_m)
 
 
 def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: RobotSpec,
@@ -329,21 +313,21 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
         raise ValueError(f"empty planning window {box} for a {nx} x {ny} map")
     clipped = (ix0, iy0, ix1, iy1)
     key = (id(hm), hm.version, clipped, hm.origin_xy, hm.cell_size_m, config, robot.foot_length_m,
-           robot.foot_width_m)
+           robot.foot_width_m, robot.step_over_height_m)
     if previous is not None and previous.key == key:
         return previous
     c = hm.cell_size_m
     heights = np.ascontiguousarray(hm.heights_m[iy0:iy1, ix0:ix1], dtype=np.float32)
     state = np.ascontiguousarray(hm.state[iy0:iy1, ix0:ix1], dtype=np.uint8)
-    swing = swing_grid(heights, state, config.swing_radius_for(robot, c), c, config.unknown_swing_height_m,
-                       config.low_side_height_m)
+    swing = swing_grid(heights, state, config.swing_radius_for(robot, c), c, config.unknown_swing_height_for(robot),
+                       config.low_side_height_for(robot))
     fp_off, fp_n = footprint_offsets(robot, config, c)
     k = config.lattice_cells
     nlx = (ix1 - ix0 + k - 1) // k
     nly = (iy1 - iy0 + k - 1) // k
     shape = (config.yaw_bins, nly, nlx)
     return TerrainModel(
-        box=clipped, origin_xy=(hm.origin_xy[0] + ix0 * c, hm.origin_xy[1] + iy0 * c), cell_size_m=c, k=k,
+        box=clipped, frame=map_frame(hm).window(clipped), k=k,
         heights=heights, state=state, swing=swing, fp_off=fp_off, fp_n=fp_n,
         fh_status=np.zeros(shape, np.int8), fh_z=np.zeros(shape, np.float32),
         fh_cost=np.zeros(shape, np.float32), key=key, support_tol_m=noise_support_tol_m(hm, config, clipped))
@@ -356,10 +340,8 @@ def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: 
     Returns:
         (feasible, z_m, location cost) as the search computes them, with the whole map as the window.
     """
-    c = hm.cell_size_m
-    cx = int(math.floor((x_m - hm.origin_xy[0]) / c))
-    cy = int(math.floor((y_m - hm.origin_xy[1]) / c))
-    fp_off, fp_n = footprint_offsets(robot, config, c)
+    cx, cy = map_frame(hm).cell_of(x_m, y_m)
+    fp_off, fp_n = footprint_offsets(robot, config, hm.cell_size_m)
     ok, z, cost = eval_foothold(np.ascontiguousarray(hm.heights_m, dtype=np.float32),
                                 np.ascontiguousarray(hm.state, dtype=np.uint8), cx, cy,
                                 config.yaw_bin(yaw_rad), fp_off, fp_n, noise_support_tol_m(hm, config),
@@ -368,5 +350,42 @@ def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: 
     return bool(ok), float(z), float(cost)
 
 
-__all__ = ["SURFACE", "TerrainConfig", "TerrainModel", "build_terrain_model", "eval_foothold", "evaluate_pose",
-           "footprint_offsets", "noise_support_tol_m", "swing_clear", "swing_grid"]
+def foothold_is_feasible(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
+                         terrain: TerrainConfig | None = None) -> bool:
+    """Whether the sole at ``foothold`` is a feasible foothold on ``heightmap`` (the search's own test)."""
+    return evaluate_pose(heightmap, foothold.x_m, foothold.y_m, foothold.yaw_rad, robot,
+                         terrain or TerrainConfig())[0]
+
+
+def foothold_cost(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
+                  terrain: TerrainConfig | None = None) -> tuple[float, float] | None:
+    """``(z_m, location cost)`` of a feasible foothold, None when infeasible."""
+    ok, z, c = evaluate_pose(heightmap, foothold.x_m, foothold.y_m, foothold.yaw_rad, robot,
+                             terrain or TerrainConfig())
+    return (z, c) if ok else None
+
+
+def swing_is_clear(heightmap: HeightMap, start: Foothold, end: Foothold, robot: RobotSpec,
+                   terrain: TerrainConfig | None = None) -> bool:
+    """Whether the swing from ``start`` to ``end`` clears the terrain (the search's own test).
+
+    The foothold heights are taken from the feet themselves (``z_m``); ``terrain`` None: the strictest
+    swing settings (:meth:`TerrainConfig.strict_swing`: unknown and SIDE cells block).
+    """
+    cfg = terrain or TerrainConfig.strict_swing()
+    frame = map_frame(heightmap)
+    c = frame.cell_size_m
+    r = cfg.swing_radius_for(robot, c)
+    margin = int(math.ceil(r / c)) + 2
+    ax, ay = frame.cell_coords(start.x_m, start.y_m)
+    bx, by = frame.cell_coords(end.x_m, end.y_m)
+    ix0 = max(0, int(math.floor(min(ax, bx))) - margin)
+    iy0 = max(0, int(math.floor(min(ay, by))) - margin)
+    ix1 = min(frame.nx, int(math.floor(max(ax, bx))) + margin + 1)
+    iy1 = min(frame.ny, int(math.floor(max(ay, by))) + margin + 1)
+    if ix1 <= ix0 or iy1 <= iy0:
+        return False
+    grid = swing_grid(heightmap.heights_m[iy0:iy1, ix0:ix1], heightmap.state[iy0:iy1, ix0:ix1], r, c,
+                      cfg.unknown_swing_height_for(robot), cfg.low_side_height_for(robot))
+    limit = max(start.z_m, end.z_m) + robot.step_over_height_m
+    return bool(swing_clear(grid, ax - ix0, ay - iy0, bx - ix0, by - iy0, limit))

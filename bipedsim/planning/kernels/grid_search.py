@@ -11,62 +11,58 @@ import math
 import numba
 import numpy as np
 
+from bipedsim.planning.kernels.heap import heap_new, heap_pop, heap_push, heap_reserve
+
 # 8-neighbourhood: (dy, dx); the first four are the straight moves.
 _DY = np.array([0, 0, 1, -1, 1, 1, -1, -1], dtype=np.int64)
 _DX = np.array([1, -1, 0, 0, 1, -1, 1, -1], dtype=np.int64)
 
 
-@numba.njit(cache=True)
-def _heap_push(heap_key: np.ndarray, heap_node: np.ndarray, pos: np.ndarray, size: int,
-               key: float, node: int) -> int:
-    """Insert ``node`` or decrease its key in an indexed binary min-heap; returns the new size."""
-    i = pos[node]
-    if i < 0:
-        i = size
-        size += 1
-    heap_key[i] = key
-    heap_node[i] = node
-    pos[node] = i
-    while i > 0:
-        parent = (i - 1) >> 1
-        if heap_key[parent] <= key:
-            break
-        heap_key[i] = heap_key[parent]
-        heap_node[i] = heap_node[parent]
-        pos[heap_node[i]] = i
-        i = parent
-    heap_key[i] = key
-    heap_node[i] = node
-    pos[node] = i
-    return size
+#: Heap room a settling pass keeps free: one cell's relaxations push at most 8 entries.
+_PUSHES_PER_CELL = 8
 
 
 @numba.njit(cache=True)
-def _heap_pop(heap_key: np.ndarray, heap_node: np.ndarray, pos: np.ndarray, size: int) -> int:
-    """Remove the minimum of the heap (read it from ``heap_node[0]`` first); returns the new size."""
-    top = heap_node[0]
-    pos[top] = -2
-    size -= 1
-    if size == 0:
-        return size
-    key = heap_key[size]
-    node = heap_node[size]
-    i = 0
-    while True:
-        child = 2 * i + 1
-        if child >= size:
-            break
-        if child + 1 < size and heap_key[child + 1] < heap_key[child]:
-            child += 1
-        if heap_key[child] >= key:
-            break
-        heap_key[i] = heap_key[child]
-        heap_node[i] = heap_node[child]
-        pos[heap_node[i]] = i
-        i = child
-    heap_key[i] = key
-    heap_node[i] = node
-    pos[node] = i
+def _settle(keys: np.ndarray, items: np.ndarray, size: int, dist: np.ndarray, closed: np.ndarray,
+            flat_pass: np.ndarray, flat_w: np.ndarray, flat_s: np.ndarray, ny: int, nx: int, cell_size_m: float,
+            half_pen: float) -> int:
+    """Settle cells in cost order until the open list is empty or the heap has no room for one more cell.
+
+    Returns:
+        the heap's size (0: done).
+    """
+    diag = math.sqrt(2.0) * cell_size_m
+    room = keys.shape[0] - _PUSHES_PER_CELL
+    while 0 < size <= room:
+        u, size = heap_pop(keys, items, size)
+        if closed[u]:
+            continue
+        closed[u] = True
+        du = dist[u]
+        uy = u // nx
+        ux = u - uy * nx
+        wu = flat_w[u]
+        su = flat_s[u]
+        for k in range(8):
+            vy = uy + _DY[k]
+            vx = ux + _DX[k]
+            if vy < 0 or vy >= ny or vx < 0 or vx >= nx:
+                continue
+            v = vy * nx + vx
+            if not flat_pass[v] or closed[v]:
+                continue
+            if k >= 4:
+                if not flat_pass[uy * nx + vx] or not flat_pass[vy * nx + ux]:
+                    continue
+                length = diag
+            else:
+                length = cell_size_m
+            c = du + length * 0.5 * (wu + flat_w[v])
+            if su != flat_s[v]:
+                c += half_pen
+            if c < dist[v]:
+                dist[v] = c
+                size = heap_push(keys, items, size, c, v)
     return size
 
 
@@ -80,6 +76,10 @@ def dijkstra_grid(passable: np.ndarray, weight: np.ndarray, straddle: np.ndarray
     straddle band costs ``cross_penalty_m`` once); ``length`` is ``cell_size_m`` or ``sqrt(2) * cell_size_m``.
     A diagonal move needs both cells it cuts past to be passable (no corner cutting). The goal cell is the
     source even if it is not passable. Edge costs are symmetric, so this is also the cost to walk to the goal.
+
+    The open list is the shared heap (:mod:`bipedsim.planning.kernels.heap`) with lazy deletion: a cell whose
+    cost improves is pushed again, its stale entries are skipped once it is closed, and the heap doubles when
+    a settling pass runs out of room. The costs do not depend on the order in which equal keys leave the heap.
 
     Args:
         passable: (ny, nx) bool.
@@ -95,45 +95,20 @@ def dijkstra_grid(passable: np.ndarray, weight: np.ndarray, straddle: np.ndarray
     ny, nx = passable.shape
     n = ny * nx
     dist = np.full(n, np.inf)
-    heap_key = np.empty(n, np.float64)
-    heap_node = np.empty(n, np.int64)
-    pos = np.full(n, -1, np.int64)
-    diag = math.sqrt(2.0) * cell_size_m
-    half_pen = 0.5 * cross_penalty_m
+    closed = np.zeros(n, np.bool_)
+    keys, items = heap_new(n + 2 * _PUSHES_PER_CELL)
     flat_pass = passable.ravel()
     flat_w = weight.ravel()
     flat_s = straddle.ravel()
     g = goal_iy * nx + goal_ix
     dist[g] = 0.0
-    size = _heap_push(heap_key, heap_node, pos, 0, 0.0, g)
-    while size > 0:
-        u = heap_node[0]
-        du = heap_key[0]
-        size = _heap_pop(heap_key, heap_node, pos, size)
-        uy = u // nx
-        ux = u - uy * nx
-        wu = flat_w[u]
-        su = flat_s[u]
-        for k in range(8):
-            vy = uy + _DY[k]
-            vx = ux + _DX[k]
-            if vy < 0 or vy >= ny or vx < 0 or vx >= nx:
-                continue
-            v = vy * nx + vx
-            if not flat_pass[v] or pos[v] == -2:
-                continue
-            if k >= 4:
-                if not flat_pass[uy * nx + vx] or not flat_pass[vy * nx + ux]:
-                    continue
-                length = diag
-            else:
-                length = cell_size_m
-            c = du + length * 0.5 * (wu + flat_w[v])
-            if su != flat_s[v]:
-                c += half_pen
-            if c < dist[v]:
-                dist[v] = c
-                size = _heap_push(heap_key, heap_node, pos, size, c, v)
+    size = heap_push(keys, items, 0, 0.0, g)
+    while True:
+        size = _settle(keys, items, size, dist, closed, flat_pass, flat_w, flat_s, ny, nx, cell_size_m,
+                       0.5 * cross_penalty_m)
+        if size == 0:
+            break
+        keys, items = heap_reserve(keys, items, size, keys.shape[0])
     return dist.reshape(ny, nx)
 
 
