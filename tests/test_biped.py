@@ -151,13 +151,7 @@ def test_sensor_is_at_head_height_when_standing(biped: KinematicBiped, robot: Ro
 
 
 def test_foothold_objects_and_sides(biped: KinematicBiped) -> None:
-    @dataclasses.dataclass(frozen=True)
-    class Foothold:
-        x_m: float
-        y_m: float
-        z_m: float
-        yaw_rad: float
-        side: str
+    from bipedsim.planning.footsteps import Foothold  # a FootPose with a side
 
     left, right = Foothold(0.0, 0.09, 0.0, 0.0, "left"), Foothold(0.0, -0.09, 0.0, 0.0, "right")
     biped.set_stance(left, right)

@@ -367,3 +367,111 @@ def test_swing_over_a_low_face_seen_from_the_side(robot: RobotSpec) -> None:
         assert swing_is_clear(hm, left, ahead, robot, TerrainConfig()) == clear, face_m  # a run's settings
         assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig.strict_swing())  # SIDE is a wall
         assert not swing_is_clear(hm, left, ahead, robot)  # the strict settings by default
+
+
+def test_heap_pops_in_key_order_and_grows() -> None:
+    from bipedsim.planning.kernels.heap import heap_new, heap_pop, heap_push, heap_reserve
+
+    rng = np.random.default_rng(3)
+    keys_in = rng.integers(0, 50, 300).astype(np.float64)  # many ties
+    keys, items = heap_new(4)
+    size = 0
+    for n, k in enumerate(keys_in):
+        keys, items = heap_reserve(keys, items, size, 1)
+        size = heap_push(keys, items, size, float(k), n)
+    assert keys.shape[0] >= 300
+    out = []
+    while size > 0:
+        top_key = float(keys[0])
+        item, size = heap_pop(keys, items, size)
+        assert keys_in[item] == top_key
+        out.append(item)
+    assert sorted(out) == list(range(300))
+    assert np.all(np.diff(keys_in[out]) >= 0)
+
+
+def test_configs_refuse_bad_values_with_options_errors() -> None:
+    from bipedsim.errors import OptionsError
+
+    for kwargs in ({"heuristic_weight": 0.9}, {"far_heuristic_weight": 0.5}, {"budget_s": 0.0},
+                   {"budget_expansions": 0}, {"window_m": -1.0}, {"heuristic": "dijkstra"}, {"check_every": 0},
+                   {"local_goal_tolerance_m": 0.0}, {"min_local_goal_distance_m": -0.1}):
+        with pytest.raises(OptionsError):
+            FootstepConfig(**kwargs)  # type: ignore[arg-type]
+    for kwargs in ({"yaw_bins": 0}, {"min_support_fraction": 1.5}, {"unknown_swing_fraction": -1.0}):
+        with pytest.raises(OptionsError):
+            TerrainConfig(**kwargs)  # type: ignore[arg-type]
+    for seconds, expansions in ((None, None), (1.0, 10), (0.0, None), (None, 0)):
+        with pytest.raises(OptionsError):
+            SearchBudget(seconds, expansions)
+    assert FootstepConfig().budget == SearchBudget.of_seconds(1.0)
+    assert FootstepConfig(budget_expansions=300).budget == SearchBudget.of_expansions(300)
+    assert SearchBudget.of_expansions(300).scaled(4.0) == SearchBudget.of_expansions(1200)
+    assert SearchBudget.of_seconds(0.5).scaled(4.0) == SearchBudget.of_seconds(2.0)
+
+
+def test_run_options_hold_the_footstep_config(tmp_path: object) -> None:
+    from pathlib import Path
+
+    from bipedsim.execution.options import RunOptions, load_options
+
+    assert isinstance(RunOptions().footsteps, FootstepConfig)
+    o = RunOptions().with_overrides({"footsteps.terrain.low_side_fraction": None, "footsteps.budget_expansions": 50})
+    assert o.footsteps.terrain.low_side_fraction is None and o.deterministic
+    assert o.footsteps.terrain.unknown_swing_fraction == TerrainConfig().unknown_swing_fraction
+    path = Path(str(tmp_path)) / "options.yaml"
+    path.write_text("footsteps:\n  window_m: 5.0\n  terrain:\n    yaw_bins: 8\n")
+    loaded = load_options(path)
+    assert loaded.footsteps.window_m == 5.0 and loaded.footsteps.terrain == TerrainConfig(yaw_bins=8)
+
+
+def test_the_run_terrain_settings_are_the_robot_derived_heights(robot: RobotSpec) -> None:
+    t = TerrainConfig()
+    assert t.unknown_swing_height_for(robot) == 0.8 * robot.step_over_height_m
+    assert t.low_side_height_for(robot) == robot.step_over_height_m
+    strict = TerrainConfig.strict_swing()
+    assert math.isinf(strict.unknown_swing_height_for(robot)) and strict.low_side_height_for(robot) is None
+
+
+def test_an_expansion_budget_never_reads_the_clock(robot: RobotSpec, terrain_truth: HeightMap) -> None:
+    """With an expansion budget the config's wall-clock budget (here far too small) caps nothing."""
+    planner = FootstepPlanner(robot, whole_map(budget_s=1e-9))
+    start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
+    goal = (15.8, 2.0)
+    timed = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    assert timed.expansions < 3000
+    plans = [planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget=SearchBudget.of_expansions(3000))
+             for _ in range(2)]
+    assert plans[0].expansions == plans[1].expansions == 3000
+    assert plans[0].footholds == plans[1].footholds
+    assert plans[0].start_estimate_m == pytest.approx(14.8)
+
+
+def _walk(name: str, overrides: dict[str, object]) -> list[list[float | str]]:
+    from bipedsim.execution.executive import Executive
+    from bipedsim.execution.options import RunOptions
+    from bipedsim.world.spec import load_world
+
+    ex = Executive(load_world(name), RunOptions().with_overrides(overrides))
+    try:
+        return ex.run().footholds
+    finally:
+        ex.close()
+
+
+def test_a_deterministic_run_gives_the_same_footholds_on_a_loaded_machine() -> None:
+    """Deterministic by construction: two busy processes on the cores change no foothold of the run."""
+    import subprocess
+    import sys
+
+    overrides: dict[str, object] = {"seed": 1, "max_steps": 30, "footsteps.budget_expansions": 20000}
+    quiet = _walk("trap", overrides)
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        loaded = _walk("trap", overrides)
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
+    assert len(quiet) == 30
+    assert loaded == quiet
