@@ -438,10 +438,10 @@ def test_an_expansion_budget_never_reads_the_clock(robot: RobotSpec, terrain_tru
     planner = FootstepPlanner(robot, whole_map(budget_s=1e-9))
     start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     goal = (15.8, 2.0)
-    timed = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    timed = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=1.0)
     assert timed.expansions < 3000
-    plans = [planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget=SearchBudget.of_expansions(3000))
-             for _ in range(2)]
+    plans = [planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=1.0,
+                          budget=SearchBudget.of_expansions(3000)) for _ in range(2)]
     assert plans[0].expansions == plans[1].expansions == 3000
     assert plans[0].footholds == plans[1].footholds
     assert plans[0].start_estimate_m == pytest.approx(14.8)
