@@ -125,6 +125,11 @@ class GridFrame:
         return (max(0, ix0), max(0, iy0), min(self.nx, ix1), min(self.ny, iy1))
 
 
+    def cell_coords(self, x_m: float, y_m: float) -> tuple[float, float]:
+        """Continuous cell coordinates ``((x - x0) / c, (y - y0) / c)`` of a world point (cell ``[iy, ix]``
+        spans ``[ix, ix + 1) x [iy, iy + 1)``); may be out of range."""
+        return ((x_m - self.origin_xy[0]) / self.cell_size_m, (y_m - self.origin_xy[1]) / self.cell_size_m)
+
 class FramedRaster:
     """Mixin for a raster that holds ``frame: GridFrame``: its placement is read from the frame.
 

@@ -10,10 +10,11 @@ import numpy as np
 import pybullet as p
 import pytest
 
+from bipedsim.angles import wrap_angle
 from bipedsim.errors import RobotSpecError
 from bipedsim.pbclient import connect
 from bipedsim.robot.biped import BipedPose, KinematicBiped
-from bipedsim.robot.footpose import FootPose, as_foot_pose, wrap_angle
+from bipedsim.robot.footpose import FootPose, as_foot_pose
 from bipedsim.robot.leg_ik import leg_forward_kinematics, leg_inverse_kinematics, rot_z
 from bipedsim.robot.spec import LegGeometry, RobotSpec, load_robot
 from bipedsim.robot.swing import SwingConfig, swing_trajectory
@@ -150,13 +151,7 @@ def test_sensor_is_at_head_height_when_standing(biped: KinematicBiped, robot: Ro
 
 
 def test_foothold_objects_and_sides(biped: KinematicBiped) -> None:
-    @dataclasses.dataclass(frozen=True)
-    class Foothold:
-        x_m: float
-        y_m: float
-        z_m: float
-        yaw_rad: float
-        side: str
+    from bipedsim.planning.footsteps import Foothold  # a FootPose with a side
 
     left, right = Foothold(0.0, 0.09, 0.0, 0.0, "left"), Foothold(0.0, -0.09, 0.0, 0.0, "right")
     biped.set_stance(left, right)

@@ -13,18 +13,20 @@ from hypothesis import strategies as st
 
 from bipedsim.planning.footsteps import (
     Foothold,
+    FootstepConfig,
     FootstepPlan,
     FootstepPlanner,
-    FootstepPlannerConfig,
     PlanStatus,
+    SearchBudget,
     Stance,
+    TerrainConfig,
     foothold_cost,
     foothold_is_feasible,
     lattice_transitions,
     swing_is_clear,
 )
-from bipedsim.planning.footsteps.terrain import TerrainConfig, eval_foothold, swing_clear
 from bipedsim.planning.heuristic import EuclideanHeuristic
+from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 
@@ -32,6 +34,13 @@ from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
 @pytest.fixture(scope="module")
 def robot() -> RobotSpec:
     return load_robot()
+
+
+def whole_map(**kw: object) -> FootstepConfig:
+    """Planner settings for these tests: the whole map as the window, weight 1.2, swings blocked by unknown and
+    SIDE cells (overridden by ``kw``)."""
+    base: dict[str, object] = {"window_m": None, "heuristic_weight": 1.2, "terrain": TerrainConfig.strict_swing()}
+    return FootstepConfig(**{**base, **kw})  # type: ignore[arg-type]
 
 
 def flat_map(size_xy: tuple[float, float], cell: float = 0.02) -> HeightMap:
@@ -50,7 +59,7 @@ def add_box(hm: HeightMap, x0: float, y0: float, x1: float, y1: float, h: float)
 def check_plan(plan: FootstepPlan, hm: HeightMap, robot: RobotSpec, planner: FootstepPlanner) -> None:
     """Every step is a transition of the set, feet alternate, footholds feasible, swings clear, limits hold."""
     assert plan.start is not None
-    tcfg = planner.tcfg
+    tcfg = planner.terrain
     lat = tcfg.lattice_cells * hm.cell_size_m
     stance = plan.start
     for n, f in enumerate(plan.footholds):
@@ -94,7 +103,7 @@ def terrains(draw: st.DrawFn) -> HeightMap:
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(hm=terrains(), yaw=st.sampled_from([0.0, 0.3, -0.2]))
 def test_property_plans_are_valid(robot: RobotSpec, hm: HeightMap, yaw: float) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, max_expansions=100_000))
+    planner = FootstepPlanner(robot, whole_map(budget_s=5.0, max_expansions=100_000))
     start = Stance.initial(0.3, 0.6, yaw, robot.stance_width_m, hm)
     plan = planner.plan(hm, start, (1.8, 0.6), EuclideanHeuristic((1.8, 0.6)))
     assert plan.status in (PlanStatus.COMPLETE, PlanStatus.PARTIAL, PlanStatus.NO_PLAN)
@@ -114,7 +123,7 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
 
     ``path``, when given, receives the optimal lattice states ``(i, j, bin, side)``.
     """
-    robot, tcfg = planner.robot, planner.tcfg
+    robot, tcfg = planner.robot, planner.terrain
     model = planner.prepare(hm, (0, 0, hm.shape[1], hm.shape[0]))
     c = hm.cell_size_m
     k = tcfg.lattice_cells
@@ -147,7 +156,7 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
         i, j = model.lattice_index(sf.x_m + cy * f.dx_m - sy * sgn * f.dy_m, sf.y_m + sy * f.dx_m + cy * sgn * f.dy_m)
         root_succ.append((i, j, tcfg.yaw_bin(sf.yaw_rad + sgn * f.dyaw_rad)))
     gx, gy = goal[0] / c, goal[1] / c
-    tol = planner.cfg.goal_tolerance_m / c
+    tol = planner.config.goal_tolerance_m / c
     best: dict[object, float] = {"root": 0.0}
     parent: dict[object, object] = {}
     info: dict[object, tuple[tuple[float, ...], tuple[float, float, float]]] = {"root": root}
@@ -203,16 +212,16 @@ def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
     add_box(hm, 0.5 + 0.05 * case, 0.0, 0.56 + 0.05 * case, 0.5 + 0.1 * case, [0.08, 0.3, 0.11][case])
     if case == 2:
         add_box(hm, 0.7, 0.5, 0.8, 0.8, 0.1)
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=0.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=60.0))
     start = Stance.initial(0.2, 0.4, 0.0, robot.stance_width_m, hm)
     goal = (1.0, 0.4)
     ref = reference_cost(planner, hm, start, goal)
-    plan = planner.plan(hm, start, goal, EuclideanHeuristic(goal))
+    plan = planner.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=0.0)  # uniform-cost search
     assert math.isfinite(ref) and plan.reached_goal
     assert plan.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
     # an admissible heuristic finds the same optimal cost with fewer expansions
-    fast = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=60.0, heuristic_weight=planner.admissible_weight))
-    plan2 = fast.plan(hm, start, goal, EuclideanHeuristic(goal))
+    fast = FootstepPlanner(robot, whole_map(budget_s=60.0))
+    plan2 = fast.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=planner.admissible_weight)
     assert plan2.cost == pytest.approx(ref, rel=1e-6, abs=1e-6)
     assert plan2.expansions <= plan.expansions
     check_plan(plan, hm, robot, planner)
@@ -222,7 +231,7 @@ def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, te
     from bipedsim.world import World
 
     assert isinstance(terrain_world, World)
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=20.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=20.0))
     start = Stance.initial(*terrain_world.start.position_xy, terrain_world.start.yaw_rad, robot.stance_width_m,
                            terrain_truth)
     goal = terrain_world.goal.position_xy
@@ -240,7 +249,7 @@ def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, te
 
 
 def test_steps_onto_platform(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=10.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=10.0))
     start = Stance.initial(12.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     plan = planner.plan(terrain_truth, start, (13.5, 2.0), EuclideanHeuristic((13.5, 2.0)), )
     assert plan.reached_goal
@@ -250,12 +259,13 @@ def test_steps_onto_platform(robot: RobotSpec, terrain_truth: HeightMap) -> None
 
 
 def test_budget_honoured(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=0.1, heuristic_weight=0.5))
+    planner = FootstepPlanner(robot, whole_map(budget_s=0.1))
     start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     goal = (15.8, 2.0)
-    planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget_s=0.05)  # warm-up
+    planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), budget=SearchBudget.of_seconds(0.05),
+                 heuristic_weight=0.5)  # warm-up
     t0 = time.perf_counter()
-    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
+    plan = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=0.5)
     wall = time.perf_counter() - t0
     assert wall <= 0.15, wall
     assert plan.status is PlanStatus.PARTIAL and plan.steps >= 1
@@ -264,7 +274,7 @@ def test_budget_honoured(robot: RobotSpec, terrain_truth: HeightMap) -> None:
 
 
 def test_seed_is_reused_and_window_cached(robot: RobotSpec, terrain_truth: HeightMap) -> None:
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=5.0, window_m=4.0))
+    planner = FootstepPlanner(robot, whole_map(budget_s=5.0, window_m=4.0))
     start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
     goal = (2.6, 2.2)
     first = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal))
@@ -292,7 +302,7 @@ def test_seed_is_reused_and_window_cached(robot: RobotSpec, terrain_truth: Heigh
 
 def test_start_invalid_and_no_plan(robot: RobotSpec) -> None:
     hm = flat_map((1.0, 1.0))
-    planner = FootstepPlanner(robot, FootstepPlannerConfig(budget_s=1.0, check_start_feasible=True))
+    planner = FootstepPlanner(robot, whole_map(budget_s=1.0, check_start_feasible=True))
     outside = Stance.initial(5.0, 5.0, 0.0, robot.stance_width_m)
     assert planner.plan(hm, outside, (0.5, 0.5), EuclideanHeuristic((0.5, 0.5))).status is PlanStatus.START_INVALID
     hm.state[:, :] = UNKNOWN
@@ -333,23 +343,136 @@ def test_partial_plans_never_end_in_a_dead_end(robot: RobotSpec, yaw_deg: int) -
     goal, back = (2.5, 1.0), (0.2, 1.0)
     start = Stance.initial(0.6, 1.0, math.radians(yaw_deg), robot.stance_width_m, hm)
     for budget in (50, 200, 1000, 5000):
-        plan = FootstepPlanner(robot).plan(hm, start, goal, EuclideanHeuristic(goal), max_expansions=budget)
+        plan = FootstepPlanner(robot, whole_map()).plan(hm, start, goal, EuclideanHeuristic(goal),
+                                                   budget=SearchBudget.of_expansions(budget))
         assert plan.status is PlanStatus.PARTIAL and plan.footholds
         end = start
         for f in plan.footholds:
             end = end.after(f)
-        onward = FootstepPlanner(robot).plan(hm, end, back, EuclideanHeuristic(back), max_expansions=200)
+        onward = FootstepPlanner(robot, whole_map()).plan(hm, end, back, EuclideanHeuristic(back),
+                                                            budget=SearchBudget.of_expansions(200))
         assert onward.status is not PlanStatus.NO_PLAN, f"budget {budget}: the plan ends in a dead end"
 
 
 def test_swing_over_a_low_face_seen_from_the_side(robot: RobotSpec) -> None:
-    """With ``low_side_height_m`` a SIDE cell seen no higher than that is no wall for the swing; a tall one is."""
+    """With ``low_side_fraction`` a SIDE cell seen no higher than that is no wall for the swing; a tall one is."""
     left = Foothold(0.3, 0.5, 0.0, 0.0, "left")
     ahead = Foothold(0.7, 0.5, 0.0, 0.0, "left")
     for face_m, clear in ((0.08, True), (0.5, False)):
         hm = flat_map((1.0, 1.0))
         add_box(hm, 0.48, 0.0, 0.52, 1.0, face_m)
         hm.state[:, 24:26] = SIDE
-        low = TerrainConfig(unknown_swing_height_m=0.096, low_side_height_m=robot.step_over_height_m)
+        low = TerrainConfig(unknown_swing_fraction=0.8, low_side_fraction=1.0)
         assert swing_is_clear(hm, left, ahead, robot, low) == clear, face_m
-        assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig())  # by default SIDE is a wall
+        assert swing_is_clear(hm, left, ahead, robot, TerrainConfig()) == clear, face_m  # a run's settings
+        assert not swing_is_clear(hm, left, ahead, robot, TerrainConfig.strict_swing())  # SIDE is a wall
+        assert not swing_is_clear(hm, left, ahead, robot)  # the strict settings by default
+
+
+def test_heap_pops_in_key_order_and_grows() -> None:
+    from bipedsim.planning.kernels.heap import heap_new, heap_pop, heap_push, heap_reserve
+
+    rng = np.random.default_rng(3)
+    keys_in = rng.integers(0, 50, 300).astype(np.float64)  # many ties
+    keys, items = heap_new(4)
+    size = 0
+    for n, k in enumerate(keys_in):
+        keys, items = heap_reserve(keys, items, size, 1)
+        size = heap_push(keys, items, size, float(k), n)
+    assert keys.shape[0] >= 300
+    out = []
+    while size > 0:
+        top_key = float(keys[0])
+        item, size = heap_pop(keys, items, size)
+        assert keys_in[item] == top_key
+        out.append(item)
+    assert sorted(out) == list(range(300))
+    assert np.all(np.diff(keys_in[out]) >= 0)
+
+
+def test_configs_refuse_bad_values_with_options_errors() -> None:
+    from bipedsim.errors import OptionsError
+
+    for kwargs in ({"heuristic_weight": 0.9}, {"far_heuristic_weight": 0.5}, {"budget_s": 0.0},
+                   {"budget_expansions": 0}, {"window_m": -1.0}, {"heuristic": "dijkstra"}, {"check_every": 0},
+                   {"local_goal_tolerance_m": 0.0}, {"min_local_goal_distance_m": -0.1}):
+        with pytest.raises(OptionsError):
+            FootstepConfig(**kwargs)  # type: ignore[arg-type]
+    for kwargs in ({"yaw_bins": 0}, {"min_support_fraction": 1.5}, {"unknown_swing_fraction": -1.0}):
+        with pytest.raises(OptionsError):
+            TerrainConfig(**kwargs)  # type: ignore[arg-type]
+    for seconds, expansions in ((None, None), (1.0, 10), (0.0, None), (None, 0)):
+        with pytest.raises(OptionsError):
+            SearchBudget(seconds, expansions)
+    assert FootstepConfig().budget == SearchBudget.of_seconds(1.0)
+    assert FootstepConfig(budget_expansions=300).budget == SearchBudget.of_expansions(300)
+    assert SearchBudget.of_expansions(300).scaled(4.0) == SearchBudget.of_expansions(1200)
+    assert SearchBudget.of_seconds(0.5).scaled(4.0) == SearchBudget.of_seconds(2.0)
+
+
+def test_run_options_hold_the_footstep_config(tmp_path: object) -> None:
+    from pathlib import Path
+
+    from bipedsim.execution.options import RunOptions, load_options
+
+    assert isinstance(RunOptions().footsteps, FootstepConfig)
+    o = RunOptions().with_overrides({"footsteps.terrain.low_side_fraction": None, "footsteps.budget_expansions": 50})
+    assert o.footsteps.terrain.low_side_fraction is None and o.deterministic
+    assert o.footsteps.terrain.unknown_swing_fraction == TerrainConfig().unknown_swing_fraction
+    path = Path(str(tmp_path)) / "options.yaml"
+    path.write_text("footsteps:\n  window_m: 5.0\n  terrain:\n    yaw_bins: 8\n")
+    loaded = load_options(path)
+    assert loaded.footsteps.window_m == 5.0 and loaded.footsteps.terrain == TerrainConfig(yaw_bins=8)
+
+
+def test_the_run_terrain_settings_are_the_robot_derived_heights(robot: RobotSpec) -> None:
+    t = TerrainConfig()
+    assert t.unknown_swing_height_for(robot) == 0.8 * robot.step_over_height_m
+    assert t.low_side_height_for(robot) == robot.step_over_height_m
+    strict = TerrainConfig.strict_swing()
+    assert math.isinf(strict.unknown_swing_height_for(robot)) and strict.low_side_height_for(robot) is None
+
+
+def test_an_expansion_budget_never_reads_the_clock(robot: RobotSpec, terrain_truth: HeightMap) -> None:
+    """With an expansion budget the config's wall-clock budget (here far too small) caps nothing."""
+    planner = FootstepPlanner(robot, whole_map(budget_s=1e-9))
+    start = Stance.initial(1.0, 2.0, 0.0, robot.stance_width_m, terrain_truth)
+    goal = (15.8, 2.0)
+    timed = planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=1.0)
+    assert timed.expansions < 3000
+    plans = [planner.plan(terrain_truth, start, goal, EuclideanHeuristic(goal), heuristic_weight=1.0,
+                          budget=SearchBudget.of_expansions(3000)) for _ in range(2)]
+    assert plans[0].expansions == plans[1].expansions == 3000
+    assert plans[0].footholds == plans[1].footholds
+    assert plans[0].start_estimate_m == pytest.approx(14.8)
+
+
+def _walk(name: str, overrides: dict[str, object]) -> list[list[float | str]]:
+    from bipedsim.world.spec import load_world
+
+    from bipedsim.execution.executive import Executive
+    from bipedsim.execution.options import RunOptions
+
+    ex = Executive(load_world(name), RunOptions().with_overrides(overrides))
+    try:
+        return ex.run().footholds
+    finally:
+        ex.close()
+
+
+def test_a_deterministic_run_gives_the_same_footholds_on_a_loaded_machine() -> None:
+    """Deterministic by construction: two busy processes on the cores change no foothold of the run."""
+    import subprocess
+    import sys
+
+    overrides: dict[str, object] = {"seed": 1, "max_steps": 30, "footsteps.budget_expansions": 20000}
+    quiet = _walk("trap", overrides)
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        loaded = _walk("trap", overrides)
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
+    assert len(quiet) == 30
+    assert loaded == quiet

@@ -14,10 +14,10 @@ from bipedsim.errors import OptionsError
 from bipedsim.execution.dynamic import WorldUpdate
 from bipedsim.execution.executive import Executive
 from bipedsim.execution.intents import BlockEdge, Escalate, Fail, GoalReached, LookAround, Replan
-from bipedsim.execution.options import FootstepOptions, MonitorOptions, RunOptions
+from bipedsim.execution.options import MonitorOptions, RunOptions
 from bipedsim.execution.report import foot_midpoints_xy, polyline_length_m
 from bipedsim.execution.stages import FootstepSearchStage, MonitorStage
-from bipedsim.planning.footsteps import Foothold, FootstepPlan, PlanStatus, SearchBudget, Stance
+from bipedsim.planning.footsteps import Foothold, FootstepConfig, FootstepPlan, PlanStatus, SearchBudget, Stance
 from bipedsim.sensing.heightmap import SURFACE, HeightMap
 
 #: A 10 x 4 m floor, all sensed, with a cost-to-go falling towards +x (the subgoal at x = 9 m).
@@ -65,7 +65,7 @@ class RecordingPlanner:
 
 def stage(**options: Any) -> tuple[FootstepSearchStage, RecordingPlanner]:
     planner = RecordingPlanner()
-    return FootstepSearchStage(planner, FootstepOptions(**options)), planner  # type: ignore[arg-type]
+    return FootstepSearchStage(planner, FootstepConfig(**options)), planner  # type: ignore[arg-type]
 
 
 # ----- footstep search: the receding-horizon goal ------------------------------------------------------------
@@ -74,9 +74,9 @@ def test_near_subgoal_is_the_target_with_the_local_goal_tolerance() -> None:
     s, _ = stage(local_goal_tolerance_m=0.3)
     goal = s.search_goal((7.5, 2.0), SUBGOAL_XY, False, ramp(), sensed_floor())
     assert goal.target_xy == SUBGOAL_XY and not goal.local
-    assert goal.goal_tolerance_m == 0.3 and goal.heuristic_weight == FootstepOptions().heuristic_weight
+    assert goal.goal_tolerance_m == 0.3 and goal.heuristic_weight == FootstepConfig().heuristic_weight
     final = s.search_goal((7.5, 2.0), SUBGOAL_XY, True, ramp(), sensed_floor())
-    assert final.goal_tolerance_m == FootstepOptions().goal_tolerance_m
+    assert final.goal_tolerance_m == FootstepConfig().goal_tolerance_m
 
 
 def test_far_subgoal_gives_a_local_goal_a_horizon_down_the_descent() -> None:
@@ -85,7 +85,7 @@ def test_far_subgoal_gives_a_local_goal_a_horizon_down_the_descent() -> None:
     assert goal.local
     # steepest descent walks 2 m of cell steps (diagonal ones on this ramp): it ends 1.4-2.1 m further east
     assert goal.target_xy[0] - 1.0 > 1.4 and math.dist(goal.target_xy, (1.0, 2.0)) < 2.0 + 2 * CELL_M
-    assert goal.goal_tolerance_m == 0.35 and goal.heuristic_weight == FootstepOptions().heuristic_weight
+    assert goal.goal_tolerance_m == 0.35 and goal.heuristic_weight == FootstepConfig().heuristic_weight
 
 
 def test_a_local_goal_nearer_than_the_minimum_distance_is_not_used() -> None:
@@ -93,7 +93,7 @@ def test_a_local_goal_nearer_than_the_minimum_distance_is_not_used() -> None:
     s, _ = stage(horizon_m=2.0, min_local_goal_distance_m=2.5, far_heuristic_weight=1.7)
     goal = s.search_goal((1.0, 2.0), SUBGOAL_XY, False, ramp(), sensed_floor())
     assert not goal.local and goal.target_xy == SUBGOAL_XY
-    assert goal.heuristic_weight == 1.7 and goal.goal_tolerance_m == FootstepOptions().local_goal_tolerance_m
+    assert goal.heuristic_weight == 1.7 and goal.goal_tolerance_m == FootstepConfig().local_goal_tolerance_m
     # below it, the local goal is used
     s, _ = stage(horizon_m=2.0, min_local_goal_distance_m=1.5)
     assert s.search_goal((1.0, 2.0), SUBGOAL_XY, False, ramp(), sensed_floor()).local
@@ -104,7 +104,7 @@ def test_the_descent_stops_at_the_sensed_frontier() -> None:
     known.state[:, 14:] = 0  # unknown from x = 1.4 m: the local goal would be at the robot's feet
     s, _ = stage(horizon_m=2.0)
     goal = s.search_goal((1.0, 2.0), SUBGOAL_XY, False, ramp(), known)
-    assert not goal.local and goal.heuristic_weight == FootstepOptions().far_heuristic_weight
+    assert not goal.local and goal.heuristic_weight == FootstepConfig().far_heuristic_weight
 
 
 def test_the_search_gets_the_scaled_budget_the_goal_and_the_seed() -> None:
@@ -117,8 +117,8 @@ def test_the_search_gets_the_scaled_budget_the_goal_and_the_seed() -> None:
     (call,) = planner.calls
     assert call["budget"] == SearchBudget.of_expansions(80000) == result.budget
     assert call["goal_xy"] == result.goal.target_xy and result.goal.local
-    assert call["goal_tolerance_m"] == FootstepOptions().local_goal_tolerance_m
-    assert call["heuristic_weight"] == FootstepOptions().heuristic_weight
+    assert call["goal_tolerance_m"] == FootstepConfig().local_goal_tolerance_m
+    assert call["heuristic_weight"] == FootstepConfig().heuristic_weight
     assert call["seed"].footholds == previous.footholds[1:]
     s, planner = stage(budget_s=0.5)
     s(sensed_floor(), stance_at(1.0, 2.0), SUBGOAL_XY, False, grid, None, 4.0, None)
@@ -126,8 +126,8 @@ def test_the_search_gets_the_scaled_budget_the_goal_and_the_seed() -> None:
 
 
 def test_search_budget_is_seconds_or_expansions() -> None:
-    assert FootstepOptions().budget == SearchBudget.of_seconds(1.0)
-    assert FootstepOptions(budget_expansions=300).budget.scaled(2.5) == SearchBudget(expansions=750)
+    assert FootstepConfig().budget == SearchBudget.of_seconds(1.0)
+    assert FootstepConfig(budget_expansions=300).budget.scaled(2.5) == SearchBudget(expansions=750)
     with pytest.raises(OptionsError):
         SearchBudget(seconds=1.0, expansions=10)
     with pytest.raises(OptionsError):
@@ -138,11 +138,11 @@ def test_receding_horizon_distances_are_options() -> None:
     o = RunOptions().with_overrides({"footsteps.local_goal_tolerance_m": 0.3,
                                      "footsteps.min_local_goal_distance_m": 0.8})
     assert (o.footsteps.local_goal_tolerance_m, o.footsteps.min_local_goal_distance_m) == (0.3, 0.8)
-    assert (FootstepOptions().local_goal_tolerance_m, FootstepOptions().min_local_goal_distance_m) == (0.4, 0.6)
+    assert (FootstepConfig().local_goal_tolerance_m, FootstepConfig().min_local_goal_distance_m) == (0.4, 0.6)
     with pytest.raises(OptionsError, match="local_goal_tolerance_m"):
-        FootstepOptions(local_goal_tolerance_m=0.0)
+        FootstepConfig(local_goal_tolerance_m=0.0)
     with pytest.raises(OptionsError, match="min_local_goal_distance_m"):
-        FootstepOptions(min_local_goal_distance_m=-0.1)
+        FootstepConfig(min_local_goal_distance_m=-0.1)
 
 
 # ----- monitor -----------------------------------------------------------------------------------------------

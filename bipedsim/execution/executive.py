@@ -39,12 +39,11 @@ from bipedsim.execution.stages import (
     PerceptionStage,
     StepStage,
     SubgoalStage,
-    footstep_planner,
     subgoal_xy,
 )
 from bipedsim.execution.stance import initial_stance, stance_yaw_rad
 from bipedsim.planning.costtogo import CostToGoPlanner
-from bipedsim.planning.footsteps import FootstepPlan
+from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner
 from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
@@ -109,7 +108,7 @@ class Executive:
         self.sensor = RaycastSensor(self.client, o.sensor)
         self.routes = RoutePlanner(world, o.route)
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
-        self.footsteps = footstep_planner(self.robot, o.footsteps)
+        self.footsteps = FootstepPlanner(self.robot, o.footsteps)
         self.biped = KinematicBiped(self.client, self.robot)
         self.stages = Stages(
             perception=PerceptionStage(self.sensor, self.robot),

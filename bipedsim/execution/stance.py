@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from bipedsim.planning.footsteps import Foothold, Stance
+from bipedsim.planning.footsteps import Stance
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.rays import cast_rays
 from bipedsim.world import World
@@ -29,8 +29,5 @@ def ground_z_m(client: int, world: World, x_m: float, y_m: float) -> float:
 def initial_stance(client: int, world: World, robot: RobotSpec) -> Stance:
     """Both feet side by side at the world's start pose, on the scene's surface; the left foot swings first."""
     (x, y), yaw = world.start.position_xy, world.start.yaw_rad
-    half = robot.stance_width_m / 2
-    lx, ly = x - half * math.sin(yaw), y + half * math.cos(yaw)
-    rx, ry = x + half * math.sin(yaw), y - half * math.cos(yaw)
-    return Stance(left=Foothold(lx, ly, ground_z_m(client, world, lx, ly), yaw, "left"),
-                  right=Foothold(rx, ry, ground_z_m(client, world, rx, ry), yaw, "right"), swing="left")
+    return Stance.initial(float(x), float(y), yaw, robot.stance_width_m,
+                          lambda x_m, y_m: ground_z_m(client, world, x_m, y_m))

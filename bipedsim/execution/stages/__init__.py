@@ -7,7 +7,6 @@ from bipedsim.execution.stages.footstep_search import (
     FootstepSearchStage,
     SearchGoal,
     SearchResult,
-    footstep_planner,
 )
 from bipedsim.execution.stages.heuristic import HeuristicResult, HeuristicStage
 from bipedsim.execution.stages.monitor import MonitorResult, MonitorStage
@@ -17,6 +16,6 @@ from bipedsim.execution.stages.subgoal import SubgoalStage, subgoal_xy
 
 __all__ = [
     "FootstepSearchStage", "HeuristicResult", "HeuristicStage", "MonitorResult", "MonitorStage", "Perception",
-    "PerceptionStage", "SearchGoal", "SearchResult", "StepResult", "StepStage", "SubgoalStage", "footstep_planner",
+    "PerceptionStage", "SearchGoal", "SearchResult", "StepResult", "StepStage", "SubgoalStage",
     "stamp_soles", "subgoal_xy",
 ]

@@ -14,17 +14,14 @@ import math
 from dataclasses import dataclass
 
 from bipedsim.execution.local_goal import descend
-from bipedsim.execution.options import FootstepOptions as FootstepConfig
 from bipedsim.planning.footsteps import (
+    FootstepConfig,
     FootstepPlan,
     FootstepPlanner,
-    FootstepPlannerConfig,
     SearchBudget,
     Stance,
-    TerrainConfig,
 )
 from bipedsim.planning.heuristic import Heuristic, HeuristicGrid
-from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
 
 
@@ -102,17 +99,3 @@ class FootstepSearchStage:
                                  seed=seed)
         return SearchResult(plan, goal, budget)
 
-
-def footstep_planner(robot: RobotSpec, config: FootstepConfig) -> FootstepPlanner:
-    """The footstep planner for ``robot`` with the run's footstep settings.
-
-    Sampling gaps in the sensed map (mostly at height edges, which hole filling leaves alone) would otherwise
-    block every swing over an obstacle edge: in the swing corridor only, an unknown cell counts as a little below
-    the step-over height. Footholds still never stand on unknown cells. Likewise the front face of a low bar,
-    seen only from the side, is a low obstacle, not a wall.
-    """
-    planner_config = FootstepPlannerConfig(budget_s=config.budget_s, goal_tolerance_m=config.goal_tolerance_m,
-                                           heuristic_weight=config.heuristic_weight, window_m=config.window_m)
-    terrain = TerrainConfig(unknown_swing_height_m=0.8 * robot.step_over_height_m,
-                            low_side_height_m=robot.step_over_height_m)
-    return FootstepPlanner(robot, planner_config, terrain)

@@ -31,11 +31,11 @@ class HeuristicStage:
     Args:
         planner: the cost-to-go planner.
         kind: ``costtogo`` or ``euclidean``: the heuristic handed to the footstep search.
-        window_m: side of the footstep search window [m].
+        window_m: side of the footstep search window [m]; None: the search may use the whole map.
         world_size_xy: the world's extent [m] (the region is clipped to it).
     """
 
-    def __init__(self, planner: CostToGoPlanner, kind: str, window_m: float,
+    def __init__(self, planner: CostToGoPlanner, kind: str, window_m: float | None,
                  world_size_xy: tuple[float, float]) -> None:
         self.planner = planner
         self.kind = kind
@@ -45,9 +45,9 @@ class HeuristicStage:
     def region_xy(self, midpoint_xy: tuple[float, float],
                   subgoal_xy: tuple[float, float]) -> tuple[float, float, float, float]:
         """The world box ``(xmin, ymin, xmax, ymax)`` the cost-to-go is computed over [m]."""
-        m = self.window_m / 2 + REGION_MARGIN_M
-        (x, y), (gx, gy) = midpoint_xy, subgoal_xy
         sx, sy = self.world_size_xy
+        m = (self.window_m if self.window_m is not None else 2.0 * max(sx, sy)) / 2 + REGION_MARGIN_M
+        (x, y), (gx, gy) = midpoint_xy, subgoal_xy
         return (max(0.0, min(x, gx) - m), max(0.0, min(y, gy) - m), min(sx, max(x, gx) + m), min(sy, max(y, gy) + m))
 
     def __call__(self, heightmap: HeightMap, midpoint_xy: tuple[float, float],

@@ -34,7 +34,7 @@ class CostToGo(FramedRaster):
 
     def __post_init__(self) -> None:
         frame = self.terrain.frame
-        object.__setattr__(self, "_grid", HeuristicGrid(frame.origin_xy, frame.cell_size_m, self.values_m))
+        object.__setattr__(self, "_grid", HeuristicGrid(frame, self.values_m))
 
     @property
     def frame(self) -> GridFrame:
