@@ -16,11 +16,11 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 
 
 @dataclass(frozen=True)
-class HeuristicGrid:
+class HeuristicGrid(FramedRaster):
     """A cost-to-go grid in metres of walking.
 
     Attributes:
@@ -40,16 +40,6 @@ class HeuristicGrid:
         """The grid of ``values_m`` (ny, nx) with cell [0, 0]'s outer corner at ``origin_xy`` [m]."""
         return cls(GridFrame((float(origin_xy[0]), float(origin_xy[1])), float(cell_size_m),
                              (int(values_m.shape[0]), int(values_m.shape[1]))), values_m)
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """(2,) world position of the outer corner of cell [0, 0] [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Edge length of a cell [m]."""
-        return self.frame.cell_size_m
 
     def lookup(self, x_m: float, y_m: float) -> float:
         """Cost-to-go at a world position; ``inf`` outside the grid."""

@@ -42,7 +42,7 @@ import numpy as np
 from scipy import ndimage
 
 from bipedsim.errors import OptionsError
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.footsteps.types import Foothold
 from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
@@ -216,7 +216,7 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
 
 
 @dataclass
-class TerrainModel:
+class TerrainModel(FramedRaster):
     """One planning window's terrain arrays (see the module docstring).
 
     Attributes:
@@ -248,16 +248,6 @@ class TerrainModel:
     key: tuple[object, ...]
     support_tol_m: float = 0.0
     _arrays: WindowArrays | None = field(default=None, init=False, repr=False, compare=False)
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """World position of the window's cell [0, 0] outer corner [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Map cell size [m]."""
-        return self.frame.cell_size_m
 
     @property
     def arrays(self) -> WindowArrays:

@@ -27,7 +27,7 @@ import numpy as np
 from scipy import ndimage, sparse
 
 from bipedsim.errors import OptionsError
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.world import GraphSpec, Wall, World
 
 log = logging.getLogger(__name__)
@@ -71,7 +71,7 @@ class AutoGraphConfig:
 
 
 @dataclass(frozen=True, eq=False)
-class OccupancyRaster:
+class OccupancyRaster(FramedRaster):
     """A top-down occupancy raster of the floor plan.
 
     Attributes:
@@ -85,16 +85,6 @@ class OccupancyRaster:
     def __post_init__(self) -> None:
         if tuple(self.occupied.shape) != tuple(self.frame.shape):
             raise ValueError(f"occupancy raster of shape {self.occupied.shape} in a frame of shape {self.frame.shape}")
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """(2,) world position of the outer corner of cell [0, 0] [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Edge length of a cell [m]."""
-        return self.frame.cell_size_m
 
     @classmethod
     def from_walls(cls, walls: Sequence[Wall], size_xy: tuple[float, float], cell_size_m: float
