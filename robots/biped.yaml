@@ -3,13 +3,21 @@
 # RIGHT stance foot (x ahead, y to the left, yaw about +z); the right-foot swing is the mirror image.
 name: biped
 urdf: biped.urdf
+base_link: pelvis                     # the URDF's root link; its frame is the pelvis frame
+sensor_link: sensor                   # the raycasts start here (the head)
 foot: {length: 0.20, width: 0.10}     # sole rectangle, centred on the foothold
 stance_width: 0.18                    # nominal distance between the feet's centres
 max_step_up: 0.15                     # highest rise between consecutive footholds
 max_step_down: 0.15
 step_over_height: 0.12                # swing clearance: terrain swept by the swing foot must stay below this
 body_radius: 0.25                     # footprint of the body for the mid-tier planner
-legs: {hip_width: 0.18, thigh: 0.30, shin: 0.30, ankle_height: 0.05}
+legs:                                 # the revolute joints from hip to ankle, and the link at the sole centre
+  left:
+    joints: [left_hip_yaw, left_hip_roll, left_hip_pitch, left_knee, left_ankle_pitch, left_ankle_roll]
+    sole_link: left_sole
+  right:
+    joints: [right_hip_yaw, right_hip_roll, right_hip_pitch, right_knee, right_ankle_pitch, right_ankle_roll]
+    sole_link: right_sole
 footsteps:
   # On the planner's lattice (0.04 m, 16 yaw bins of 0.3927 rad) these values are exact for a straight stance.
   - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}    # close the feet

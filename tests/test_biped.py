@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Iterator
 
@@ -11,7 +10,6 @@ import pybullet as p
 import pytest
 
 from bipedsim.angles import wrap_angle
-from bipedsim.errors import RobotSpecError
 from bipedsim.pbclient import connect
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.footpose import FootPose, as_foot_pose
@@ -118,12 +116,6 @@ def test_urdf_matches_numpy_forward_kinematics(biped: KinematicBiped, robot: Rob
             pos, _ = leg_forward_kinematics(robot.legs, side, pelvis, rot_z(yaw), q)
             xyz, _ = biped.foot_pose_in_world(side)
             np.testing.assert_allclose(xyz, pos, atol=1e-6)
-
-
-def test_urdf_that_does_not_match_the_leg_geometry_is_refused(client: int, robot: RobotSpec) -> None:
-    wrong = dataclasses.replace(robot, legs=dataclasses.replace(robot.legs, thigh_m=0.35))
-    with pytest.raises(RobotSpecError, match="left_knee"):
-        KinematicBiped(client, wrong)
 
 
 # ------------------------------------------------------------------------------------------ standing

@@ -21,7 +21,8 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
     Returns:
         ``report`` (the report as a dict), ``violations`` (one line per executed foothold that is infeasible
         on the true map or whose swing does not clear the true terrain), ``foot_errors`` (the URDF's last foot
-        poses against the last footholds: ``[dxy_m, dz_m, dyaw_rad]`` per side).
+        poses against the last footholds: ``[dxy_m, dz_m, dyaw_rad]`` per side), ``max_foot_error`` (the
+        largest ``[distance_m, dyaw_rad]`` of a foot link from its foothold after any step, both feet).
     """
     from bipedsim.execution.executive import Executive
     from bipedsim.execution.options import RunOptions
@@ -36,6 +37,12 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
     feet = {f.side: f for f in (ex.stance.left, ex.stance.right)}
     truth: dict[str, Any] = {"map": None, "events": -1}
     violations: list[str] = []
+    worst = [0.0, 0.0]
+
+    def foot_error(ex: Executive, side: str, f: Foothold) -> tuple[float, float]:
+        xyz, foot_yaw = ex.biped.foot_pose_in_world(side)
+        dyaw = math.atan2(math.sin(foot_yaw - f.yaw_rad), math.cos(foot_yaw - f.yaw_rad))
+        return math.dist((float(xyz[0]), float(xyz[1]), float(xyz[2])), (f.x_m, f.y_m, f.z_m)), abs(dyaw)
 
     def check(ex: Executive, record: CycleRecord, _poses: list[BipedPose]) -> None:
         if record.executed is None:
@@ -50,6 +57,9 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
         if not swing_is_clear(truth["map"], feet[side], new, ex.robot):
             violations.append(f"step {record.step}: swing to {record.executed} does not clear the true terrain")
         feet[side] = new
+        for s, f in feet.items():
+            d, a = foot_error(ex, s, f)
+            worst[0], worst[1] = max(worst[0], d), max(worst[1], a)
 
     ex.observers.append(check)
     try:
@@ -61,7 +71,8 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
             foot_errors.append([math.hypot(xyz[0] - f.x_m, xyz[1] - f.y_m), abs(xyz[2] - f.z_m), abs(dyaw)])
     finally:
         ex.close()
-    return {"report": report.to_dict(), "violations": violations, "foot_errors": foot_errors}
+    return {"report": report.to_dict(), "violations": violations, "foot_errors": foot_errors,
+            "max_foot_error": worst}
 
 
 def run_many(names: list[str], workers: int) -> dict[str, dict[str, Any]]:

@@ -11,6 +11,7 @@ run comes back as intents (:mod:`bipedsim.execution.intents`) that :meth:`Execut
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -48,7 +49,7 @@ from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.sensing.raycast import RaycastSensor
+from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
 from bipedsim.world import World
 from bipedsim.world.scene import BuildingScene
 
@@ -68,6 +69,17 @@ class Stages:
     footstep_search: FootstepSearchStage
     step: StepStage
     monitor: MonitorStage
+
+
+def robot_sensor_config(config: SensorConfig, robot: RobotSpec, biped: KinematicBiped) -> SensorConfig:
+    """The sensor settings with the origin of the robot's sensor link (its nominal-stance height and offset).
+
+    A robot that names no ``sensor_link`` keeps ``config``'s ``height_m`` and ``forward_m``.
+    """
+    if robot.sensor_link is None:
+        return config
+    forward_m, height_m = biped.sensor_offset_in_stance()
+    return dataclasses.replace(config, forward_m=forward_m, height_m=height_m)
 
 
 class Executive:
@@ -105,11 +117,11 @@ class Executive:
         self.client = self.scene.client
         self.rng = np.random.default_rng(o.seed)
         self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
-        self.sensor = RaycastSensor(self.client, o.sensor)
+        self.biped = KinematicBiped(self.client, self.robot)
+        self.sensor = RaycastSensor(self.client, robot_sensor_config(o.sensor, self.robot, self.biped))
         self.routes = RoutePlanner(world, o.route)
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
         self.footsteps = FootstepPlanner(self.robot, o.footsteps)
-        self.biped = KinematicBiped(self.client, self.robot)
         self.stages = Stages(
             perception=PerceptionStage(self.sensor, self.robot),
             subgoal=SubgoalStage(o.subgoal, o.sensor.range_m),

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import logging
 import math
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,7 +26,8 @@ import pybullet as p
 from bipedsim.angles import wrap_angle
 from bipedsim.errors import RobotSpecError
 from bipedsim.robot.footpose import FootPose, as_foot_pose
-from bipedsim.robot.leg_ik import LEG_JOINTS, SIDES, leg_inverse_kinematics, rot_z
+from bipedsim.robot.leg_ik import SIDES, leg_inverse_kinematics, rot_z
+from bipedsim.robot.numeric_ik import solve_leg_ik
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.robot.swing import (
     PelvisConfig,
@@ -91,6 +93,9 @@ class KinematicBiped:
         body_id: the robot's PyBullet body id (set on construction).
         footholds: where the feet are planned to stand after the last ``set_stance`` / ``step_poses``.
         last_lift_m: the swing lift of the latest ``step_poses`` [m] (None before the first step).
+        joint_limits_rad: revolute joint name -> (lower, upper) [rad].
+        ik_solves, ik_time_s: numerical leg IK solves so far and the time they took [s] (0 with the closed
+            form).
     """
 
     client: int
@@ -104,6 +109,11 @@ class KinematicBiped:
     _joint_index: dict[str, int] = field(init=False, default_factory=dict)
     _link_index: dict[str, int] = field(init=False, default_factory=dict)
     joint_limits_rad: dict[str, tuple[float, float]] = field(init=False, default_factory=dict)
+    ik_solves: int = field(init=False, default=0)
+    ik_time_s: float = field(init=False, default=0.0)
+    _q_warm: dict[str, np.ndarray] = field(init=False, default_factory=dict)
+    _base_inertial_xyz: np.ndarray = field(init=False, default_factory=lambda: np.zeros(3))
+    _base_inertial_quat: tuple[float, ...] = field(init=False, default=(0.0, 0.0, 0.0, 1.0))
 
     def __post_init__(self) -> None:
         path = self.robot.urdf_path
@@ -118,27 +128,17 @@ class KinematicBiped:
             if kind == p.JOINT_REVOLUTE:
                 self._joint_index[name] = j
                 self.joint_limits_rad[name] = (float(info[8]), float(info[9]))
-        self._check_geometry()
-
-    def _check_geometry(self) -> None:
-        """The URDF's leg offsets must match the robot description's leg geometry (1 mm)."""
-        g = self.robot.legs
-        expected = {"left_hip_yaw": (0.0, g.hip_width_m / 2, 0.0), "left_knee": (0.0, 0.0, -g.thigh_m),
-                    "left_ankle_pitch": (0.0, 0.0, -g.shin_m), "left_sole_fixed": (0.0, 0.0, -g.ankle_height_m),
-                    "right_hip_yaw": (0.0, -g.hip_width_m / 2, 0.0)}
-        names = {p.getJointInfo(self.body_id, j, physicsClientId=self.client)[1].decode(): j
-                 for j in range(p.getNumJoints(self.body_id, physicsClientId=self.client))}
-        for name, xyz in expected.items():
-            if name not in names:
-                raise RobotSpecError(str(self.robot.urdf_path), name, "joint missing from the URDF")
-            got = p.getJointInfo(self.body_id, names[name], physicsClientId=self.client)[14]
-            if np.max(np.abs(np.asarray(got) - np.asarray(xyz))) > 1e-3:
-                raise RobotSpecError(str(self.robot.urdf_path), name,
-                                     f"joint offset {tuple(got)} does not match the leg geometry {xyz}")
-        for side in SIDES:
-            for j in LEG_JOINTS:
-                if f"{side}_{j}" not in self._joint_index:
-                    raise RobotSpecError(str(self.robot.urdf_path), f"{side}_{j}", "joint missing from the URDF")
+        for side, chain in self.robot.chains.items():
+            missing = [n for n in chain.joint_names if n not in self._joint_index]
+            if missing:
+                raise RobotSpecError(str(self.robot.urdf_path), missing[0], "joint missing from the URDF")
+            self._q_warm[side] = np.array([self.robot.home_rad.get(n, 0.0) for n in chain.joint_names])
+        # the robot is invisible to the raycast sensor (and to every other ray): no collision group
+        for link in range(-1, p.getNumJoints(self.body_id, physicsClientId=self.client)):
+            p.setCollisionFilterGroupMask(self.body_id, link, 0, 0, physicsClientId=self.client)
+        dyn = p.getDynamicsInfo(self.body_id, -1, physicsClientId=self.client)
+        self._base_inertial_xyz = np.asarray(dyn[3], dtype=np.float64)
+        self._base_inertial_quat = tuple(float(v) for v in dyn[4])
 
     # ----------------------------------------------------------------------------------------- poses
 
@@ -146,16 +146,30 @@ class KinematicBiped:
               phase: float = 1.0) -> BipedPose:
         """Whole-robot pose for a pelvis pose and two sole poses (leg IK, arm swing)."""
         r_pelvis = rot_z(yaw_pelvis_rad)
-        angles: dict[str, float] = {}
+        angles: dict[str, float] = dict(self.robot.home_rad)
         reachable = True
         x_in_pelvis = {}
         for side in SIDES:
             foot = feet[side]
-            res = leg_inverse_kinematics(self.robot.legs, side, position_pelvis_in_world, r_pelvis,
-                                         foot.position_in_world, rot_z(foot.yaw_rad))
-            reachable &= res.reachable
-            for name, q in zip(LEG_JOINTS, res.angles_rad, strict=True):
-                angles[f"{side}_{name}"] = float(q)
+            chain = self.robot.chains[side]
+            if self.robot.closed_form:
+                res = leg_inverse_kinematics(self.robot.legs, side, position_pelvis_in_world, r_pelvis,
+                                             foot.position_in_world, rot_z(foot.yaw_rad))
+                reachable &= res.reachable
+                q = res.angles_rad
+            else:
+                target = np.eye(4)
+                target[:3, :3] = r_pelvis.T @ rot_z(foot.yaw_rad)
+                target[:3, 3] = r_pelvis.T @ (foot.position_in_world - position_pelvis_in_world)
+                t0 = time.perf_counter()
+                num = solve_leg_ik(chain, target, self._q_warm[side])
+                self.ik_time_s += time.perf_counter() - t0
+                self.ik_solves += 1
+                reachable &= num.reachable
+                q = num.angles_rad
+                self._q_warm[side] = q
+            for name, qi in zip(chain.joint_names, q, strict=True):
+                angles[name] = float(qi)
             x_in_pelvis[side] = float((r_pelvis.T @ (foot.position_in_world - position_pelvis_in_world))[0])
         swing = self.arm_swing_rad_per_m * (x_in_pelvis["left"] - x_in_pelvis["right"])
         for side, sign in (("left", 1.0), ("right", -1.0)):
@@ -252,8 +266,14 @@ class KinematicBiped:
 
     def apply(self, pose: BipedPose) -> None:
         """Set the URDF to ``pose`` (base pose and joint angles); rays and cameras see it at once."""
-        p.resetBasePositionAndOrientation(self.body_id, pose.position_pelvis_in_world.tolist(),
-                                          _quat_yaw(pose.yaw_pelvis_rad), physicsClientId=self.client)
+        # PyBullet places the base link's inertial frame: shift the pelvis frame's pose onto it
+        quat = _quat_yaw(pose.yaw_pelvis_rad)
+        position = pose.position_pelvis_in_world
+        if np.any(self._base_inertial_xyz != 0.0):
+            position = position + rot_z(pose.yaw_pelvis_rad) @ self._base_inertial_xyz
+        if self._base_inertial_quat != (0.0, 0.0, 0.0, 1.0):
+            quat = p.multiplyTransforms((0, 0, 0), quat, (0, 0, 0), self._base_inertial_quat)[1]
+        p.resetBasePositionAndOrientation(self.body_id, position.tolist(), quat, physicsClientId=self.client)
         angles = pose.joint_angles_rad
         if angles:  # one call for all joints (a GUI client pays a round trip per call)
             p.resetJointStatesMultiDof(self.body_id, [self._joint_index[n] for n in angles],
@@ -270,21 +290,41 @@ class KinematicBiped:
                             physicsClientId=self.client)
         return np.asarray(st[4], dtype=np.float64), np.asarray(st[5], dtype=np.float64)
 
+    def sole_frame_in_world(self, side: str) -> tuple[np.ndarray, np.ndarray]:
+        """``(position (3,), rotation (3, 3))`` of a foot's sole frame, from PyBullet's forward kinematics."""
+        chain = self.robot.chains[side]
+        xyz, quat = self.link_pose_in_world(chain.foot_link)
+        rot = np.asarray(p.getMatrixFromQuaternion(quat.tolist()), dtype=np.float64).reshape(3, 3)
+        return xyz + rot @ chain.sole_in_last[:3, 3], rot @ chain.sole_in_last[:3, :3]
+
     def foot_pose_in_world(self, side: str) -> tuple[np.ndarray, float]:
-        """Sole centre ``(xyz (3,), yaw_rad)`` of a foot, read from the URDF's ``<side>_sole`` link."""
-        xyz, quat = self.link_pose_in_world(f"{side}_sole")
-        return xyz, _yaw_of(quat)
+        """Sole centre ``(xyz (3,), yaw_rad)`` of a foot (the description's sole frame)."""
+        xyz, rot = self.sole_frame_in_world(side)
+        return xyz, math.atan2(rot[1, 0], rot[0, 0])
 
     def foot_tilt_rad(self, side: str) -> float:
         """Angle between the sole's normal and +z [rad] (0 for a flat foot)."""
-        _, quat = self.link_pose_in_world(f"{side}_sole")
-        m = np.asarray(p.getMatrixFromQuaternion(quat.tolist()), dtype=np.float64).reshape(3, 3)
-        return float(np.arccos(np.clip(m[2, 2], -1.0, 1.0)))
+        _, rot = self.sole_frame_in_world(side)
+        return float(np.arccos(np.clip(rot[2, 2], -1.0, 1.0)))
 
     def sensor_pose_in_world(self) -> tuple[np.ndarray, float]:
-        """Position ``(3,)`` [m] and yaw [rad] of the head's ``sensor`` link."""
-        xyz, quat = self.link_pose_in_world("sensor")
+        """Position ``(3,)`` [m] and yaw [rad] of the description's sensor link (``sensor`` when none is named)."""
+        xyz, quat = self.link_pose_in_world(self.robot.sensor_link or "sensor")
         return xyz, _yaw_of(quat)
+
+    def sensor_offset_in_stance(self) -> tuple[float, float]:
+        """``(forward_m, height_m)`` of the sensor link over the feet's midpoint in the nominal stance.
+
+        The robot stands on a level floor at its nominal stance width, yaw 0; its pose is restored afterwards.
+        Rounded to 1 micrometre.
+        """
+        saved = dict(self.footholds)
+        w = self.robot.stance_width_m / 2
+        self.apply(self.stance_pose((0.0, w, 0.0, 0.0), (0.0, -w, 0.0, 0.0)))
+        xyz, _ = self.sensor_pose_in_world()
+        if len(saved) == 2:
+            self.set_stance(saved["left"], saved["right"])
+        return round(float(xyz[0]), 6), round(float(xyz[2]), 6)
 
     def remove(self) -> None:
         """Remove the robot's body from the client."""

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bipedsim.robot.spec import LegGeometry
+from bipedsim.robot.spec_types import LegGeometry
 
 #: Leg joint names, in the order of the angle arrays (prefix ``left_`` / ``right_`` in the URDF).
 LEG_JOINTS = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
@@ -49,7 +49,18 @@ def side_sign(side: str) -> float:
 
 def position_hip_in_pelvis(leg: LegGeometry, side: str) -> np.ndarray:
     """(3,) hip joint position in the pelvis frame [m]."""
+    if leg.hip_in_pelvis_m is not None:
+        x, y, z = leg.hip_in_pelvis_m
+        return np.array([x, side_sign(side) * y, z])
     return np.array([0.0, side_sign(side) * leg.hip_width_m / 2, 0.0])
+
+
+def position_ankle_in_sole(leg: LegGeometry, side: str) -> np.ndarray:
+    """(3,) ankle joint position in the sole frame [m]."""
+    if leg.ankle_in_sole_m is not None:
+        x, y, z = leg.ankle_in_sole_m
+        return np.array([x, side_sign(side) * y, z])
+    return np.array([0.0, 0.0, leg.ankle_height_m])
 
 
 @dataclass(frozen=True)

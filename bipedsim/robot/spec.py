@@ -2,45 +2,21 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from bipedsim.errors import RobotSpecError
+from bipedsim.robot.leg_chain import LegChain
+from bipedsim.robot.spec_types import Footstep, LegGeometry
+from bipedsim.robot.urdf_legs import build_legs
+from bipedsim.robot.urdf_model import UrdfError, load_urdf
 from bipedsim.specio import SpecReader, join
 
-TOP_KEYS = ("name", "urdf", "foot", "stance_width", "max_step_up", "max_step_down", "step_over_height",
-            "body_radius", "legs", "footsteps")
+__all__ = ["Footstep", "LegGeometry", "RobotSpec", "load_robot", "parse_robot"]
 
-
-@dataclass(frozen=True)
-class Footstep:
-    """One transition of the footstep set: where the LEFT swing foot lands relative to the RIGHT stance foot.
-
-    Attributes:
-        dx_m: ahead of the stance foot, along its yaw [m].
-        dy_m: to the left of the stance foot [m] (positive; the right-foot swing mirrors it).
-        dyaw_rad: yaw of the new foot relative to the stance foot [rad].
-        cost: the transition's own cost (in metres of walking, comparable with the cost-to-go).
-    """
-
-    dx_m: float
-    dy_m: float
-    dyaw_rad: float
-    cost: float
-
-    def mirrored(self) -> Footstep:
-        """The same transition for a right-foot swing relative to a left stance foot."""
-        return Footstep(self.dx_m, -self.dy_m, -self.dyaw_rad, self.cost)
-
-
-@dataclass(frozen=True)
-class LegGeometry:
-    """Leg dimensions of the URDF biped [m]: hip spacing, thigh and shin lengths, ankle joint above the sole."""
-
-    hip_width_m: float = 0.18
-    thigh_m: float = 0.30
-    shin_m: float = 0.30
-    ankle_height_m: float = 0.05
+TOP_KEYS = ("name", "urdf", "base_link", "sensor_link", "foot", "stance_width", "max_step_up", "max_step_down",
+            "step_over_height", "body_radius", "legs", "home", "ik", "footsteps")
+IK_CHOICES = ("auto", "numerical")
 
 
 @dataclass(frozen=True)
@@ -55,8 +31,14 @@ class RobotSpec:
         max_step_up_m, max_step_down_m: largest height change between consecutive footholds [m].
         step_over_height_m: swing clearance: swept terrain must stay below this above the feet [m].
         body_radius_m: body footprint radius for the mid tier [m].
-        legs: leg geometry for the kinematic biped.
+        legs: leg geometry (measured from the URDF) for the pelvis planner and the closed-form IK.
         footsteps: the transition set (left-foot swing relative to the right stance foot).
+        source: the YAML file it was read from.
+        base_link: the URDF's root link (the pelvis); its frame is the pelvis frame.
+        sensor_link: the link the raycast sensor sits on (None: the sensor settings' height and offset).
+        chains: ``"left"``/``"right"`` -> the leg's chain from the hip to the sole frame.
+        home_rad: joint name -> angle of the home posture [rad] (joints not named stay at 0).
+        closed_form: True when the closed-form leg IK applies; else the numerical IK is used.
     """
 
     name: str
@@ -71,6 +53,11 @@ class RobotSpec:
     legs: LegGeometry
     footsteps: tuple[Footstep, ...]
     source: Path | None = None
+    base_link: str = "pelvis"
+    sensor_link: str | None = None
+    chains: dict[str, LegChain] = field(default_factory=dict, compare=False)
+    home_rad: dict[str, float] = field(default_factory=dict)
+    closed_form: bool = True
 
     @property
     def max_step_length_m(self) -> float:
@@ -91,14 +78,39 @@ def load_robot(path: str | Path = "biped") -> RobotSpec:
 
 
 def parse_robot(r: SpecReader) -> RobotSpec:
+    """Validate a parsed robot YAML document, its URDF included (see ``docs/manual/robots.md``)."""
     d = r.mapping(r.data, "", TOP_KEYS)
     urdf = r.resolve_path(r.require(d, "urdf"), "urdf")
+    if not urdf.is_file():
+        r.fail("urdf", f"URDF file not found: {urdf}")
+    try:
+        model = load_urdf(urdf)
+    except UrdfError as exc:
+        r.fail("urdf", str(exc))
+    base = r.string(d.get("base_link", model.root), "base_link")
+    if base not in model.links:
+        r.fail("base_link", f"link {base!r} is not in the URDF {urdf.name}")
+    if base != model.root:
+        r.fail("base_link", f"{base!r} must be the URDF's root link ({model.root!r})")
+    sensor = None
+    if "sensor_link" in d:
+        sensor = r.string(d["sensor_link"], "sensor_link")
+        if sensor not in model.links:
+            r.fail("sensor_link", f"link {sensor!r} is not in the URDF {urdf.name}")
     foot = r.mapping(r.require(d, "foot"), "foot", ("length", "width"))
-    legs_d = r.mapping(d.get("legs", {}) or {}, "legs", ("hip_width", "thigh", "shin", "ankle_height"))
-    defaults = LegGeometry()
-    legs = LegGeometry(
-        *(r.number(legs_d.get(k, getattr(defaults, f"{k}_m")), join("legs", k), positive=True)
-          for k in ("hip_width", "thigh", "shin", "ankle_height")))
+    foot_l = r.number(r.require(foot, "length", "foot"), "foot.length", positive=True)
+    foot_w = r.number(r.require(foot, "width", "foot"), "foot.width", positive=True)
+    home_d = r.mapping(d.get("home", {}) or {}, "home")
+    home: dict[str, float] = {}
+    for name, value in home_d.items():
+        key = join("home", str(name))
+        if name not in model.joints or model.joints[name].kind not in ("revolute", "continuous"):
+            r.fail(key, f"{name!r} is not a revolute joint of the URDF {urdf.name}")
+        j = model.joints[name]
+        home[str(name)] = r.number(value, key, minimum=j.lower_rad, maximum=j.upper_rad)
+    ik = r.string(d.get("ik", "auto"), "ik", IK_CHOICES)
+    legs = build_legs(r, model, base, r.mapping(r.require(d, "legs"), "legs", ("left", "right")), home,
+                      foot_l, foot_w, ik == "numerical")
     steps = []
     for i, s in enumerate(r.sequence(r.require(d, "footsteps"), "footsteps")):
         k = join("footsteps", i)
@@ -109,7 +121,6 @@ def parse_robot(r: SpecReader) -> RobotSpec:
                               r.number(r.require(m, "cost", k), join(k, "cost"), positive=True)))
     if not steps:
         r.fail("footsteps", "needs at least one transition")
-    foot_w = r.number(r.require(foot, "width", "foot"), "foot.width", positive=True)
     for i, s in enumerate(steps):
         if s.dy_m < foot_w:
             r.fail(join(join("footsteps", i), "dy"), f"{s.dy_m:g} m puts the feet on top of each other "
@@ -117,14 +128,19 @@ def parse_robot(r: SpecReader) -> RobotSpec:
     return RobotSpec(
         name=r.string(d.get("name", r.path.stem), "name"),
         urdf_path=urdf,
-        foot_length_m=r.number(r.require(foot, "length", "foot"), "foot.length", positive=True),
+        foot_length_m=foot_l,
         foot_width_m=foot_w,
         stance_width_m=r.number(r.require(d, "stance_width"), "stance_width", positive=True),
         max_step_up_m=r.number(r.require(d, "max_step_up"), "max_step_up", nonneg=True),
         max_step_down_m=r.number(r.require(d, "max_step_down"), "max_step_down", nonneg=True),
         step_over_height_m=r.number(r.require(d, "step_over_height"), "step_over_height", positive=True),
         body_radius_m=r.number(d.get("body_radius", 0.25), "body_radius", positive=True),
-        legs=legs,
+        legs=legs.geometry,
         footsteps=tuple(steps),
         source=r.path,
+        base_link=base,
+        sensor_link=sensor,
+        chains=legs.chains,
+        home_rad=home,
+        closed_form=legs.closed_form,
     )

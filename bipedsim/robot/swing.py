@@ -22,8 +22,8 @@ import numpy as np
 
 from bipedsim.angles import wrap_angle
 from bipedsim.robot.footpose import FootPose
-from bipedsim.robot.leg_ik import position_hip_in_pelvis
-from bipedsim.robot.spec import LegGeometry
+from bipedsim.robot.leg_ik import position_ankle_in_sole, position_hip_in_pelvis
+from bipedsim.robot.spec_types import LegGeometry
 from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
 
 log = logging.getLogger(__name__)
@@ -253,19 +253,49 @@ def max_hip_height(hip_xy: np.ndarray, ankle_xyz: np.ndarray, reach_m: float) ->
 
 
 def _hips_xy(leg: LegGeometry, side: str, pelvis_xy: np.ndarray, yaw: np.ndarray) -> np.ndarray:
-    off = position_hip_in_pelvis(leg, side)[1]
-    return np.column_stack([pelvis_xy[:, 0] - np.sin(yaw) * off, pelvis_xy[:, 1] + np.cos(yaw) * off])
+    hx, hy, _ = position_hip_in_pelvis(leg, side)
+    return np.column_stack([pelvis_xy[:, 0] + np.cos(yaw) * hx - np.sin(yaw) * hy,
+                            pelvis_xy[:, 1] + np.sin(yaw) * hx + np.cos(yaw) * hy])
+
+
+def _ankles(leg: LegGeometry, side: str, sole_xyz: np.ndarray, sole_yaw: np.ndarray) -> np.ndarray:
+    """Ankle joints (n, 3) of soles at (n, 3) with yaws (n,) (flat feet)."""
+    ax, ay, az = position_ankle_in_sole(leg, side)
+    out = np.array(sole_xyz, dtype=np.float64, copy=True)
+    if ax != 0.0 or ay != 0.0:
+        c, s = np.cos(sole_yaw), np.sin(sole_yaw)
+        out[:, 0] += c * ax - s * ay
+        out[:, 1] += s * ax + c * ay
+    out[:, 2] += az
+    return out
 
 
 def _pelvis_height(leg: LegGeometry, cfg: PelvisConfig, pelvis_xy: np.ndarray, yaw: np.ndarray,
-                   z_nominal: np.ndarray, feet: dict[str, np.ndarray]) -> np.ndarray:
-    """Nominal heights (n,) lowered so that no leg with a sole at ``feet[side]`` (n, 3) is over-stretched."""
-    reach = cfg.reach_fraction * (leg.thigh_m + leg.shin_m)
+                   z_nominal: np.ndarray, feet: dict[str, tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    """Nominal heights (n,) lowered so that no leg with a sole at ``feet[side]`` = (xyz (n, 3), yaw (n,)) is
+    over-stretched."""
+    reach = cfg.reach_fraction * leg.reach
     z = np.asarray(z_nominal, dtype=np.float64).copy()
-    for side, sole in feet.items():
-        ankle = sole + np.array([0.0, 0.0, leg.ankle_height_m])
-        z = np.minimum(z, max_hip_height(_hips_xy(leg, side, pelvis_xy, yaw), ankle, reach))
+    for side, (sole, sole_yaw) in feet.items():
+        ankle = _ankles(leg, side, sole, sole_yaw)
+        hip_z_in_pelvis = position_hip_in_pelvis(leg, side)[2]
+        z = np.minimum(z, max_hip_height(_hips_xy(leg, side, pelvis_xy, yaw), ankle, reach) - hip_z_in_pelvis)
     return z
+
+
+def nominal_pelvis_z_m(leg: LegGeometry, cfg: PelvisConfig, left_z_m: float, right_z_m: float) -> float:
+    """Pelvis frame height when standing at the nominal posture on soles at heights ``left_z_m``, ``right_z_m``.
+
+    The closed-form leg stands over the mean sole height; a leg with a home posture (``hip_above_ankle_m``)
+    stands over the higher sole, so that the leg on the higher foothold is not folded beyond its ankle's
+    range (the lower leg is then stretched, within ``reach_fraction``, by the reach limit).
+    """
+    if leg.hip_above_ankle_m is None:
+        base, hip_above = (left_z_m + right_z_m) / 2, cfg.hip_above_ankle_m
+    else:
+        base, hip_above = max(left_z_m, right_z_m), leg.hip_above_ankle_m
+    ankle_z = float(position_ankle_in_sole(leg, "left")[2])
+    return base + ankle_z + hip_above - float(position_hip_in_pelvis(leg, "left")[2])
 
 
 def standing_pelvis(left: FootPose, right: FootPose, leg: LegGeometry, cfg: PelvisConfig = PelvisConfig()
@@ -277,10 +307,11 @@ def standing_pelvis(left: FootPose, right: FootPose, leg: LegGeometry, cfg: Pelv
     """
     yaw = left.yaw_rad + 0.5 * float(wrap_angle(right.yaw_rad - left.yaw_rad))
     xy = np.array([[(left.x_m + right.x_m) / 2, (left.y_m + right.y_m) / 2]])
-    z_nom = np.array([(left.z_m + right.z_m) / 2 + leg.ankle_height_m + cfg.hip_above_ankle_m])
+    z_nom = np.array([nominal_pelvis_z_m(leg, cfg, left.z_m, right.z_m)])
     yaws = np.array([yaw])
-    z = _pelvis_height(leg, cfg, xy, yaws, z_nom, {"left": left.position_in_world[None, :],
-                                                   "right": right.position_in_world[None, :]})
+    z = _pelvis_height(leg, cfg, xy, yaws, z_nom,
+                       {"left": (left.position_in_world[None, :], np.array([left.yaw_rad])),
+                        "right": (right.position_in_world[None, :], np.array([right.yaw_rad]))})
     return np.array([xy[0, 0], xy[0, 1], z[0]]), float(wrap_angle(yaw))
 
 
@@ -306,7 +337,8 @@ def pelvis_trajectory(stance: FootPose, stance_side: str, swing_from: FootPose, 
     xy = base + sway[:, None] * (np.array([stance.x_m, stance.y_m])[None, :] - base)
     yaw = yaw0 + g * float(wrap_angle(yaw1 - yaw0))
     z_nom = p0[2] + g * (p1[2] - p0[2])
-    z = _pelvis_height(leg, cfg, xy, yaw, z_nom, {stance_side: np.repeat(stance.position_in_world[None, :],
-                                                                          len(s), axis=0),
-                                                  swing_side: swing.position_sole_in_world})
+    z = _pelvis_height(leg, cfg, xy, yaw, z_nom,
+                       {stance_side: (np.repeat(stance.position_in_world[None, :], len(s), axis=0),
+                                      np.full(len(s), stance.yaw_rad)),
+                        swing_side: (swing.position_sole_in_world, swing.yaw_rad)})
     return np.column_stack([xy, z]), np.asarray(wrap_angle(yaw), dtype=np.float64)

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 
-from bipedsim.execution.intents import Fail, Intent
+from bipedsim.execution.intents import Escalate, Fail, Intent
 from bipedsim.planning.footsteps import Foothold, FootstepPlan, PlanStatus, Stance
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.sensing.heightmap import HeightMap
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -19,7 +22,9 @@ class StepResult:
         executed: the foothold stepped to, or None.
         poses: the biped poses of the step, ``frames_per_step`` of them (empty without a step).
         swing_lift_m: the swing foot's lift [m] (None without a step).
-        intents: ``Fail("start_invalid")`` when the very first plan says the start stance is invalid.
+        intents: ``Fail("start_invalid")`` when the very first plan says the start stance is invalid;
+            ``Escalate``/``Fail("kinematically_infeasible")`` when a leg cannot reach its sole target during
+            the step (within 1 cm and 2 degrees); the stance is then left as it was.
     """
 
     stance: Stance
@@ -52,4 +57,13 @@ class StepStage:
         swing_from = stance.left if executed.side == "left" else stance.right
         poses = self.biped.step_poses(stance_foot, swing_from, executed, heightmap, self.frames_per_step)
         self.biped.apply(poses[-1])
+        if not all(pose.reachable for pose in poses):
+            # the legs cannot put the feet where the plan says: never walk on silently with a wrong pose
+            bad = next(i for i, pose in enumerate(poses) if not pose.reachable)
+            log.warning("step to %s is kinematically infeasible (pose %d of %d)", executed, bad + 1, len(poses))
+            data = {"foothold": [round(float(v), 4) for v in (executed.x_m, executed.y_m, executed.z_m,
+                                                               executed.yaw_rad)],
+                    "side": executed.side, "phase": round(poses[bad].phase, 4)}
+            return StepResult(stance, intents=(Escalate("kinematically_infeasible", data),
+                                               Fail("kinematically_infeasible")))
         return StepResult(stance.after(executed), executed, poses, self.biped.last_lift_m)
