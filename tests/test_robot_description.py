@@ -114,3 +114,20 @@ def test_numeric_ik_reports_an_unreachable_target() -> None:
     target[2, 3] -= 0.3  # 30 cm below the stretched leg
     res = solve_leg_ik(chain, target, np.zeros(chain.n))
     assert not res.reachable and res.position_error_m > 0.1
+
+
+def test_robot_check_passes_the_bundled_robots_and_names_an_unreachable_step(tmp_path: Path) -> None:
+    from bipedsim.cli import main
+
+    assert main(["robot", "check", "biped", "--out", str(tmp_path / "b")]) == 0
+    assert (tmp_path / "b" / "robot.png").is_file() and (tmp_path / "b" / "footsteps.png").is_file()
+    path = _copy_biped(tmp_path, yaml_edit=("  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}",
+                                            "  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}\n"
+                                            "  - {dx: 0.90, dy: 0.20, dyaw: 0.0, cost: 0.90}"))
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["robot", "check", str(path), "--out", str(tmp_path / "x")]) == 1
+    assert "unreachable: footsteps[1] (dx 0.9" in out.getvalue()

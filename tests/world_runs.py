@@ -82,3 +82,12 @@ def run_many(names: list[str], workers: int) -> dict[str, dict[str, Any]]:
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
         futures = {name: pool.submit(run_checked, name) for name in names}
         return {name: f.result() for name, f in futures.items()}
+
+
+def run_jobs(jobs: dict[str, tuple[str, dict[str, Any]]], workers: int) -> dict[str, dict[str, Any]]:
+    """:func:`run_checked` for every ``key -> (world, overrides)``, ``workers`` processes at a time."""
+    if workers <= 1:
+        return {key: run_checked(name, o) for key, (name, o) in jobs.items()}
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        futures = {key: pool.submit(run_checked, name, o) for key, (name, o) in jobs.items()}
+        return {key: f.result() for key, f in futures.items()}

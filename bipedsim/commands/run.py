@@ -22,6 +22,8 @@ log = logging.getLogger(__name__)
 def add_run_options(p: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``bench``: the settings of one run."""
     p.add_argument("--seed", type=int, default=None, help="seed for sensor noise and every random choice")
+    p.add_argument("--robot", default=None, metavar="NAME|FILE",
+                   help="robot description YAML or bundled name (biped, g1; default biped)")
     p.add_argument("--config", default=None, metavar="FILE", help="YAML file of run options (see README)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one option, e.g. --set sensor.range_m=2 (repeatable; VALUE is YAML)")
@@ -67,7 +69,7 @@ def options_from_args(args: argparse.Namespace) -> Any:
             overrides[key.strip()] = yaml.safe_load(value)
         except yaml.YAMLError:
             raise OptionsError(f"--set {item!r}: VALUE is not valid YAML") from None
-    flags = {"seed": args.seed, "subgoal.method": args.subgoal, "footsteps.heuristic": args.heuristic,
+    flags = {"seed": args.seed, "robot": args.robot, "subgoal.method": args.subgoal, "footsteps.heuristic": args.heuristic,
              "route.linking": args.linking, "footsteps.budget_s": args.budget,
              "footsteps.budget_expansions": args.budget_expansions, "max_steps": args.max_steps}
     overrides.update({k: v for k, v in flags.items() if v is not None})
