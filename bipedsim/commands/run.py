@@ -69,7 +69,8 @@ def options_from_args(args: argparse.Namespace) -> Any:
             overrides[key.strip()] = yaml.safe_load(value)
         except yaml.YAMLError:
             raise OptionsError(f"--set {item!r}: VALUE is not valid YAML") from None
-    flags = {"seed": args.seed, "robot": args.robot, "subgoal.method": args.subgoal, "footsteps.heuristic": args.heuristic,
+    flags = {"seed": args.seed, "robot": args.robot, "subgoal.method": args.subgoal,
+             "footsteps.heuristic": args.heuristic,
              "route.linking": args.linking, "footsteps.budget_s": args.budget,
              "footsteps.budget_expansions": args.budget_expansions, "max_steps": args.max_steps}
     overrides.update({k: v for k, v in flags.items() if v is not None})
