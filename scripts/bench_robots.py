@@ -5,8 +5,7 @@ Usage::
     PYTHONPATH=$PWD python scripts/bench_robots.py [WORLD] [--robots g1 biped] [--budget-expansions N]
 
 Each robot walks the world in deterministic mode (an expansion budget per cycle); the leg IK time of every
-step is read from the biped (the numerical IK's own timer; the closed form is timed around the step stage's
-pose solving). Prints one row per robot.
+step (both legs, every pose of the step) is read from the biped's IK timer. Prints one row per robot.
 """
 
 from __future__ import annotations
@@ -38,14 +37,14 @@ def main(argv: list[str] | None = None) -> int:
         stage = ex.stages.step
         original = stage.__call__
 
-        def timed(*a, _orig=original, _ex=ex):  # type: ignore[no-untyped-def]
+        def timed(*a, _orig=original, _ex=ex, _ik=ik_ms, _step=step_ms):  # type: ignore[no-untyped-def]
             ik0, t0 = _ex.biped.ik_time_s, time.perf_counter()
             out = _orig(*a)
             dt = time.perf_counter() - t0
             if out.executed is not None:
-                step_ms.append(1e3 * dt)
+                _step.append(1e3 * dt)
                 ik = _ex.biped.ik_time_s - ik0
-                ik_ms.append(1e3 * (ik if not _ex.robot.closed_form else dt))
+                _ik.append(1e3 * ik)
             return out
 
         ex.stages = type(ex.stages)(**{**ex.stages.__dict__, "step": timed})

@@ -94,8 +94,7 @@ class KinematicBiped:
         footholds: where the feet are planned to stand after the last ``set_stance`` / ``step_poses``.
         last_lift_m: the swing lift of the latest ``step_poses`` [m] (None before the first step).
         joint_limits_rad: revolute joint name -> (lower, upper) [rad].
-        ik_solves, ik_time_s: numerical leg IK solves so far and the time they took [s] (0 with the closed
-            form).
+        ik_solves, ik_time_s: leg IK solves so far (closed form or numerical) and the time they took [s].
     """
 
     client: int
@@ -153,8 +152,11 @@ class KinematicBiped:
             foot = feet[side]
             chain = self.robot.chains[side]
             if self.robot.closed_form:
+                t0 = time.perf_counter()
                 res = leg_inverse_kinematics(self.robot.legs, side, position_pelvis_in_world, r_pelvis,
                                              foot.position_in_world, rot_z(foot.yaw_rad))
+                self.ik_time_s += time.perf_counter() - t0
+                self.ik_solves += 1
                 reachable &= res.reachable
                 q = res.angles_rad
             else:
