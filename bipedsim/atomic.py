@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 
-def _default_file_mode() -> int:
+def default_file_mode() -> int:
     """The mode ``open()`` would give a new file: 0o666 less the process umask (mkstemp makes 0o600)."""
     mask = os.umask(0)
     os.umask(mask)
@@ -27,7 +27,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     os.close(fd)
     try:
         yield Path(tmp)
-        os.chmod(tmp, _default_file_mode())
+        os.chmod(tmp, default_file_mode())
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

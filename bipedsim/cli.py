@@ -1,6 +1,12 @@
 """The ``bipedsim`` command: one subcommand per module in :mod:`bipedsim.commands`.
 
-Exit status: 0 success, 1 a run or plan that did not succeed, 2 bad input (one clear line, no traceback).
+Exit status, the same in every command:
+
+- 0: success;
+- 1: a run or plan that did not succeed (goal not reached, a sweep with errors);
+- 2: bad input (one clear line on stderr, no traceback);
+- 3: the run finished but its video failed (the renderer or encoder died; ``report.json`` says why);
+- 130: interrupted by Ctrl-C (SIGINT); 143: stopped by SIGTERM. Whatever was finished is kept, as after Ctrl-C.
 """
 
 from __future__ import annotations
@@ -10,7 +16,9 @@ import importlib
 import logging
 import sys
 from collections.abc import Sequence
+from typing import Literal
 
+from bipedsim import interrupt
 from bipedsim.errors import BipedsimError, InputError
 
 #: Subcommand modules, in the order ``--help`` lists them. Each defines ``NAME``, ``HELP``,
@@ -45,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(mod.NAME, help=mod.HELP, description=mod.HELP,
                            formatter_class=_HelpFormatter)
         mod.add_arguments(p)
-        p.set_defaults(_main=mod.main)
+        p.set_defaults(_main=mod.main, _interrupt=getattr(mod, "INTERRUPT", "raise"))
     return parser
 
 
@@ -63,17 +71,33 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "command", None):
         parser.print_help()
         return 2
+    mode: Literal["flag", "raise"] = "flag" if getattr(args, "_interrupt", "raise") == "flag" else "raise"
     try:
-        return int(args._main(args))
+        with interrupt.handling_signals(mode):
+            status = int(args._main(args))
     except InputError as exc:
-        print(f"bipedsim: error: {exc}", file=sys.stderr)
+        print(f"bipedsim: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BipedsimError as exc:
-        print(f"bipedsim: {exc}", file=sys.stderr)
+        print(f"bipedsim: {_one_line(exc)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print("bipedsim: interrupted", file=sys.stderr)
-        return 130
+        print(f"bipedsim: {interrupt.describe()}", file=sys.stderr)
+        return interrupt.exit_status()
+    except MemoryError:
+        print("bipedsim: error: out of memory (an input asks for more than this machine has; see docs/manual/"
+              "limits.md)", file=sys.stderr)
+        return 2
+    if interrupt.stop_requested():
+        print(f"bipedsim: {interrupt.describe()}", file=sys.stderr)
+        return interrupt.exit_status()
+    return status
+
+
+def _one_line(exc: BaseException) -> str:
+    """The error's message on one line (a quoted file's content never spills over several lines)."""
+    text = " ".join(str(exc).split("\n")).strip()
+    return text if len(text) <= 400 else text[:397] + "..."
 
 
 if __name__ == "__main__":

@@ -43,13 +43,35 @@ def nonneg_float(text: str) -> float:
 
 
 def out_dir(path: str | None, default: str) -> Path:
-    """Create and return the output folder."""
-    d = Path(path or default)
+    """Create and return the output folder: ``path``, or ``runs/<default>`` (a world or sweep name in ``default``
+    never leads out of ``runs/``: see :func:`run_folder_name`)."""
+    d = Path(path) if path else Path("runs") / run_folder_name(default.removeprefix("runs/"))
     try:
         d.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OptionsError(f"--out {d}: cannot create folder ({exc.strerror})") from None
     return d
+
+
+def refuse_overwriting_inputs(out: str | Path, inputs: list[Path], option: str = "--out") -> None:
+    """Raise :class:`OptionsError` when the output ``out`` is one of the ``inputs`` (the same file, however named)
+    or an existing folder."""
+    target = Path(out)
+    if target.is_dir():
+        raise OptionsError(f"{option} {target}: is a folder, expected a file name")
+    for src in inputs:
+        try:
+            same = target.exists() and src.exists() and target.samefile(src)
+        except OSError:
+            same = False
+        if same or target.resolve() == src.resolve():
+            raise OptionsError(f"{option} {target}: is an input of this command ({src}); choose another file")
+
+
+def run_folder_name(name: str) -> str:
+    """A name safe as one folder under ``runs/``: path separators, ``..`` and odd characters replaced by ``_``."""
+    cleaned = "".join(c if c.isalnum() or c in "-_.+=" else "_" for c in name).strip(".")
+    return cleaned[:120] or "run"
 
 
 def positive_int(text: str) -> int:

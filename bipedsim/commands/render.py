@@ -6,7 +6,8 @@ import argparse
 import logging
 from pathlib import Path
 
-from bipedsim.commands.common import add_video_arguments, parse_frame_size, positive_int
+from bipedsim.commands.common import add_video_arguments, parse_frame_size, positive_int, refuse_overwriting_inputs
+from bipedsim.errors import RendererError
 
 NAME = "render"
 HELP = "Re-render the video of a finished run from its report.json (another camera or size; no replanning)."
@@ -33,6 +34,8 @@ def main(args: argparse.Namespace) -> int:
                          frames_per_step=args.frames_per_step, render_scale=args.render_scale)
     run = RecordedRun.load(args.run_dir)
     out = Path(args.out) if args.out else run.path.parent / "render.mp4"
+    refuse_overwriting_inputs(out, [run.path, *([Path(run.report.world_path)] if run.report.world_path else [])],
+                              "--out")
     client = connect()
     recorder = None
     try:
@@ -43,11 +46,18 @@ def main(args: argparse.Namespace) -> int:
         replay = RunReplay(run.world, run.report, client, str(run.path))
         with Progress(total_steps=len(run.cycles), label="render") as progress:
             replay.play(run, recorder, on_cycle=lambda done, frames: progress.update(steps=done, frames=frames))
+    except KeyboardInterrupt:
+        if recorder is not None:
+            recorder.discard()  # an earlier video at OUT stays as it was
+            log.warning("render stopped: %s was left as it was", out)
+        raise
     finally:
         if recorder is not None:
             recorder.close()
         disconnect(client)
     assert recorder is not None
+    if not recorder.complete:
+        raise RendererError(recorder.error or f"video {out}: not written")
     write_video_info(out, config, recorder.frames_written, renderer.name, recorder.render_time_s,
                      recorder.encode_time_s)
     print(f"{run.world.name}: {len(run.cycles)} cycles, {recorder.frames_written} frames "

@@ -10,11 +10,17 @@ import time
 from pathlib import Path
 from typing import Any
 
+from bipedsim import interrupt
 from bipedsim.commands.common import add_video_arguments, out_dir, parse_frame_size, positive_float
 from bipedsim.errors import OptionsError
 
 NAME = "run"
 HELP = "Walk the biped through a world with the three-tier planner; writes report.json and topdown.png."
+#: Ctrl-C and SIGTERM set a flag that the step loop checks: the run ends after its cycle, with every output.
+INTERRUPT = "flag"
+
+#: Exit status of a run whose video failed (the render process or the encoder died); see ``report.json``.
+EXIT_VIDEO_FAILED = 3
 
 log = logging.getLogger(__name__)
 
@@ -127,12 +133,16 @@ def main(args: argparse.Namespace) -> int:
             video.start(ex)  # RendererError (exit 2) here, before any planning, if encoder or renderer fail
             ex.observers.append(video)
             video.title(ex)
-        report = ex.run(stop=(lambda: live.quit) if live is not None else None)
-        if live is not None and live.quit and not report.reached_goal:
+        report = ex.run(stop=lambda: interrupt.stop_requested() or (live is not None and live.quit))
+        if interrupt.stop_requested() and not report.reached_goal:
+            report.failure = report.failure or "interrupted"
+        elif live is not None and live.quit and not report.reached_goal:
             report.failure = report.failure or "quit"
-        report.write(directory / "report.json")
         if video is not None:
             video.end(ex, report)
+            video.close()
+            report.video = video.outcome(interrupted=interrupt.stop_requested())
+        report.write(directory / "report.json")
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:
@@ -152,7 +162,10 @@ def main(args: argparse.Namespace) -> int:
               f"cycle median {t['cycle']['median']:.1f} ms; {report.wall_time_s:.1f} s wall for "
               f"{report.sim_time_s:.0f} s simulated")
         outputs = [Path(directory) / "report.json", Path(directory) / "topdown.png"]
-        if video is not None:
+        if report.video is not None and report.video["status"] != "failed" and (directory / "run.mp4").is_file():
             outputs.append(Path(directory) / "run.mp4")
         print("outputs: " + ", ".join(str(o) for o in outputs))
+    if report.video is not None and report.video["status"] != "ok" and not interrupt.stop_requested():
+        log.error("%s", report.video["error"])
+        return EXIT_VIDEO_FAILED
     return report.exit_status

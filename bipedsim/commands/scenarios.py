@@ -7,7 +7,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import nonneg_float, positive_float, positive_int
+from bipedsim.commands.common import nonneg_float, positive_float, positive_int, run_folder_name
 from bipedsim.commands.run import add_run_options, options_from_args
 from bipedsim.render.progress import Progress
 
@@ -57,7 +57,7 @@ def main(args: argparse.Namespace) -> int:
     options = options_from_args(args)
     runs = select_scenarios(args.scen, args.map, args.cell_size, args.limit, args.min_optimal, options)
     scen = Path(args.scen)
-    out = Path(args.out or f"runs/scenarios-{scen.stem}")
+    out = Path(args.out) if args.out else Path("runs") / run_folder_name(f"scenarios-{scen.stem}")
     info: dict[str, Any] = {"map": Path(args.map).name, "map_file": str(args.map), "scen_file": str(scen),
                             "cell_size_m": args.cell_size, "min_optimal_m": args.min_optimal, "limit": args.limit,
                             "seed": options.seed, "deterministic": options.deterministic,

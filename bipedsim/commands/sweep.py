@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import positive_int
+from bipedsim.commands.common import positive_int, run_folder_name
 
 NAME = "sweep"
 HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on local processes or Ray; writes "
@@ -55,7 +56,7 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.experiments.sweep_spec import load_sweep
 
     spec = load_sweep(args.sweep)
-    out = args.out or f"runs/sweep-{spec.name}"
+    out = args.out or str(Path("runs") / run_folder_name(f"sweep-{spec.name}"))
     engine = RayEngine(args.ray or None, args.jobs) if args.ray is not None else LocalEngine(args.jobs or 1)
     progress = _Progress(len(spec.runs))
     try:

@@ -55,7 +55,7 @@ def foothold_of(value: Foothold | Sequence[Any]) -> Foothold:
     if isinstance(value, Foothold):
         return value
     if isinstance(value, str | bytes) or not isinstance(value, Sequence) or len(value) != 5:
-        raise ValueError(f"expected [x, y, z, yaw, side], got {value!r}")
+        raise ValueError(f"expected [x, y, z, yaw, side], got {_short(value)}")
     *numbers, side = value
     if side not in ("left", "right"):
         raise ValueError(f"side must be 'left' or 'right', got {side!r}")
@@ -65,7 +65,7 @@ def foothold_of(value: Foothold | Sequence[Any]) -> Foothold:
 
 def _finite(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise ValueError(f"expected a finite number, got {value!r}")
+        raise ValueError(f"expected a finite number, got {_short(value)}")
     return float(value)
 
 
@@ -291,6 +291,7 @@ class RunReport:
     cycles: list[CycleRecord] = field(default_factory=list)
     version: str = ""
     world_path: str = ""
+    video: dict[str, Any] | None = None
 
     # -- writing -------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -398,7 +399,8 @@ class RunReport:
             goal_xy=r.xy(goal, "goal_xy") if goal else [],
             options=dict(r.mapping(d["options"], "options")), graph=r.graph(d["graph"], "graph"),
             cycles=cycles, version=r.string(d.get("version", ""), "version"),
-            world_path=r.string(d.get("world_path") or "", "world_path"))
+            world_path=r.string(d.get("world_path") or "", "world_path"),
+            video=_video_outcome(r, d.get("video")))
         for i, e in enumerate(report.escalations):
             r.integer(e["step"], f"escalations[{i}].step")
             r.number(e["sim_time_s"], f"escalations[{i}].sim_time_s")
@@ -546,6 +548,32 @@ class ReportSummary:
 
 
 # -- validation -------------------------------------------------------------------------------------------------
+#: ``report.video.status`` values: every frame written / a playable video of fewer frames / no video.
+VIDEO_STATUSES = ("ok", "interrupted", "failed")
+
+
+def _video_outcome(r: _Reader, value: Any) -> dict[str, Any] | None:
+    """``video: {status, frames, expected_frames, error}`` validated (None: the run had no video)."""
+    if value is None:
+        return None
+    obj = r.mapping(value, "video")
+    for name in ("status", "frames", "expected_frames"):
+        r.require(obj, name, "video")
+    status = r.string(obj["status"], "video.status")
+    if status not in VIDEO_STATUSES:
+        raise r.fail("video.status", f"must be one of {', '.join(VIDEO_STATUSES)}, got {status!r}")
+    error = obj.get("error")
+    return {"status": status, "frames": r.integer(obj["frames"], "video.frames"),
+            "expected_frames": r.integer(obj["expected_frames"], "video.expected_frames"),
+            "error": None if error is None else r.string(error, "video.error")}
+
+
+def _short(value: Any) -> str:
+    """``repr(value)`` cut to one short line (a report may hold anything)."""
+    text = repr(value).replace("\n", " ")
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 class _Reader:
     """Checks the values of one report, raising :class:`ReportError` with the file and the key."""
 
@@ -571,22 +599,22 @@ class _Reader:
 
     def number(self, value: Any, key: str) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.fail(key, f"expected a number, got {value!r}")
+            raise self.fail(key, f"expected a number, got {_short(value)}")
         return value
 
     def integer(self, value: Any, key: str) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(key, f"expected an integer, got {value!r}")
+            raise self.fail(key, f"expected an integer, got {_short(value)}")
         return value
 
     def boolean(self, value: Any, key: str) -> bool:
         if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
+            raise self.fail(key, f"expected true or false, got {_short(value)}")
         return value
 
     def string(self, value: Any, key: str) -> str:
         if not isinstance(value, str):
-            raise self.fail(key, f"expected a string, got {value!r}")
+            raise self.fail(key, f"expected a string, got {_short(value)}")
         return value
 
     def string_list(self, value: Any, key: str) -> list[str]:
@@ -595,13 +623,13 @@ class _Reader:
     def edge(self, value: Any, key: str) -> list[str]:
         names = self.string_list(value, key)
         if len(names) != 2:
-            raise self.fail(key, f"expected an edge [u, v], got {value!r}")
+            raise self.fail(key, f"expected an edge [u, v], got {_short(value)}")
         return names
 
     def xy(self, value: Any, key: str) -> list[float]:
         values = self.sequence(value, key)
         if len(values) != 2:
-            raise self.fail(key, f"expected [x, y], got {value!r}")
+            raise self.fail(key, f"expected [x, y], got {_short(value)}")
         return [self.number(v, f"{key}[{i}]") for i, v in enumerate(values)]
 
     def foothold_row(self, value: Any, key: str) -> list[Any]:

@@ -66,7 +66,7 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
             outbox.put(("error", str(exc)))
             return
         replay = RunReplay(world, header, client, "the run")
-        outbox.put(("ready", renderer.name))
+        outbox.put(("ready", renderer.name, str(recorder.partial_path)))
         while True:
             try:
                 msg = inbox.get(timeout=POLL_S)
@@ -85,13 +85,30 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
                 replay.cycle(recorder, msg[2])
             elif kind == "end":
                 replay.end(recorder, msg[2])
-    except Exception as exc:  # noqa: BLE001 - reported to the run's process, which raises it
-        outbox.put(("failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
+            outbox.put(("progress", recorder.frames_written))
+    except Exception as exc:  # noqa: BLE001 - reported to the run's process, which records it
+        log.debug("render process failed:\n%s", traceback.format_exc())
+        reason = str(exc) if isinstance(exc, RendererError) else f"{type(exc).__name__}: {exc}"
+        if recorder is not None and recorder.error is None:
+            recorder.error = reason  # nothing half made is kept
+        outbox.put(("failed", reason))
     finally:
         if recorder is not None:
             recorder.close()
-            outbox.put(("done", recorder.frames_written, recorder.render_time_s, recorder.encode_time_s))
+            outbox.put(("done", recorder.frames_written, recorder.render_time_s, recorder.encode_time_s,
+                        recorder.error if not recorder.complete else None))
         disconnect(client)
+
+
+def _how_it_ended(exitcode: int | None) -> str:
+    if exitcode is None:
+        return "still running"
+    if exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exit status {exitcode}"
 
 
 class BackgroundVideo:
@@ -107,6 +124,7 @@ class BackgroundVideo:
         renderer_name: ``"egl"`` or ``"tiny"`` once started.
         frames_sent: frames asked of the render process so far.
         frames_written, render_time_s, encode_time_s: the render process's totals, once closed.
+        error: why the video failed (the render process died or its encoder failed), None while it works.
     """
 
     def __init__(self, world: World, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY) -> None:
@@ -125,6 +143,9 @@ class BackgroundVideo:
         self._proc: Any = None
         self._sent = (0, 0)  # routes and escalations sent so far
         self.frames_sent = 0
+        self.error: str | None = None
+        self._finished = False
+        self._partial: Path | None = None
 
     def start(self, ex: Any) -> None:
         """Start the render process for the executive ``ex`` and wait until it can render and encode.
@@ -149,6 +170,7 @@ class BackgroundVideo:
             self._stop()
             raise RendererError(msg[1].splitlines()[0] if msg[0] == "failed" else msg[1])
         self.renderer_name = msg[1]
+        self._partial = Path(msg[2])
 
     def _news(self, ex: Any) -> tuple[list[Any], list[Any], list[Any]]:
         r = ex.report
@@ -158,18 +180,41 @@ class BackgroundVideo:
         return news
 
     def _send(self, *msg: Any) -> None:
-        self._check_alive()
-        self._inbox.put(msg)
+        if self.error is not None:
+            return  # the render process is gone: the run goes on without video
+        self._drain()
+        if self.error is None:
+            self._inbox.put(msg)
 
-    def _check_alive(self) -> None:
+    def _drain(self) -> None:
+        """Read the render process's news; a failure or a dead process sets ``error`` and warns once."""
         if self._proc is None:
             raise RendererError(f"video {self.path}: the render process was not started")
-        try:
-            msg = self._outbox.get_nowait()
-        except queue.Empty:
-            return
-        self._stop()
-        raise RendererError(f"video {self.path}: the render process failed: {msg[1] if len(msg) > 1 else msg}")
+        while True:
+            try:
+                msg = self._outbox.get_nowait()
+            except queue.Empty:
+                break
+            if msg[0] == "progress":
+                self.frames_written = msg[1]
+            elif msg[0] == "failed":
+                self._failed(msg[1])
+            elif msg[0] == "done":
+                self._done(msg)
+        if self.error is None and not self._proc.is_alive():
+            self._failed(f"the render process died ({_how_it_ended(self._proc.exitcode)}) after "
+                         f"{self.frames_written} of {self.frames_sent} frames")
+
+    def _failed(self, reason: str) -> None:
+        if self.error is None:
+            self.error = reason if reason.startswith("video ") else f"video {self.path}: {reason}"
+            log.warning("%s; the run goes on without video", self.error)
+
+    def _done(self, msg: tuple[Any, ...]) -> None:
+        _, self.frames_written, self.render_time_s, self.encode_time_s, error = msg
+        self._finished = True
+        if error is not None:
+            self._failed(error)
 
     def title(self, ex: Any) -> None:
         """The title card (plans the first route if needed)."""
@@ -188,36 +233,62 @@ class BackgroundVideo:
         self.frames_sent += self.config.end_frames
 
     def close(self) -> None:
-        """Let the render process finish every frame it was sent and close the video; idempotent."""
+        """Let the render process finish every frame it was sent and close the video; idempotent.
+
+        A render process that failed or died leaves no video at ``path`` (``error`` says why; its partial file
+        is removed); :meth:`outcome` sums it up for the report.
+        """
         if self._proc is None:
             return
         proc, self._proc = self._proc, None
-        failure = None
         try:
-            self._inbox.put(("close",))
-            while True:
+            if proc.is_alive():
+                self._inbox.put(("close",))
+            while not self._finished:
                 try:
                     msg = self._outbox.get(timeout=POLL_S)
                 except queue.Empty:
                     if not proc.is_alive():
                         break
                     continue
-                if msg[0] == "failed":
-                    failure = msg[1]
+                if msg[0] == "progress":
+                    self.frames_written = msg[1]
+                elif msg[0] == "failed":
+                    self._failed(msg[1])
                 elif msg[0] == "done":
-                    _, self.frames_written, self.render_time_s, self.encode_time_s = msg
-                    break
+                    self._done(msg)
         except KeyboardInterrupt:  # a second Ctrl-C: stop now; the process closes the mp4 where it is
             log.warning("video %s: stopped before the render process finished", self.path)
             proc.terminate()
         proc.join(timeout=30)
-        if failure is not None:
-            log.error("video %s: the render process failed: %s", self.path, failure)
-        if self.frames_written:
+        if not self._finished and self.error is None:
+            self._failed(f"the render process died ({_how_it_ended(proc.exitcode)}) after {self.frames_written} "
+                         f"of {self.frames_sent} frames")
+        if not self._finished and self._partial is not None:
+            self._partial.unlink(missing_ok=True)  # a killed process cannot remove its own temporary file
+        if self._finished and self.error is None:
             write_video_info(self.path, self.config, self.frames_written, self.renderer_name, self.render_time_s,
                              self.encode_time_s)
         log.info("video %s: %d frames, render %.1f s, encode %.1f s (render process)", self.path,
                  self.frames_written, self.render_time_s, self.encode_time_s)
+
+    def outcome(self, interrupted: bool = False) -> dict[str, Any]:
+        """The video's entry in ``report.json``: ``{status, frames, expected_frames, error}``.
+
+        ``status`` is ``ok`` (every frame sent was written), ``interrupted`` (a playable video of fewer frames,
+        the run or the render process having been stopped by a signal) or ``failed`` (no video).
+        """
+        if self.error is not None:
+            status = "failed"
+        elif self.frames_written < self.frames_sent:
+            status = "interrupted" if interrupted else "failed"
+        else:
+            status = "ok"
+        error = self.error
+        if status != "ok" and error is None:
+            error = f"video {self.path}: {self.frames_written} of {self.frames_sent} frames written"
+        return {"status": status, "frames": self.frames_written, "expected_frames": self.frames_sent,
+                "error": error}
 
     def _stop(self) -> None:
         if self._proc is not None:

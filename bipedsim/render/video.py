@@ -17,6 +17,7 @@ of frames is kept, so memory stays flat however long the run.
 from __future__ import annotations
 
 import logging
+import os
 import tempfile
 import time
 from dataclasses import dataclass
@@ -27,6 +28,8 @@ import numpy as np
 import pybullet as p
 from PIL import Image
 
+from bipedsim import limits
+from bipedsim.atomic import default_file_mode as _default_file_mode
 from bipedsim.errors import OptionsError, RendererError
 from bipedsim.render.camera import (
     CAMERA_MODES,
@@ -107,6 +110,9 @@ class VideoConfig:
             v = getattr(self, name)
             if not isinstance(v, int) or v < 16 or v % 16:
                 raise OptionsError(f"video {name} {v!r} must be a positive multiple of 16 (e.g. 1280x720)")
+            too_big = limits.FRAME_SIDE_PX.exceeded(v)
+            if too_big is not None:
+                raise OptionsError(f"video {name}: {too_big}")
         if not isinstance(self.fps, int) or not 1 <= self.fps <= 240:
             raise OptionsError(f"video fps {self.fps!r} must be an integer in 1..240")
         if self.camera not in CAMERA_MODES:
@@ -165,11 +171,14 @@ def write_video_info(video_path: str | Path, config: VideoConfig, frames: int, r
     return target
 
 
-def check_encoder(codec: str) -> None:
-    """Encode two tiny frames with ``codec`` through imageio-ffmpeg's bundled ffmpeg.
+def check_encoder(codec: str, width: int = 16, height: int = 16) -> None:
+    """Encode two black frames of the requested size with ``codec`` through imageio-ffmpeg's bundled ffmpeg.
+
+    Probing at the size the video will have catches sizes the encoder refuses (x264 refuses a side over
+    16384 px, say) before any planning, instead of mid-run.
 
     Raises:
-        RendererError: ffmpeg is missing or cannot encode with ``codec``.
+        RendererError: ffmpeg is missing or cannot encode frames of this size with ``codec``.
     """
     try:
         import imageio_ffmpeg
@@ -180,17 +189,25 @@ def check_encoder(codec: str) -> None:
     with tempfile.TemporaryDirectory(prefix="bipedsim-enc-") as tmp:
         target = Path(tmp) / "probe.mp4"
         try:
-            gen = imageio_ffmpeg.write_frames(str(target), (16, 16), fps=1, codec=codec,
+            gen = imageio_ffmpeg.write_frames(str(target), (width, height), fps=1, codec=codec,
                                               macro_block_size=16, ffmpeg_log_level="error")
             gen.send(None)
+            black = np.zeros((height, width, 3), np.uint8).tobytes()
             for _ in range(2):
-                gen.send(np.zeros((16, 16, 3), np.uint8).tobytes())
+                gen.send(black)
             gen.close()
         except (OSError, RuntimeError, BrokenPipeError) as exc:
-            raise RendererError(f"video encoder: ffmpeg cannot encode with codec {codec!r}: "
-                                f"{str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}") from exc
+            raise RendererError(f"video encoder: ffmpeg cannot encode {width}x{height} frames with codec {codec!r}: "
+                                f"{_last_line(exc)}") from exc
         if not target.is_file() or target.stat().st_size == 0:
-            raise RendererError(f"video encoder: ffmpeg wrote nothing with codec {codec!r}")
+            raise RendererError(f"video encoder: ffmpeg wrote nothing for {width}x{height} frames with codec "
+                                f"{codec!r}")
+
+
+def _last_line(exc: BaseException) -> str:
+    """The last non-empty line of an exception's message (ffmpeg's own complaint), or its type."""
+    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+    return lines[-1][:300] if lines else type(exc).__name__
 
 
 class VideoRecorder:
@@ -213,6 +230,9 @@ class VideoRecorder:
         render_time_s: total time spent rendering and drawing [s].
         encode_time_s: total time spent handing frames to the encoder [s].
         renderer: the resolved renderer once :meth:`check` ran (None before).
+        partial_path: the temporary file being written (renamed to ``path`` by :meth:`close`).
+        error: what went wrong with the encoder, or None.
+        complete: whether :meth:`close` moved a finished video to ``path``.
     """
 
     def __init__(self, client: int, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY | None = None,
@@ -235,6 +255,9 @@ class VideoRecorder:
         self._writer: Any = None
         self._last_state = OverlayState()
         self._closed = False
+        self.partial_path: Path | None = None
+        self.error: str | None = None
+        self.complete = False
 
     def check(self) -> None:
         """Verify that the encoder and the renderer work and open the output; call before planning starts.
@@ -247,7 +270,7 @@ class VideoRecorder:
             return
         if self._closed:
             raise RendererError(f"video {self.path}: the recorder is closed")
-        check_encoder(self.config.codec)
+        check_encoder(self.config.codec, self.config.width, self.config.height)
         renderer = self.renderer or Renderer.open(self.client, self.config.renderer, shadows=self.config.shadows)
         try:
             img = renderer.render(self.rig.viewports((0.0, 0.0), 0.0, 0.0)[0].view, 32, 32)
@@ -264,15 +287,19 @@ class VideoRecorder:
             import imageio
 
             self.path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=self.path.suffix, dir=self.path.parent)
+            os.close(fd)
+            self.partial_path = Path(tmp)
             self._writer = imageio.get_writer(
-                str(self.path), format="FFMPEG", mode="I", fps=self.config.fps, codec=self.config.codec,
+                str(self.partial_path), format="FFMPEG", mode="I", fps=self.config.fps, codec=self.config.codec,
                 quality=self.config.quality, macro_block_size=16, pixelformat="yuv420p",
                 ffmpeg_log_level="error",
                 output_params=["-preset", self.config.preset] if self.config.codec == "libx264" else None)
         except (OSError, ValueError, RuntimeError) as exc:
             renderer.close()
             self.renderer = None
-            raise RendererError(f"video {self.path}: cannot open for writing ({exc})") from exc
+            self._remove_partial()
+            raise RendererError(f"video {self.path}: cannot open for writing ({_last_line(exc)})") from exc
         log.info("video %s: %dx%d at %d fps, camera %s, renderer %s", self.path, self.config.width,
                  self.config.height, self.config.fps, self.config.camera, renderer.name)
 
@@ -330,8 +357,7 @@ class VideoRecorder:
         self.render_time_s += time.perf_counter() - t0
         t0 = time.perf_counter()
         for _ in range(round(seconds * c.fps)):
-            self._writer.append_data(img)
-            self.frames_written += 1
+            self._append(img)
         self.encode_time_s += time.perf_counter() - t0
         return img
 
@@ -345,18 +371,47 @@ class VideoRecorder:
             raise RendererError(f"video {self.path}: the recorder is closed")
         img = self.compose(state)
         t0 = time.perf_counter()
-        self._writer.append_data(img)
+        self._append(img)
         self.encode_time_s += time.perf_counter() - t0
-        self.frames_written += 1
         self._last_state = state
         return img
 
+    def _append(self, img: np.ndarray) -> None:
+        """Hand one frame to the encoder; an encoder that died is a :class:`RendererError` (the video is then
+        not kept)."""
+        if self.error is not None:
+            raise RendererError(self.error)
+        try:
+            self._writer.append_data(img)
+        except (OSError, RuntimeError, ValueError) as exc:
+            self.error = (f"video {self.path}: the encoder failed after {self.frames_written} frames "
+                          f"({_last_line(exc)})")
+            raise RendererError(self.error) from None
+        self.frames_written += 1
+
+    def _remove_partial(self) -> None:
+        if self.partial_path is not None:
+            self.partial_path.unlink(missing_ok=True)
+            self.partial_path = None
+
+    def discard(self) -> None:
+        """Close without keeping anything: an earlier video at ``path`` stays as it was."""
+        self.error = self.error or f"video {self.path}: discarded"
+        self.close()
+
     def close(self) -> None:
-        """Finish the mp4 so that it plays (with one frame of the scene if none was written); idempotent."""
+        """Finish the mp4 so that it plays (with one frame of the scene if none was written) and move it into
+        place; idempotent.
+
+        The video is written under a temporary name beside ``path`` and renamed to ``path`` only here, once
+        the encoder has finished it: an earlier video at ``path`` is never replaced by a broken one. After an
+        encoder failure (``error`` set) nothing is kept and ``complete`` stays False.
+        """
         if self._closed:
             return
         try:
-            if self._writer is not None and self.frames_written == 0 and p.isConnected(self.client):
+            if (self._writer is not None and self.error is None and self.frames_written == 0
+                    and p.isConnected(self.client)):
                 self.frame(self._last_state)
         except Exception:  # noqa: BLE001 - closing must still finish the file
             log.exception("video %s: could not render a frame while closing", self.path)
@@ -365,12 +420,27 @@ class VideoRecorder:
             if self._writer is not None:
                 try:
                     self._writer.close()
-                except Exception:  # noqa: BLE001
-                    log.exception("video %s: the encoder failed while closing", self.path)
+                except Exception as exc:  # noqa: BLE001
+                    why = _last_line(exc)
+                    self.error = self.error or f"video {self.path}: the encoder failed while closing ({why})"
                 self._writer = None
             if self.renderer is not None:
                 self.renderer.close()
+            self._finish_file()
         log.info("video %s: %d frames", self.path, self.frames_written)
+
+    def _finish_file(self) -> None:
+        tmp = self.partial_path
+        if tmp is None:
+            return
+        if self.error is not None or not tmp.is_file() or tmp.stat().st_size == 0:
+            self.error = self.error or f"video {self.path}: the encoder wrote nothing"
+            self._remove_partial()
+            return
+        os.chmod(tmp, _default_file_mode())
+        os.replace(tmp, self.path)
+        self.partial_path = None
+        self.complete = True
 
     def __enter__(self) -> VideoRecorder:
         return self
