@@ -13,12 +13,115 @@ from typing import Any, NoReturn
 
 import yaml
 
+from bipedsim import limits
 from bipedsim.errors import SpecError
 
 #: libyaml's safe loader when PyYAML was built with it (about ten times faster on large imported worlds).
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 ErrorFactory = Callable[[str, str, str, "int | None"], SpecError]
+
+#: Deepest nesting of lists and mappings a document may have.
+MAX_DEPTH = 100
+
+
+def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml.Node | None, Any]:
+    """Parse YAML ``text`` once into its node tree and its data, refusing what could exhaust memory or recurse.
+
+    Aliases are allowed (``&anchor`` / ``*anchor``) as long as they add at most
+    :data:`bipedsim.limits.ALIAS_NODES` nodes to the document once expanded (a "billion laughs" of nested
+    aliases is refused in milliseconds, before anything is built); an alias inside its own anchor, nesting
+    deeper than :data:`MAX_DEPTH` levels and integers too long for Python are refused too.
+
+    Returns:
+        The root node (None for an empty document) and the data built from it.
+
+    Raises:
+        SpecError: of class ``error``, one line naming ``path`` (and the line where YAML knows it).
+    """
+    try:
+        node = yaml.compose(text, Loader=_LOADER)
+    except yaml.MarkedYAMLError as exc:
+        line = exc.problem_mark.line + 1 if exc.problem_mark is not None else None
+        raise error(str(path), "", f"not valid YAML ({_one_line(exc.problem)})", line) from None
+    except yaml.YAMLError as exc:
+        raise error(str(path), "", f"not valid YAML ({_one_line(exc)})") from None
+    except RecursionError:
+        raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
+    if node is None:
+        return None, None
+    _check_aliases(node, path, error)
+    loader = _LOADER("")
+    try:
+        data = loader.construct_document(node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        raise error(str(path), "", f"not valid YAML ({_one_line(exc.problem)})",
+                    mark.line + 1 if mark is not None else None) from None
+    except (ValueError, OverflowError) as exc:
+        if "digits" in str(exc):  # Python refuses to convert integers of more than 4300 digits
+            raise error(str(path), "", "an integer has too many digits (at most 4300)") from None
+        raise error(str(path), "", f"not a valid value ({_one_line(exc)})") from None
+    except yaml.YAMLError as exc:
+        raise error(str(path), "", f"not valid YAML ({_one_line(exc)})") from None
+    finally:
+        loader.dispose()
+    return node, data
+
+
+def _one_line(message: object) -> str:
+    text = " ".join(str(message).split())
+    return text if len(text) <= 200 else text[:197] + "..."
+
+
+def _check_aliases(root: yaml.Node, path: str | Path, error: type[SpecError]) -> None:
+    """Refuse a node graph whose aliases recurse or expand beyond the bound (iterative: no deep recursion)."""
+    bound = limits.ALIAS_NODES.value
+    size: dict[int, float] = {}  # expanded node count below and including each node, once finished
+    on_path: set[int] = set()
+    distinct = 0
+    stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
+    while stack:
+        node, depth, children_done = stack.pop()
+        key = id(node)
+        children = _children(node)
+        if children_done:
+            on_path.discard(key)
+            size[key] = 1.0 + sum(size[id(c)] for c in children)
+            if size[key] - distinct > bound:
+                raise error(str(path), "", f"aliases expand the document too far: "
+                            f"{limits.ALIAS_NODES.exceeded(size[key] - distinct)}", node.start_mark.line + 1)
+            continue
+        if key in size:
+            continue
+        if key in on_path:
+            raise error(str(path), "", "an alias refers to its own anchor (a recursive document)",
+                        node.start_mark.line + 1)
+        if depth > MAX_DEPTH:
+            raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels", node.start_mark.line + 1)
+        distinct += 1
+        on_path.add(key)
+        stack.append((node, depth, True))
+        for c in children:
+            if id(c) in on_path:
+                raise error(str(path), "", "an alias refers to its own anchor (a recursive document)",
+                            c.start_mark.line + 1)
+            if id(c) not in size:
+                stack.append((c, depth + 1, False))
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    return []
+
+
+def parse_value(text: str, what: str, error: type[SpecError]) -> Any:
+    """One YAML value given on the command line (``--set KEY=VALUE``), with the same bounds as a file."""
+    node, data = load_yaml(text, what, error)
+    return data
 
 
 def _collect_lines(node: yaml.Node, path: str, lines: dict[str, int]) -> None:
@@ -74,15 +177,8 @@ class SpecReader:
 
     @classmethod
     def from_text(cls, text: str, path: str | Path, error: type[SpecError]) -> SpecReader:
-        """Parse YAML ``text`` as if read from ``path``."""
-        try:
-            node = yaml.compose(text, Loader=_LOADER)
-            data = yaml.load(text, Loader=_LOADER)
-        except yaml.MarkedYAMLError as exc:
-            line = exc.problem_mark.line + 1 if exc.problem_mark is not None else None
-            raise error(str(path), "", f"not valid YAML ({exc.problem})", line) from None
-        except yaml.YAMLError as exc:
-            raise error(str(path), "", f"not valid YAML ({exc})") from None
+        """Parse YAML ``text`` as if read from ``path`` (see :func:`load_yaml` for the bounds on aliases)."""
+        node, data = load_yaml(text, path, error)
         if node is None or data is None:
             raise error(str(path), "", "file is empty")
         lines: dict[str, int] = {}

@@ -12,7 +12,7 @@ from typing import Any
 
 from bipedsim import interrupt
 from bipedsim.commands.common import add_video_arguments, out_dir, parse_frame_size, positive_float
-from bipedsim.errors import OptionsError
+from bipedsim.errors import OptionsError, SpecError
 
 NAME = "run"
 HELP = "Walk the biped through a world with the three-tier planner; writes report.json and topdown.png."
@@ -59,9 +59,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def options_from_args(args: argparse.Namespace) -> Any:
-    import yaml
-
     from bipedsim.execution.options import RunOptions, load_options
+    from bipedsim.specio import parse_value
 
     options = load_options(args.config) if args.config else RunOptions()
     overrides: dict[str, Any] = {}
@@ -70,9 +69,9 @@ def options_from_args(args: argparse.Namespace) -> Any:
             raise OptionsError(f"--set {item!r}: expected KEY=VALUE")
         key, value = item.split("=", 1)
         try:
-            overrides[key.strip()] = yaml.safe_load(value)
-        except yaml.YAMLError:
-            raise OptionsError(f"--set {item!r}: VALUE is not valid YAML") from None
+            overrides[key.strip()] = parse_value(value, "--set", SpecError)
+        except SpecError as exc:
+            raise OptionsError(f"--set {key.strip()}: VALUE {exc.reason}") from None
     flags = {"seed": args.seed, "subgoal.method": args.subgoal, "footsteps.heuristic": args.heuristic,
              "route.linking": args.linking, "footsteps.budget_s": args.budget,
              "footsteps.budget_expansions": args.budget_expansions, "max_steps": args.max_steps}

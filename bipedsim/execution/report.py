@@ -334,6 +334,8 @@ class RunReport:
             raise ReportError(str(file), "", f"cannot read ({exc})") from None
         except json.JSONDecodeError as exc:
             raise ReportError(str(file), "", f"not valid JSON ({exc.msg})", line=exc.lineno) from None
+        except (ValueError, RecursionError):  # an integer of more than 4300 digits, nesting too deep
+            raise ReportError(str(file), "", "not a valid report (a number too long or nesting too deep)") from None
         return cls.from_dict(data, source=str(file))
 
     @classmethod

@@ -16,8 +16,9 @@ from typing import Any
 import yaml
 
 from bipedsim.atomic import write_text_atomic
-from bipedsim.errors import OptionsError
+from bipedsim.errors import OptionsError, WorldSpecError
 from bipedsim.resources import resolve_world
+from bipedsim.specio import SpecReader
 from bipedsim.world import World, load_world
 
 #: Width of a generated hall [m].
@@ -31,10 +32,7 @@ HALL_DOOR_M = 1.2
 def world_document(name_or_path: str | Path) -> dict[str, Any]:
     """The YAML document of a bundled world (by name) or a world file, as a plain mapping."""
     path = resolve_world(name_or_path)
-    doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    if not isinstance(doc, dict):
-        raise OptionsError(f"{path}: not a world document")
-    return doc
+    return dict(SpecReader.from_file(path, WorldSpecError).data)
 
 
 def with_start_goal(doc: dict[str, Any], name: str, start_xy: tuple[float, float], goal_xy: tuple[float, float],
