@@ -84,6 +84,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"bipedsim: {interrupt.describe()}", file=sys.stderr)
         return interrupt.exit_status()
+    except OSError as exc:  # a file or folder named by the user that cannot be read or written
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"bipedsim: error: {where}{exc.strerror or exc.__class__.__name__}", file=sys.stderr)
+        return 2
     except MemoryError:
         print("bipedsim: error: out of memory (an input asks for more than this machine has; see docs/manual/"
               "limits.md)", file=sys.stderr)

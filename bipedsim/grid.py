@@ -14,8 +14,26 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from bipedsim import limits
+from bipedsim.errors import OptionsError
+
 #: Slack when a size is divided into cells, so that 4.0 m at 0.02 m is 200 cells, not 201.
 _CEIL_SLACK = 1e-9
+
+
+def check_cells(size_xy: tuple[float, float], cell_size_m: float, what: str = "map") -> None:
+    """Raise :class:`OptionsError` when a raster of ``size_xy`` [m] at ``cell_size_m`` would be too large.
+
+    Raises:
+        OptionsError: a cell size that is not a positive finite number, or more cells than
+            :data:`bipedsim.limits.MAP_CELLS` (the message names the size, the cell size and how to raise it).
+    """
+    if not (isinstance(cell_size_m, int | float) and math.isfinite(cell_size_m) and cell_size_m > 0):
+        raise OptionsError(f"{what} cell size must be a positive number of metres, got {cell_size_m!r}")
+    too_many = limits.MAP_CELLS.exceeded(limits.cells_of(size_xy, cell_size_m))
+    if too_many is not None:
+        raise OptionsError(f"a {what} of {size_xy[0]:g} x {size_xy[1]:g} m at {cell_size_m:g} m cells: {too_many}, "
+                           "or use larger cells")
 
 
 @dataclass(frozen=True)
@@ -32,10 +50,22 @@ class GridFrame:
     cell_size_m: float
     shape: tuple[int, int]
 
+    def __post_init__(self) -> None:
+        too_many = limits.MAP_CELLS.exceeded(float(self.shape[0]) * float(self.shape[1]))
+        if too_many is not None:
+            raise OptionsError(f"a raster of {self.shape[1]} x {self.shape[0]} cells of {self.cell_size_m:g} m: "
+                               f"{too_many}, or use larger cells")
+
     @classmethod
     def covering(cls, size_xy: tuple[float, float], cell_size_m: float,
                  origin_xy: tuple[float, float] = (0.0, 0.0)) -> GridFrame:
-        """The frame of cells ``cell_size_m`` wide covering ``origin .. origin + size_xy``."""
+        """The frame of cells ``cell_size_m`` wide covering ``origin .. origin + size_xy``.
+
+        Raises:
+            OptionsError: the raster would hold more than :data:`bipedsim.limits.MAP_CELLS` cells (checked
+                before anything is allocated), or the cell size is not a positive number.
+        """
+        check_cells(size_xy, cell_size_m)
         nx = int(math.ceil(size_xy[0] / cell_size_m - _CEIL_SLACK))
         ny = int(math.ceil(size_xy[1] / cell_size_m - _CEIL_SLACK))
         return cls((float(origin_xy[0]), float(origin_xy[1])), float(cell_size_m), (ny, nx))

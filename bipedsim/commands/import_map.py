@@ -10,7 +10,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from bipedsim.commands.common import parse_pose, positive_float
+from bipedsim import limits
+from bipedsim.commands.common import parse_pose, positive_float, refuse_overwriting_inputs
 from bipedsim.errors import OptionsError
 
 if TYPE_CHECKING:
@@ -80,6 +81,18 @@ def _quote(text: str) -> str:
     return "'" + text.replace("'", "''") + "'"
 
 
+def _images_of(src: Path, kind: str) -> list[Path]:
+    """The image a ROS map YAML names (an input too), when it can be read; else none."""
+    if kind != "ros_map":
+        return []
+    try:
+        from bipedsim.maps.rosmap import read_ros_map_info
+
+        return [read_ros_map_info(src).image_path]
+    except Exception:  # noqa: BLE001 - a bad map is reported by the loader itself
+        return []
+
+
 def main(args: argparse.Namespace) -> int:
     from bipedsim.atomic import write_text_atomic
     from bipedsim.errors import WorldSpecError
@@ -94,7 +107,13 @@ def main(args: argparse.Namespace) -> int:
         raise OptionsError("--unknown applies to ROS maps only (MovingAI maps have no unknown cells)")
     if kind != "ros_map" and args.map_frame:
         raise OptionsError("--map-frame applies to ROS maps only")
+    out = Path(args.out)
+    refuse_overwriting_inputs(out, [src, *_images_of(src, kind)], "--out")
     grid = load_map_grid(src, kind=kind, unknown=args.unknown or "wall", cell_size_m=args.cell_size)
+    too_big = limits.WORLD_SIDE_M.exceeded(max(grid.size_xy))
+    if too_big is not None:
+        raise OptionsError(f"{src}: the map covers {grid.size_xy[0]:g} x {grid.size_xy[1]:g} m: {too_big}; "
+                           "check its resolution (or --cell-size)")
     rects = grid.rectangles()
     walls = grid.walls(args.wall_height, rects)
 
@@ -131,9 +150,11 @@ def main(args: argparse.Namespace) -> int:
     frame = (grid.map_frame.origin_xy, grid.map_frame.yaw_rad) if kind == "ros_map" else None
     text = world_yaml(name, description, grid.size_xy, args.wall_height, walls, poses["start"], poses["goal"],
                       frame)
-    out = Path(args.out)
     parse_world(SpecReader.from_text(text, out, WorldSpecError))
-    write_text_atomic(out, text)
+    try:
+        write_text_atomic(out, text)
+    except OSError as exc:
+        raise OptionsError(f"--out {out}: cannot write ({exc.strerror or exc.__class__.__name__})") from None
     (gx, gy), (hx, hy) = poses["start"][0], poses["goal"][0]
     print(f"{src.name}: {nx}x{ny} cells of {grid.cell_size_m:g} m, {int(grid.occupied.sum())} occupied cells "
           f"-> {len(walls)} wall boxes; size {grid.size_xy[0]:g} x {grid.size_xy[1]:g} m")

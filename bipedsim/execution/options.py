@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Literal, get_args, get_origin
 
 from bipedsim.errors import OptionsError, SpecError
+from bipedsim.limits import MAX_SEED
 from bipedsim.planning.costtogo import CostToGoConfig
 from bipedsim.planning.footsteps import FootstepConfig
 from bipedsim.planning.route import RouteConfig, SubgoalConfig
@@ -72,6 +73,8 @@ class RunOptions:
     monitor: MonitorOptions = field(default_factory=MonitorOptions)
 
     def __post_init__(self) -> None:
+        if not 0 <= self.seed <= MAX_SEED:
+            raise OptionsError(f"seed must be within 0..{MAX_SEED} (2**63 - 1), got {self.seed}")
         if not self.step_duration_s > 0:
             raise OptionsError(f"step_duration_s must be positive, got {self.step_duration_s}")
         if self.max_steps is not None and self.max_steps < 1:

@@ -26,6 +26,7 @@ from typing import Literal
 
 import numpy as np
 
+from bipedsim import limits
 from bipedsim.errors import MapError
 from bipedsim.maps.occupancy import OccupancyGrid
 from bipedsim.specio import SpecReader
@@ -103,7 +104,11 @@ def _image_values(info: RosMapInfo) -> np.ndarray:
     from PIL import Image, UnidentifiedImageError
 
     try:
-        with Image.open(info.image_path) as opened:
+        with Image.open(info.image_path) as opened:  # reads the header only: the size is known before decoding
+            too_big = limits.IMAGE_PIXELS.exceeded(float(opened.size[0]) * float(opened.size[1]))
+            if too_big is not None:
+                raise MapError(str(info.yaml_path), "image", f"{info.image_path} is {opened.size[0]}x{opened.size[1]} "
+                               f"px: {too_big}")
             opened.load()
             im: Image.Image = opened
             mode = im.mode
@@ -114,8 +119,9 @@ def _image_values(info: RosMapInfo) -> np.ndarray:
                 im = im.convert("RGB")
                 mode = "RGB"
             a = np.asarray(im)
-    except (UnidentifiedImageError, OSError, ValueError) as exc:
-        raise MapError(str(info.yaml_path), "image", f"cannot read image {info.image_path} ({exc})") from None
+    except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as exc:
+        why = " ".join(str(exc).split())[:200]
+        raise MapError(str(info.yaml_path), "image", f"cannot read image {info.image_path} ({why})") from None
     if mode == "1":
         return a.astype(np.float64) * 255.0
     if mode in ("I;16", "I"):

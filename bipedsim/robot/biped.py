@@ -109,8 +109,12 @@ class KinematicBiped:
         path = self.robot.urdf_path
         if not path.is_file():
             raise RobotSpecError(str(self.robot.source or path), "urdf", f"URDF file not found: {path}")
-        self.body_id = p.loadURDF(str(path), basePosition=(0.0, 0.0, 1.0), useFixedBase=True,
-                                  physicsClientId=self.client)
+        try:
+            self.body_id = p.loadURDF(str(path), basePosition=(0.0, 0.0, 1.0), useFixedBase=True,
+                                      physicsClientId=self.client)
+        except p.error:
+            raise RobotSpecError(str(self.robot.source or path), "urdf", f"PyBullet cannot load the URDF {path}",
+                                 None) from None
         for j in range(p.getNumJoints(self.body_id, physicsClientId=self.client)):
             info = p.getJointInfo(self.body_id, j, physicsClientId=self.client)
             name, kind, child = info[1].decode(), info[2], info[12].decode()

@@ -90,6 +90,33 @@ def load_robot(path: str | Path = "biped") -> RobotSpec:
     return parse_robot(r)
 
 
+#: Largest URDF file read [bytes].
+MAX_URDF_BYTES = 16_000_000
+
+
+def check_urdf(r: SpecReader, urdf: Path) -> None:
+    """The ``urdf`` file must exist and be a URDF (XML whose root is ``<robot>``); errors name the robot file's
+    ``urdf`` line and never quote the file's content."""
+    import xml.etree.ElementTree as ET
+
+    if not urdf.is_file():
+        r.fail("urdf", f"URDF file not found: {urdf}" if not urdf.is_dir() else f"{urdf} is a folder, not a URDF")
+    try:
+        if urdf.stat().st_size > MAX_URDF_BYTES:
+            r.fail("urdf", f"{urdf} is larger than {MAX_URDF_BYTES // 1_000_000} MB; not a URDF")
+        text = urdf.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        r.fail("urdf", f"cannot read {urdf} as a URDF ({exc.__class__.__name__})")
+    if "<!ENTITY" in text:
+        r.fail("urdf", f"{urdf}: XML entities are not allowed in a URDF")
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        r.fail("urdf", f"{urdf} is not a URDF (not XML: {exc.msg if hasattr(exc, 'msg') else 'parse error'})")
+    if root.tag != "robot":
+        r.fail("urdf", f"{urdf} is not a URDF (its XML root is <{root.tag[:40]}>, expected <robot>)")
+
+
 def parse_robot(r: SpecReader) -> RobotSpec:
     d = r.mapping(r.data, "", TOP_KEYS)
     urdf = r.resolve_path(r.require(d, "urdf"), "urdf")
@@ -109,6 +136,13 @@ def parse_robot(r: SpecReader) -> RobotSpec:
                               r.number(r.require(m, "cost", k), join(k, "cost"), positive=True)))
     if not steps:
         r.fail("footsteps", "needs at least one transition")
+    reach_m = 2.0 * (legs.thigh_m + legs.shin_m)
+    for i, s in enumerate(steps):
+        length_m = (s.dx_m**2 + s.dy_m**2) ** 0.5
+        if length_m > reach_m:
+            r.fail(join("footsteps", i), f"a step of {length_m:g} m is longer than the legs reach "
+                   f"(2 x (thigh + shin) = {reach_m:g} m)")
+    check_urdf(r, urdf)
     foot_w = r.number(r.require(foot, "width", "foot"), "foot.width", positive=True)
     for i, s in enumerate(steps):
         if s.dy_m < foot_w:

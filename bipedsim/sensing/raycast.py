@@ -76,6 +76,13 @@ class SensorConfig:
             raise OptionsError(f"sensor.gap_fill_radius_m must not be negative, got {self.gap_fill_radius_m}")
         if self.look_around_scans < 1:
             raise OptionsError(f"sensor.look_around_scans must be at least 1, got {self.look_around_scans}")
+        from bipedsim import limits
+
+        rays = (self.hfov_rad / self.resolution_rad + 1.0) * (self.vfov_rad / self.resolution_rad + 1.0)
+        too_many = limits.RAYS.exceeded(round(rays))
+        if too_many is not None:
+            raise OptionsError(f"sensor.resolution_rad {self.resolution_rad:g} over a {self.hfov_rad:g} x "
+                               f"{self.vfov_rad:g} rad field of view: {too_many}")
 
     def look_around_offsets_rad(self) -> np.ndarray:
         """(look_around_scans - 1,) head yaw offsets from the body yaw of the extra look-around scans [rad].

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from bipedsim import limits
 from bipedsim.errors import OptionsError, WorldSpecError
 from bipedsim.specio import SpecReader, join
 from bipedsim.world.element_parse import (
@@ -39,6 +40,15 @@ def load_world(path: str | Path) -> World:
     from bipedsim.resources import resolve_world
 
     return parse_world(SpecReader.from_file(resolve_world(path), WorldSpecError))
+
+
+def _check_inside(r: SpecReader, key: str, points_xy: tuple[tuple[float, float], ...], size: tuple[float, ...],
+                  slack_m: float) -> None:
+    """A wall's ends must lie on the building's floor ``(0, 0)..size`` (within ``slack_m``)."""
+    for x, y in points_xy:
+        if not (-slack_m <= x <= size[0] + slack_m and -slack_m <= y <= size[1] + slack_m):
+            r.fail(key, f"end ({x:g}, {y:g}) lies outside the building (0, 0)..({size[0]:g}, {size[1]:g}); "
+                   "enlarge size or move the wall")
 
 
 def parse_world(r: SpecReader) -> World:
@@ -78,15 +88,24 @@ def parse_world(r: SpecReader) -> World:
             size = grid.size_xy
     else:
         size = r.vector(r.require(d, "size"), "size", 2, positive=True)
+    too_big = limits.WORLD_SIDE_M.exceeded(max(size))
+    if too_big is not None:
+        r.fail("size", too_big)
 
-    walls = plan_walls + tuple(parse_wall(r, w, join("walls", i), wall_t, wall_h)
-                               for i, w in enumerate(r.sequence(d.get("walls", []) or [], "walls")))
+    user_walls = tuple(parse_wall(r, w, join("walls", i), wall_t, wall_h)
+                       for i, w in enumerate(r.sequence(d.get("walls", []) or [], "walls")))
+    for i, w in enumerate(user_walls):
+        _check_inside(r, join("walls", i), (w.start_xy, w.end_xy), size, w.thickness_m)
+    walls = plan_walls + user_walls
     obstacles = tuple(parse_obstacle(r, o, join("obstacles", i))
                       for i, o in enumerate(r.sequence(d.get("obstacles", []) or [], "obstacles")))
-    ids = [o.id for o in obstacles if o.id is not None]
-    for i, o in enumerate(obstacles):
-        if o.id is not None and ids.count(o.id) > 1:
-            r.fail(join(join("obstacles", i), "id"), f"duplicate obstacle id {o.id!r}")
+    seen: dict[str, int] = {}
+    for i, o in enumerate(obstacles):  # one pass: 100k obstacles with ids load in linear time
+        if o.id is None:
+            continue
+        if o.id in seen:
+            r.fail(join(join("obstacles", i), "id"), f"duplicate obstacle id {o.id!r} (also obstacles[{seen[o.id]}])")
+        seen[o.id] = i
     stairs = tuple(parse_stairs(r, s, join("stairs", i))
                    for i, s in enumerate(r.sequence(d.get("stairs", []) or [], "stairs")))
     graph = parse_graph(r, d.get("graph", "auto"), size)

@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
+from bipedsim import limits
 from bipedsim.errors import OptionsError
 from bipedsim.planning.footsteps.terrain import TerrainConfig
 
@@ -125,6 +126,11 @@ class FootstepConfig:
         for name in ("check_every", "max_expansions"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"footsteps.{name} must be at least 1, got {getattr(self, name)}")
+        for name in ("budget_expansions", "max_expansions"):
+            value = getattr(self, name)
+            too_many = None if value is None else limits.EXPANSIONS.exceeded(value)
+            if too_many is not None:
+                raise OptionsError(f"footsteps.{name}: {too_many}")
         for name in ("heuristic_weight", "far_heuristic_weight"):
             if not _finite(getattr(self, name)) >= 1.0:
                 raise OptionsError(f"footsteps.{name} must be >= 1, got {getattr(self, name)}")
