@@ -24,6 +24,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="sweep folder; running again into it skips finished runs (default runs/sweep-<name>)")
     p.add_argument("--jobs", type=positive_int, default=None, metavar="N",
                    help="local worker processes (default 1); with --ray the CPUs of a local Ray")
+    p.add_argument("--max-runs", type=positive_int, default=None, metavar="N",
+                   help="refuse sweeps of more than N runs (default 10000, or BIPEDSIM_MAX_RUNS)")
     p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
                    help="run the runs as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
 
@@ -55,7 +57,7 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.experiments.sweep_engines import LocalEngine, RayEngine
     from bipedsim.experiments.sweep_spec import load_sweep
 
-    spec = load_sweep(args.sweep)
+    spec = load_sweep(args.sweep, args.max_runs)
     out = args.out or str(Path("runs") / run_folder_name(f"sweep-{spec.name}"))
     engine = RayEngine(args.ray or None, args.jobs) if args.ray is not None else LocalEngine(args.jobs or 1)
     progress = _Progress(len(spec.runs))

@@ -399,7 +399,7 @@ class RunReport:
             sim_time_s=r.number(d.get("sim_time_s", 0.0), "sim_time_s"),
             wall_time_s=r.number(d.get("wall_time_s", 0.0), "wall_time_s"),
             goal_xy=r.xy(goal, "goal_xy") if goal else [],
-            options=dict(r.mapping(d["options"], "options")), graph=r.graph(d["graph"], "graph"),
+            options=_checked_options(r, d["options"]), graph=r.graph(d["graph"], "graph"),
             cycles=cycles, version=r.string(d.get("version", ""), "version"),
             world_path=r.string(d.get("world_path") or "", "world_path"),
             video=_video_outcome(r, d.get("video")))
@@ -550,6 +550,26 @@ class ReportSummary:
 
 
 # -- validation -------------------------------------------------------------------------------------------------
+#: Suffixes of option names whose values are quantities (numbers, or null where an option allows it).
+_QUANTITY_SUFFIXES = ("_m", "_s", "_rad", "_m2", "_factor", "_weight", "_penalty")
+
+
+def _checked_options(r: _Reader, value: Any) -> dict[str, Any]:
+    """The report's ``options``: a mapping whose quantities (``range_m``, ``budget_s``, ...) are numbers."""
+    stack: list[tuple[Mapping[str, Any], str]] = [(r.mapping(value, "options"), "options")]
+    while stack:
+        node, key = stack.pop()
+        for k, v in node.items():
+            child = f"{key}.{k}"
+            if isinstance(v, Mapping):
+                stack.append((v, child))
+            elif isinstance(k, str) and k.endswith(_QUANTITY_SUFFIXES) and v is not None:
+                items = v if isinstance(v, list) else [v]
+                for item in items:
+                    r.number(item, child)
+    return dict(value)
+
+
 #: ``report.video.status`` values: every frame written / a playable video of fewer frames / no video.
 VIDEO_STATUSES = ("ok", "interrupted", "failed")
 

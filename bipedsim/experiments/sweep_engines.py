@@ -49,7 +49,8 @@ def _call(runner: Runner, spec: RunSpec) -> tuple[str, Any]:
     try:
         report = runner(spec)
     except Exception as exc:  # noqa: BLE001 - any failure of one run is recorded, never raised
-        return "error", f"{type(exc).__name__}: {exc}"
+        text = " ".join(f"{type(exc).__name__}: {exc}".split())  # one line in results.csv, however long the error
+        return "error", text if len(text) <= 300 else text[:297] + "..."
     if ReportSummary.from_dict(report).failure == "interrupted":
         return "error", "run interrupted"
     return "ok", report

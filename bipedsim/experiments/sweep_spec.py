@@ -27,10 +27,12 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from bipedsim import limits
 from bipedsim.errors import InputError, SweepSpecError
 from bipedsim.execution.options import RunOptions, load_options
 from bipedsim.resources import resolve_world
@@ -138,11 +140,23 @@ def _world(r: SpecReader, w: Any, key: str) -> tuple[str, str]:
     return name, str(path)
 
 
-def _seeds(r: SpecReader, d: dict[str, Any]) -> list[int]:
+def _cap_message(n: float, max_runs: int | None) -> str | None:
+    """None when a sweep of ``n`` runs is allowed, else why not (the cap and how to raise it)."""
+    cap = max_runs if max_runs is not None else limits.SWEEP_RUNS.value
+    if n <= cap:
+        return None
+    return (f"the sweep would make {n:,.0f} runs, more than the cap of {cap:,.0f} (raise it with "
+            f"bipedsim sweep --max-runs N or {limits.SWEEP_RUNS.env}=N)")
+
+
+def _seeds(r: SpecReader, d: dict[str, Any], max_runs: int | None = None) -> list[int]:
     value = d.get("seeds", [0])
     if isinstance(value, int) and not isinstance(value, bool):
         if value < 1:
             r.fail("seeds", f"a seed count must be at least 1, got {value}")
+        too_many = _cap_message(value, max_runs)
+        if too_many is not None:
+            r.fail("seeds", too_many)
         return list(range(value))
     items = r.sequence(value, "seeds")
     if not items:
@@ -153,12 +167,14 @@ def _seeds(r: SpecReader, d: dict[str, Any]) -> list[int]:
     return seeds
 
 
-def parse_sweep(r: SpecReader) -> SweepSpec:
-    """Validate a parsed sweep document."""
+def parse_sweep(r: SpecReader, max_runs: int | None = None) -> SweepSpec:
+    """Validate a parsed sweep document: its keys and values, the size of the sweep (at most ``max_runs`` runs,
+    default :data:`bipedsim.limits.SWEEP_RUNS`), and every world, robot and option value its runs use, before
+    any run starts."""
     d = dict(r.mapping(r.data, "", TOP_KEYS))
     name = r.string(d["name"], "name") if "name" in d else r.path.stem
     worlds = _worlds(r, d)
-    seeds = _seeds(r, d)
+    seeds = _seeds(r, d, max_runs)
     base = RunOptions()
     if "config" in d:
         try:
@@ -204,6 +220,10 @@ def parse_sweep(r: SpecReader) -> SweepSpec:
                 r.fail(key, "must list at least one value")
             values.append([(v, join(key, j) if isinstance(value, list) else key) for j, v in enumerate(vs)])
             order.append(dotted)
+        n_runs = float(len(worlds)) * len(seeds) * math.prod(float(len(v)) for v in values)
+        too_many = _cap_message(n_runs, max_runs)
+        if too_many is not None:
+            r.fail("options" if values else "seeds", too_many)
         for combo in itertools.product(*values):
             combos.append(({k: v for k, (v, _) in zip(order, combo, strict=True)},
                            {k: p for k, (_, p) in zip(order, combo, strict=True)}, None, None))
@@ -225,6 +245,10 @@ def parse_sweep(r: SpecReader) -> SweepSpec:
             path = world_paths.get(w) or _world(r, w, "runs")[1]
             for s in [seed] if seed is not None else seeds:
                 runs.append(RunSpec(run_id(w, s, full), w, path, s, tuple(sorted(full.items())), ()))
+    too_many = _cap_message(len(runs), max_runs)
+    if too_many is not None:
+        r.fail("runs", too_many)
+    _check_inputs(r, runs, base)
     varied = tuple(k for k in order if len({json.dumps(c.get(k), default=str) for c in canon_rows}) > 1)
     final = []
     seen: set[str] = set()
@@ -236,6 +260,31 @@ def parse_sweep(r: SpecReader) -> SweepSpec:
         final.append(RunSpec(spec.run_id, spec.world, spec.world_path, spec.seed, spec.overrides,
                              tuple((k, ov.get(k, _canonical(base, k))) for k in varied)))
     return SweepSpec(name, str(r.path), varied, tuple(final))
+
+
+def _check_inputs(r: SpecReader, runs: list[RunSpec], base: RunOptions) -> None:
+    """Load every world and robot the runs use, and check each world's height map size against its cell size,
+    so that a bad file stops the sweep before its first run (the error names that file and line)."""
+    from bipedsim.grid import check_cells
+    from bipedsim.robot.spec import load_robot
+    from bipedsim.world import load_world
+
+    worlds: dict[str, Any] = {}
+    robots: set[str] = set()
+    cells: set[tuple[str, float]] = set()
+    for spec in runs:
+        if spec.world_path not in worlds:
+            worlds[spec.world_path] = load_world(spec.world_path)
+        opts = base.with_overrides(dict(spec.overrides))
+        if opts.robot not in robots:
+            load_robot(opts.robot)
+            robots.add(opts.robot)
+        if (spec.world_path, opts.map_cell_size_m) not in cells:
+            try:
+                check_cells(worlds[spec.world_path].size_xy, opts.map_cell_size_m, f"height map of {spec.world}")
+            except InputError as exc:
+                r.fail("", str(exc))
+            cells.add((spec.world_path, opts.map_cell_size_m))
 
 
 def _diff(default: dict[str, Any], actual: dict[str, Any], prefix: str) -> dict[str, Any]:
@@ -250,10 +299,12 @@ def _diff(default: dict[str, Any], actual: dict[str, Any], prefix: str) -> dict[
     return out
 
 
-def load_sweep(path: str | Path) -> SweepSpec:
-    """Load and validate a sweep file.
+def load_sweep(path: str | Path, max_runs: int | None = None) -> SweepSpec:
+    """Load and validate a sweep file (see :func:`parse_sweep`).
 
     Raises:
-        SweepSpecError: the file is missing or any value is invalid (file, key and line in the message).
+        SweepSpecError: the file is missing, any value is invalid or the sweep is larger than ``max_runs``
+            (file, key and line in the message).
+        WorldSpecError, RobotSpecError: a world or robot file the sweep names is invalid (that file's line).
     """
-    return parse_sweep(SpecReader.from_file(path, SweepSpecError))
+    return parse_sweep(SpecReader.from_file(path, SweepSpecError), max_runs)

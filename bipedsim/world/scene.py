@@ -18,6 +18,7 @@ import numpy as np
 import pybullet as p
 import trimesh
 
+from bipedsim.errors import OptionsError
 from bipedsim.pbclient import connect
 from bipedsim.world.building import COLORS, BuildingMeshes, build_meshes, obstacle_mesh_local, obstacle_pose
 from bipedsim.world.model import Obstacle, World
@@ -32,7 +33,14 @@ def mesh_cache_dir() -> Path:
     """Folder for the OBJ visual meshes (``$BIPEDSIM_CACHE`` or a per-user temp folder)."""
     root = os.environ.get("BIPEDSIM_CACHE")
     d = Path(root) if root else Path(tempfile.gettempdir()) / f"bipedsim-{os.getuid()}" / "meshes"
-    d.mkdir(parents=True, exist_ok=True)
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        if not os.access(d, os.W_OK | os.X_OK):
+            raise PermissionError(13, "Permission denied")
+    except OSError as exc:
+        where = "BIPEDSIM_CACHE " if root else "mesh cache "
+        raise OptionsError(f"{where}{d}: cannot write there ({exc.strerror or exc.__class__.__name__}); set "
+                           "BIPEDSIM_CACHE to a writable folder") from None
     return d
 
 
