@@ -50,7 +50,8 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
         raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
     if node is None:
         return None, None
-    _check_aliases(node, path, error)
+    if "&" in text:  # without an anchor there is no alias: skip the walk (large imported worlds load faster)
+        _check_aliases(node, path, error)
     loader = _LOADER("")
     try:
         data = loader.construct_document(node)
@@ -182,7 +183,10 @@ class SpecReader:
         if node is None or data is None:
             raise error(str(path), "", "file is empty")
         lines: dict[str, int] = {}
-        _collect_lines(node, "", lines)
+        try:
+            _collect_lines(node, "", lines)
+        except RecursionError:
+            raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
         if not isinstance(data, dict):
             raise error(str(path), "", f"top level must be a mapping, got {type_name(data)}", 1)
         return cls(path, data, lines, error)

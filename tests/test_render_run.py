@@ -151,7 +151,7 @@ def test_interrupted_video_run_leaves_a_playable_mp4(tmp_path: Path) -> None:
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 120
-        while not (out / "run.mp4").exists() and time.monotonic() < deadline:  # the encoder is open
+        while not list(out.glob(".run.*.mp4")) and time.monotonic() < deadline:  # the encoder is open
             time.sleep(0.2)
         time.sleep(8.0)  # title card and first steps rendered by now, on a loaded machine too (office takes far longer)
         proc.send_signal(signal.SIGINT)
@@ -160,7 +160,7 @@ def test_interrupted_video_run_leaves_a_playable_mp4(tmp_path: Path) -> None:
         if proc.poll() is None:
             proc.kill()
     assert "Traceback" not in err
-    assert proc.returncode == 1
+    assert proc.returncode == 130  # the same in every command (see bipedsim.interrupt)
     report = json.loads((out / "report.json").read_text())
     assert report["failure"] == "interrupted"
     frames = read(out / "run.mp4")

@@ -35,12 +35,12 @@ def mesh_cache_dir() -> Path:
     d = Path(root) if root else Path(tempfile.gettempdir()) / f"bipedsim-{os.getuid()}" / "meshes"
     try:
         d.mkdir(parents=True, exist_ok=True)
-        if not os.access(d, os.W_OK | os.X_OK):
-            raise PermissionError(13, "Permission denied")
+        why = None if os.access(d, os.W_OK | os.X_OK) else "Permission denied"
     except OSError as exc:
+        why = exc.strerror or exc.__class__.__name__
+    if why is not None:
         where = "BIPEDSIM_CACHE " if root else "mesh cache "
-        raise OptionsError(f"{where}{d}: cannot write there ({exc.strerror or exc.__class__.__name__}); set "
-                           "BIPEDSIM_CACHE to a writable folder") from None
+        raise OptionsError(f"{where}{d}: cannot write there ({why}); set BIPEDSIM_CACHE to a writable folder")
     return d
 
 
