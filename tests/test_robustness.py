@@ -346,7 +346,8 @@ VIDEO = ["--video", "--renderer", "tiny", "--size", "160x128", "--fps", "5", "--
 
 
 def test_a_killed_render_process_is_reported(earlier: Path, monkeypatch: pytest.MonkeyPatch,
-                                             capsys: pytest.CaptureFixture[str]) -> None:
+                                             capsys: pytest.CaptureFixture[str],
+                                             caplog: pytest.LogCaptureFixture) -> None:
     from bipedsim.render.background import BackgroundVideo
 
     (earlier / "run.mp4").write_bytes(GOOD)
@@ -363,7 +364,8 @@ def test_a_killed_render_process_is_reported(earlier: Path, monkeypatch: pytest.
                   capsys)
     assert rc == 3, err
     assert "Traceback" not in "\n".join(err)
-    assert any("render process died" in ln and "SIGKILL" in ln for ln in err), err
+    logged = err + caplog.text.splitlines()  # warnings reach stderr through logging (captured here by pytest)
+    assert any("render process died" in ln and "SIGKILL" in ln for ln in logged), logged
     report = json.loads((earlier / "report.json").read_text())
     assert report["video"]["status"] == "failed"
     assert report["video"]["frames"] < report["video"]["expected_frames"]
