@@ -10,7 +10,9 @@ The render process ignores Ctrl-C (the terminal sends it to both processes): the
 report and the end card, and :meth:`BackgroundVideo.close` lets the process finish the frames it was sent,
 so an interrupted run still leaves a playable video. A second Ctrl-C while it catches up terminates it; on
 SIGTERM it stops after the current frame and still closes the mp4. Failures to start (encoder, renderer) are raised by
-:meth:`BackgroundVideo.start` before any planning.
+:meth:`BackgroundVideo.start` before any planning. A render process that fails or dies later (killed, its encoder
+refusing a frame) is noticed at the next cycle: the run goes on without video, the partial file is removed and
+:meth:`BackgroundVideo.outcome` says what happened (``report.json``'s ``video``).
 """
 
 from __future__ import annotations
