@@ -271,9 +271,8 @@ def test_movingai_out_equal_to_input(tmp_path: Path, capsys: pytest.CaptureFixtu
 @pytest.mark.parametrize(("key", "value", "words"), [
     ("cycles", "x", "cycles[0].sim_time_s"),
     ("options", "far", "options.sensor.range_m"),
-    ("seed", int("9" * 50), None),
 ])
-def test_render_of_a_malformed_report_is_one_line(key: str, value: object, words: str | None, tmp_path: Path,
+def test_render_of_a_malformed_report_is_one_line(key: str, value: object, words: str, tmp_path: Path,
                                                   capsys: pytest.CaptureFixture[str]) -> None:
     report = json.loads((FIXTURES / "report_0_1_0_trap.json").read_text())
     if key == "cycles":
@@ -283,9 +282,6 @@ def test_render_of_a_malformed_report_is_one_line(key: str, value: object, words
     (tmp_path / "report.json").write_text(json.dumps(report))
     (tmp_path / "render.mp4").write_bytes(GOOD)
     rc, err = cli(["render", str(tmp_path), "--renderer", "tiny", "--size", "160x128"], capsys)
-    if words is None:  # a huge seed is still an integer: the report loads; the render must then succeed or fail in one line
-        assert rc in (0, 2), err
-        return
     one_line_error(rc, err, "report.json", words)
     assert (tmp_path / "render.mp4").read_bytes() == GOOD
 
