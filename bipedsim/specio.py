@@ -125,18 +125,24 @@ def parse_value(text: str, what: str, error: type[SpecError]) -> Any:
     return data
 
 
-def _collect_lines(node: yaml.Node, path: str, lines: dict[str, int]) -> None:
+class _TooDeep(Exception):
+    pass
+
+
+def _collect_lines(node: yaml.Node, path: str, lines: dict[str, int], depth: int = 0) -> None:
+    if depth > MAX_DEPTH:
+        raise _TooDeep
     lines[path] = node.start_mark.line + 1
     if isinstance(node, yaml.MappingNode):
         for key_node, value_node in node.value:
             key = str(key_node.value)
             child = f"{path}.{key}" if path else key
             lines[child] = key_node.start_mark.line + 1
-            _collect_lines(value_node, child, lines)
+            _collect_lines(value_node, child, lines, depth + 1)
             lines[child] = key_node.start_mark.line + 1
     elif isinstance(node, yaml.SequenceNode):
         for i, item in enumerate(node.value):
-            _collect_lines(item, f"{path}[{i}]", lines)
+            _collect_lines(item, f"{path}[{i}]", lines, depth + 1)
 
 
 def join(path: str, key: str | int) -> str:
@@ -185,7 +191,7 @@ class SpecReader:
         lines: dict[str, int] = {}
         try:
             _collect_lines(node, "", lines)
-        except RecursionError:
+        except (_TooDeep, RecursionError):
             raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
         if not isinstance(data, dict):
             raise error(str(path), "", f"top level must be a mapping, got {type_name(data)}", 1)

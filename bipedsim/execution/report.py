@@ -295,7 +295,10 @@ class RunReport:
 
     # -- writing -------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        d = asdict(self)
+        if d["video"] is None:  # only runs with a video say how it went
+            del d["video"]
+        return d
 
     def without_timing(self) -> dict[str, Any]:
         """The report with wall-clock fields removed (for comparing runs)."""

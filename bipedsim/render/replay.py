@@ -68,7 +68,11 @@ class RecordedRun:
             log.warning("%s: world file %s is gone; using the bundled world %r", path, report.world_path,
                         report.world)
             world_ref = report.world
-        return cls(path=path, report=report, world=load_world(world_ref))
+        world = load_world(world_ref)
+        if world.name != report.world:
+            log.warning("%s: the report is of world %r but %s describes world %r; the video may not match the run",
+                        path, report.world, world_ref, world.name)
+        return cls(path=path, report=report, world=world)
 
 
 def _yaw(left: Foothold, right: Foothold) -> float:
