@@ -7,6 +7,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
+from bipedsim import interrupt
 from bipedsim.commands.common import nonneg_float, positive_float, positive_int, run_folder_name
 from bipedsim.commands.run import add_run_options, options_from_args
 from bipedsim.render.progress import Progress
@@ -71,7 +72,7 @@ def main(args: argparse.Namespace) -> int:
         s = scenario_results.summary(scenario_results.read_rows(out / "results.csv"), len(runs), info)
         print(f"interrupted; kept {s['finished']} finished scenarios in {out}")
         print(scenario_results.summary_line(s))
-        return 130
+        return interrupt.exit_status()  # 130 after Ctrl-C, 143 after SIGTERM
     progress.close()
     s = result.summary
     print(f"{len(runs)} scenarios ({result.kept} already done, {result.ran} run with {args.jobs} jobs) in "
