@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+from pathlib import Path
 from typing import Any
 
-from bipedsim.commands.common import positive_int
+from bipedsim.commands.common import positive_int, run_folder_name
 
 NAME = "sweep"
 HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on local processes or Ray; writes "
@@ -23,6 +24,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="sweep folder; running again into it skips finished runs (default runs/sweep-<name>)")
     p.add_argument("--jobs", type=positive_int, default=None, metavar="N",
                    help="local worker processes (default 1); with --ray the CPUs of a local Ray")
+    p.add_argument("--max-runs", type=positive_int, default=None, metavar="N",
+                   help="refuse sweeps of more than N runs (default 10000, or BIPEDSIM_MAX_RUNS)")
     p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
                    help="run the runs as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
 
@@ -54,8 +57,8 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.experiments.sweep_engines import LocalEngine, RayEngine
     from bipedsim.experiments.sweep_spec import load_sweep
 
-    spec = load_sweep(args.sweep)
-    out = args.out or f"runs/sweep-{spec.name}"
+    spec = load_sweep(args.sweep, args.max_runs)
+    out = args.out or str(Path("runs") / run_folder_name(f"sweep-{spec.name}"))
     engine = RayEngine(args.ray or None, args.jobs) if args.ray is not None else LocalEngine(args.jobs or 1)
     progress = _Progress(len(spec.runs))
     try:

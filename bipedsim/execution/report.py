@@ -55,7 +55,7 @@ def foothold_of(value: Foothold | Sequence[Any]) -> Foothold:
     if isinstance(value, Foothold):
         return value
     if isinstance(value, str | bytes) or not isinstance(value, Sequence) or len(value) != 5:
-        raise ValueError(f"expected [x, y, z, yaw, side], got {value!r}")
+        raise ValueError(f"expected [x, y, z, yaw, side], got {_short(value)}")
     *numbers, side = value
     if side not in ("left", "right"):
         raise ValueError(f"side must be 'left' or 'right', got {side!r}")
@@ -65,7 +65,7 @@ def foothold_of(value: Foothold | Sequence[Any]) -> Foothold:
 
 def _finite(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise ValueError(f"expected a finite number, got {value!r}")
+        raise ValueError(f"expected a finite number, got {_short(value)}")
     return float(value)
 
 
@@ -291,10 +291,14 @@ class RunReport:
     cycles: list[CycleRecord] = field(default_factory=list)
     version: str = ""
     world_path: str = ""
+    video: dict[str, Any] | None = None
 
     # -- writing -------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        d = asdict(self)
+        if d["video"] is None:  # only runs with a video say how it went
+            del d["video"]
+        return d
 
     def without_timing(self) -> dict[str, Any]:
         """The report with wall-clock fields removed (for comparing runs)."""
@@ -333,6 +337,8 @@ class RunReport:
             raise ReportError(str(file), "", f"cannot read ({exc})") from None
         except json.JSONDecodeError as exc:
             raise ReportError(str(file), "", f"not valid JSON ({exc.msg})", line=exc.lineno) from None
+        except (ValueError, RecursionError):  # an integer of more than 4300 digits, nesting too deep
+            raise ReportError(str(file), "", "not a valid report (a number too long or nesting too deep)") from None
         return cls.from_dict(data, source=str(file))
 
     @classmethod
@@ -396,9 +402,10 @@ class RunReport:
             sim_time_s=r.number(d.get("sim_time_s", 0.0), "sim_time_s"),
             wall_time_s=r.number(d.get("wall_time_s", 0.0), "wall_time_s"),
             goal_xy=r.xy(goal, "goal_xy") if goal else [],
-            options=dict(r.mapping(d["options"], "options")), graph=r.graph(d["graph"], "graph"),
+            options=_checked_options(r, d["options"]), graph=r.graph(d["graph"], "graph"),
             cycles=cycles, version=r.string(d.get("version", ""), "version"),
-            world_path=r.string(d.get("world_path") or "", "world_path"))
+            world_path=r.string(d.get("world_path") or "", "world_path"),
+            video=_video_outcome(r, d.get("video")))
         for i, e in enumerate(report.escalations):
             r.integer(e["step"], f"escalations[{i}].step")
             r.number(e["sim_time_s"], f"escalations[{i}].sim_time_s")
@@ -546,6 +553,52 @@ class ReportSummary:
 
 
 # -- validation -------------------------------------------------------------------------------------------------
+#: Suffixes of option names whose values are quantities (numbers, or null where an option allows it).
+_QUANTITY_SUFFIXES = ("_m", "_s", "_rad", "_m2", "_factor", "_weight", "_penalty")
+
+
+def _checked_options(r: _Reader, value: Any) -> dict[str, Any]:
+    """The report's ``options``: a mapping whose quantities (``range_m``, ``budget_s``, ...) are numbers."""
+    stack: list[tuple[Mapping[str, Any], str]] = [(r.mapping(value, "options"), "options")]
+    while stack:
+        node, key = stack.pop()
+        for k, v in node.items():
+            child = f"{key}.{k}"
+            if isinstance(v, Mapping):
+                stack.append((v, child))
+            elif isinstance(k, str) and k.endswith(_QUANTITY_SUFFIXES) and v is not None:
+                items = v if isinstance(v, list) else [v]
+                for item in items:
+                    r.number(item, child)
+    return dict(value)
+
+
+#: ``report.video.status`` values: every frame written / a playable video of fewer frames / no video.
+VIDEO_STATUSES = ("ok", "interrupted", "failed")
+
+
+def _video_outcome(r: _Reader, value: Any) -> dict[str, Any] | None:
+    """``video: {status, frames, expected_frames, error}`` validated (None: the run had no video)."""
+    if value is None:
+        return None
+    obj = r.mapping(value, "video")
+    for name in ("status", "frames", "expected_frames"):
+        r.require(obj, name, "video")
+    status = r.string(obj["status"], "video.status")
+    if status not in VIDEO_STATUSES:
+        raise r.fail("video.status", f"must be one of {', '.join(VIDEO_STATUSES)}, got {status!r}")
+    error = obj.get("error")
+    return {"status": status, "frames": r.integer(obj["frames"], "video.frames"),
+            "expected_frames": r.integer(obj["expected_frames"], "video.expected_frames"),
+            "error": None if error is None else r.string(error, "video.error")}
+
+
+def _short(value: Any) -> str:
+    """``repr(value)`` cut to one short line (a report may hold anything)."""
+    text = repr(value).replace("\n", " ")
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 class _Reader:
     """Checks the values of one report, raising :class:`ReportError` with the file and the key."""
 
@@ -571,22 +624,22 @@ class _Reader:
 
     def number(self, value: Any, key: str) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.fail(key, f"expected a number, got {value!r}")
+            raise self.fail(key, f"expected a number, got {_short(value)}")
         return value
 
     def integer(self, value: Any, key: str) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(key, f"expected an integer, got {value!r}")
+            raise self.fail(key, f"expected an integer, got {_short(value)}")
         return value
 
     def boolean(self, value: Any, key: str) -> bool:
         if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
+            raise self.fail(key, f"expected true or false, got {_short(value)}")
         return value
 
     def string(self, value: Any, key: str) -> str:
         if not isinstance(value, str):
-            raise self.fail(key, f"expected a string, got {value!r}")
+            raise self.fail(key, f"expected a string, got {_short(value)}")
         return value
 
     def string_list(self, value: Any, key: str) -> list[str]:
@@ -595,13 +648,13 @@ class _Reader:
     def edge(self, value: Any, key: str) -> list[str]:
         names = self.string_list(value, key)
         if len(names) != 2:
-            raise self.fail(key, f"expected an edge [u, v], got {value!r}")
+            raise self.fail(key, f"expected an edge [u, v], got {_short(value)}")
         return names
 
     def xy(self, value: Any, key: str) -> list[float]:
         values = self.sequence(value, key)
         if len(values) != 2:
-            raise self.fail(key, f"expected [x, y], got {value!r}")
+            raise self.fail(key, f"expected [x, y], got {_short(value)}")
         return [self.number(v, f"{key}[{i}]") for i, v in enumerate(values)]
 
     def foothold_row(self, value: Any, key: str) -> list[Any]:
