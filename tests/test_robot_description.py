@@ -123,11 +123,11 @@ def test_robot_check_passes_the_bundled_robots_and_names_an_unreachable_step(tmp
     assert (tmp_path / "b" / "robot.png").is_file() and (tmp_path / "b" / "footsteps.png").is_file()
     path = _copy_biped(tmp_path, yaml_edit=("  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}",
                                             "  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}\n"
-                                            "  - {dx: 1.40, dy: 0.20, dyaw: 0.0, cost: 1.40}"))
+                                            "  - {dx: 1.10, dy: 0.20, dyaw: 0.0, cost: 1.10}"))
     import contextlib
     import io
 
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         assert main(["robot", "check", str(path), "--out", str(tmp_path / "x")]) == 1
-    assert "unreachable: footsteps[1] (dx 1.4" in out.getvalue()
+    assert "unreachable: footsteps[1] (dx 1.1" in out.getvalue()
