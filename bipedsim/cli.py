@@ -15,7 +15,7 @@ from bipedsim.errors import BipedsimError, InputError
 
 #: Subcommand modules, in the order ``--help`` lists them. Each defines ``NAME``, ``HELP``,
 #: ``add_arguments(parser)`` and ``main(args) -> int``.
-COMMANDS = ["run", "bench", "plan", "sense", "graph", "import_map", "sweep", "render", "scenarios"]
+COMMANDS = ["run", "worlds", "bench", "plan", "sense", "graph", "import_map", "sweep", "render", "scenarios"]
 
 
 class _Parser(argparse.ArgumentParser):

@@ -2,6 +2,7 @@
 # Lengths in metres, angles in radians. Footstep transitions are written for a LEFT-foot swing relative to the
 # RIGHT stance foot (x ahead, y to the left, yaw about +z); the right-foot swing is the mirror image.
 name: biped
+description: A 1.3 m kinematic humanoid with 0.20 x 0.10 m feet; steps up or down 0.15 m and over 0.12 m.
 urdf: biped.urdf
 foot: {length: 0.20, width: 0.10}     # sole rectangle, centred on the foothold
 stance_width: 0.18                    # nominal distance between the feet's centres

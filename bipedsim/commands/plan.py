@@ -19,8 +19,8 @@ log = logging.getLogger(__name__)
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("world", help="world YAML file or bundled world name (e.g. terrain)")
-    p.add_argument("--heuristic", choices=("euclidean", "costtogo"), default="euclidean",
-                   help="footstep heuristic: straight-line distance or the mid tier's cost-to-go grid")
+    p.add_argument("--heuristic", choices=("costtogo", "euclidean"), default="costtogo",
+                   help="footstep heuristic: the mid tier's cost-to-go grid, or the straight-line baseline")
     p.add_argument("--budget", type=positive_float, default=30.0, help="planning budget [s]")
     p.add_argument("--max-expansions", type=positive_int, default=20_000_000, help="expansion cap")
     p.add_argument("--weight", type=float, default=None, help="heuristic weight (default: the planner's)")

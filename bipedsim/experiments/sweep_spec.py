@@ -31,7 +31,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bipedsim.errors import InputError, SweepSpecError
+from bipedsim.errors import InputError, SweepSpecError, WorldSpecError
 from bipedsim.execution.options import RunOptions, load_options
 from bipedsim.resources import resolve_world
 from bipedsim.specio import SpecReader, join
@@ -132,7 +132,10 @@ def _worlds(r: SpecReader, d: dict[str, Any]) -> list[tuple[str, str]]:
 def _world(r: SpecReader, w: Any, key: str) -> tuple[str, str]:
     name = r.string(w, key)
     local = r.path.parent / name
-    path = local if ("/" in name or name.endswith((".yaml", ".yml"))) and local.exists() else resolve_world(name)
+    try:
+        path = local if ("/" in name or name.endswith((".yaml", ".yml"))) and local.exists() else resolve_world(name)
+    except WorldSpecError as exc:
+        r.fail(key, f"no such world file or bundled world: {name!r};{exc.reason.split(';', 1)[-1]}")
     if not Path(path).is_file():
         r.fail(key, f"no such world file or bundled world: {name!r}")
     return name, str(path)

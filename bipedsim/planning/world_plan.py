@@ -68,14 +68,15 @@ class WorldPlan:
         }
 
 
-def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: float = 30.0,
+def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float = 30.0,
          max_expansions: int = 20_000_000, heuristic_weight: float | None = None,
          robot: RobotSpec | None = None, heightmap: HeightMap | None = None) -> WorldPlan:
     """Plan footsteps with full knowledge from the world's start pose to its goal.
 
     Args:
         world: the world (e.g. from :func:`bipedsim.load_world`).
-        heuristic: ``euclidean`` (straight-line distance) or ``costtogo`` (the mid tier's grid on the full map).
+        heuristic: ``costtogo`` (the mid tier's grid on the full map, the default) or ``euclidean`` (straight-line
+            distance, the baseline).
         budget_s: wall-clock budget of the search [s].
         max_expansions: expansion cap of the search.
         heuristic_weight: A* weight of the heuristic (finite, >= 0); None: ``FootstepConfig``'s (1).

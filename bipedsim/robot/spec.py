@@ -9,7 +9,7 @@ from bipedsim.errors import RobotSpecError
 from bipedsim.specio import SpecReader, join
 
 TOP_KEYS = ("name", "urdf", "foot", "stance_width", "max_step_up", "max_step_down", "step_over_height",
-            "body_radius", "legs", "footsteps")
+            "body_radius", "legs", "footsteps", "description")
 
 
 @dataclass(frozen=True)
@@ -57,6 +57,7 @@ class RobotSpec:
         body_radius_m: body footprint radius for the mid tier [m].
         legs: leg geometry for the kinematic biped.
         footsteps: the transition set (left-foot swing relative to the right stance foot).
+        description: one line about the robot (listed by ``bipedsim worlds``).
     """
 
     name: str
@@ -71,6 +72,7 @@ class RobotSpec:
     legs: LegGeometry
     footsteps: tuple[Footstep, ...]
     source: Path | None = None
+    description: str = ""
 
     @property
     def max_step_length_m(self) -> float:
@@ -127,4 +129,5 @@ def parse_robot(r: SpecReader) -> RobotSpec:
         legs=legs,
         footsteps=tuple(steps),
         source=r.path,
+        description=r.string(d["description"], "description").strip() if d.get("description") is not None else "",
     )

@@ -9,6 +9,7 @@ See ``README.md`` ("World format") for every key. The parts of a document are re
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from bipedsim.errors import OptionsError, WorldSpecError
 from bipedsim.specio import SpecReader, join
@@ -96,6 +97,16 @@ def parse_world(r: SpecReader) -> World:
     return World(
         name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
         obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
-        description=str(d.get("description", "")), source=r.path, map_frame=map_frame, floorplan=floorplan,
+        description=_description(r, d), source=r.path, map_frame=map_frame, floorplan=floorplan,
         events=events,
     )
+
+
+def _description(r: SpecReader, d: Any) -> str:
+    """The world's one-line ``description`` (optional; a string on one line, listed by ``bipedsim worlds``)."""
+    if d.get("description") is None:
+        return ""
+    text = r.string(d["description"], "description").strip()
+    if "\n" in text:
+        r.fail("description", "must be one line (it is listed by `bipedsim worlds`)")
+    return text
