@@ -65,7 +65,8 @@ class SweepSpecError(SpecError):
 
 
 class ReportError(SpecError):
-    """A run report (``report.json``) is missing, unreadable or lacks what is asked of it."""
+    """A run report (``report.json``) or another output of a run (``footholds.csv``, ``sensed.npz``) is missing,
+    unreadable or lacks what is asked of it."""
 
 
 class OptionsError(InputError):

@@ -228,4 +228,4 @@ def test_progress_line() -> None:
     bar = ScenarioProgress(4)
     bar({"reached_goal": "true"}, 1, 4)
     bar({"reached_goal": "false"}, 2, 4)
-    assert bar.line() == f"scenarios [{'#' * 15}{'.' * 15}] 2/4  reached 1"
+    assert bar.line().startswith("scenarios: 2/4 runs, 1 reached (")

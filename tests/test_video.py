@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Iterator
 from pathlib import Path
@@ -20,7 +19,6 @@ from bipedsim.render import video as video_mod
 from bipedsim.render.camera import CameraRig, FollowCamera, FollowCameraConfig, overhead_view
 from bipedsim.render.hud import draw_hud, hud_text
 from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState
-from bipedsim.render.progress import Progress
 from bipedsim.render.renderer import Renderer, egl_available, render, resolve_renderer
 from bipedsim.render.video import VideoConfig, VideoRecorder, client_bounds_xy
 from bipedsim.world import load_world
@@ -296,20 +294,3 @@ def test_hud_draws_a_band() -> None:
     assert np.array_equal(out[:H // 2], frame[:H // 2])
     assert draw_hud(frame, "") is frame
     assert hud_text(3, 1.25, "walking") == "step 3 | t = 1.2 s | walking"
-
-
-def test_progress_only_on_terminals() -> None:
-    quiet = io.StringIO()
-    with Progress(10, stream=quiet) as bar:
-        bar.update(steps=5, frames=40)
-    assert quiet.getvalue() == ""
-
-    class Tty(io.StringIO):
-        def isatty(self) -> bool:
-            return True
-
-    tty = Tty()
-    with Progress(10, stream=tty, interval_s=0.0) as bar:
-        bar.update(steps=5, frames=40)
-    text = tty.getvalue()
-    assert "step 5/10" in text and "frames 40" in text and text.endswith("\n")

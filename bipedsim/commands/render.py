@@ -41,8 +41,9 @@ def main(args: argparse.Namespace) -> int:
         recorder = VideoRecorder(client, config, out, bounds_xy=bounds, renderer=renderer)
         recorder.check()
         replay = RunReplay(run.world, run.report, client, str(run.path))
-        with Progress(total_steps=len(run.cycles), label="render") as progress:
-            replay.play(run, recorder, on_cycle=lambda done, frames: progress.update(steps=done, frames=frames))
+        with Progress(total=len(run.cycles), label=f"render {run.world.name}", unit="cycles") as progress:
+            replay.play(run, recorder, on_cycle=lambda done, frames: progress.update(
+                done=done, state=f"{frames} frames"))
     finally:
         if recorder is not None:
             recorder.close()

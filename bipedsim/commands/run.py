@@ -6,15 +6,17 @@ import argparse
 import dataclasses
 import json
 import logging
+import math
 import time
-from pathlib import Path
 from typing import Any
 
 from bipedsim.commands.common import add_video_arguments, out_dir, parse_frame_size, positive_float
 from bipedsim.errors import OptionsError
+from bipedsim.process_clock import PROCESS_START_S
 
 NAME = "run"
-HELP = "Walk the biped through a world with the three-tier planner; writes report.json and topdown.png."
+HELP = ("Walk the biped through a world with the three-tier planner; writes report.json, footholds.csv, "
+        "sensed.npz and topdown.png.")
 
 log = logging.getLogger(__name__)
 
@@ -81,8 +83,35 @@ def summary(report: Any) -> dict[str, Any]:
     return {k: d[k] for k in keys}
 
 
+def run_state(ex: Any, state: str) -> str:
+    """The progress bar's state: the cycle's state and the distance left along the route (or straight) [m]."""
+    route = ex.route
+    left_m = route.cost_to_go_m(ex.midpoint_xy) if route is not None else math.dist(ex.midpoint_xy, ex.goal_xy)
+    return f"step {ex.step}, {left_m:.1f} m to goal, {state}"
+
+
+def wall_time_line(total_s: float, run_s: float, video: Any, finish_video_s: float) -> str:
+    """``"112.4 s wall in all: the run 61.7 s, finishing the video 48.0 s (rendering 98.2 s, 87%)"``.
+
+    Args:
+        total_s: the process's wall time from its start [s].
+        run_s: the run's own wall time (planning and walking) [s].
+        video: the background video (None without one); its render and encode times are of the render process,
+            which works alongside the run.
+        finish_video_s: time the process waited for the video after the run [s].
+    """
+    text = f"{total_s:.1f} s wall in all: the run {run_s:.1f} s"
+    if video is not None:
+        render_s = video.render_time_s + video.encode_time_s
+        text += (f", finishing the video {finish_video_s:.1f} s after it (rendering and encoding {render_s:.1f} s "
+                 f"in a second process, {100 * render_s / max(total_s, 1e-9):.0f}% of the wall time)")
+    other_s = total_s - run_s - finish_video_s
+    return text + f", start-up and output {other_s:.1f} s"
+
+
 def main(args: argparse.Namespace) -> int:
     from bipedsim.execution.executive import Executive
+    from bipedsim.execution.footholds_csv import write_footholds_csv
     from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import disconnect
     from bipedsim.render.topdown import save_topdown_png
@@ -119,9 +148,10 @@ def main(args: argparse.Namespace) -> int:
         bounds = ((0.0, 0.0), (world.size_xy[0], world.size_xy[1]))
         video = BackgroundVideo(world, config, directory / "run.mp4", bounds)  # renders in a second process
     ex = Executive(world, options, frames_per_step=frames, observers=observers)
-    progress = Progress(label=world.name, show_frames=video is not None)  # drawn only on a terminal
-    ex.observers.append(lambda _ex, record, _poses: progress.update(
-        steps=record.step, frames=video.frames_sent if video is not None else None))
+    progress = Progress(label=f"run {world.name}", unit="cycles")
+    ex.observers.append(lambda ex_, record, _poses: progress.update(
+        done=ex_.recorder.cycles_recorded, total=ex_.max_steps, state=run_state(ex_, record.state)))
+    finish_video_s = 0.0
     try:
         if video is not None:
             video.start(ex)  # RendererError (exit 2) here, before any planning, if encoder or renderer fail
@@ -130,9 +160,17 @@ def main(args: argparse.Namespace) -> int:
         report = ex.run(stop=(lambda: live.quit) if live is not None else None)
         if live is not None and live.quit and not report.reached_goal:
             report.failure = report.failure or "quit"
+        progress.close()
         report.write(directory / "report.json")
+        write_footholds_csv(report, directory / "footholds.csv")
+        if ex.map is not None:
+            ex.map.save_npz(directory / "sensed.npz")
         if video is not None:
             video.end(ex, report)
+            t0 = time.perf_counter()
+            with Progress(label="video", unit="frames") as rendering:
+                video.close(on_wait=lambda done, sent: rendering.update(done=done, total=sent, state="rendering"))
+            finish_video_s = time.perf_counter() - t0
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
     finally:
@@ -142,17 +180,23 @@ def main(args: argparse.Namespace) -> int:
         ex.close()
         if gui_client is not None:
             disconnect(gui_client)
+    total_s = time.monotonic() - PROCESS_START_S
     if args.json:
-        print(json.dumps(summary(report), indent=1))
+        out = summary(report)
+        out["process_wall_time_s"] = round(total_s, 2)
+        if video is not None:
+            out["video_finish_s"] = round(finish_video_s, 2)
+            out["video_render_s"] = round(video.render_time_s + video.encode_time_s, 2)
+        print(json.dumps(out, indent=1))
     else:
         outcome = "reached the goal" if report.reached_goal else f"did not reach the goal ({report.failure})"
         t = report.timing_ms
         print(f"{world.name}: {outcome} in {report.steps} steps, {report.path_length_m:.2f} m, "
               f"{report.replans} replans; footstep planning median {t['footstep']['median']:.1f} ms, "
-              f"cycle median {t['cycle']['median']:.1f} ms; {report.wall_time_s:.1f} s wall for "
-              f"{report.sim_time_s:.0f} s simulated")
-        outputs = [Path(directory) / "report.json", Path(directory) / "topdown.png"]
+              f"cycle median {t['cycle']['median']:.1f} ms; {report.sim_time_s:.0f} s simulated")
+        print(wall_time_line(total_s, report.wall_time_s, video, finish_video_s))
+        outputs = [directory / name for name in ("report.json", "footholds.csv", "sensed.npz", "topdown.png")]
         if video is not None:
-            outputs.append(Path(directory) / "run.mp4")
-        print("outputs: " + ", ".join(str(o) for o in outputs))
+            outputs.append(directory / "run.mp4")
+        print("outputs: " + ", ".join(str(o) for o in outputs if o.exists()))
     return report.exit_status

@@ -33,20 +33,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 class ScenarioProgress(Progress):
-    """``scenarios [#####.....] 4/20  reached 4`` on a terminal."""
+    """``scenarios  20%|##        | 4/20 runs [00:31<02:04, ...], 4 reached`` (plain lines off a terminal)."""
 
-    def __init__(self, total: int) -> None:
-        super().__init__(total_steps=total, label="scenarios")
+    def __init__(self, total: int, **kwargs: Any) -> None:
+        super().__init__(total=total, label="scenarios", unit="runs", **kwargs)
         self.reached = 0
-
-    def line(self) -> str:
-        total = self.total_steps or 1
-        n = round(min(1.0, self.steps / total) * self.width)
-        return f"{self.label} [{'#' * n}{'.' * (self.width - n)}] {self.steps}/{total}  reached {self.reached}"
 
     def __call__(self, row: dict[str, str], finished: int, total: int) -> None:
         self.reached += row["reached_goal"] == "true"
-        self.update(steps=finished)
+        self.update(done=finished, total=total, state=f"{self.reached} reached")
 
 
 def main(args: argparse.Namespace) -> int:

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import logging
-import sys
 from typing import Any
 
 from bipedsim.commands.common import positive_int
+from bipedsim.render.progress import Progress
 
 NAME = "sweep"
 HELP = ("Run an experiment sweep (SWEEP.yaml: worlds x seeds x settings) on local processes or Ray; writes "
@@ -27,26 +27,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="run the runs as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
 
 
-class _Progress:
-    """``sweep 3/8 runs (1 error)`` redrawn in place on stderr when it is a terminal."""
+class SweepProgress(Progress):
+    """``sweep  40%|####      | 4/10 runs [01:02<01:33, ...], 1 errors`` (plain lines off a terminal)."""
 
-    def __init__(self, total: int) -> None:
-        self.enabled = sys.stderr.isatty()
-        self.total = total
+    def __init__(self, total: int, **kwargs: Any) -> None:
+        super().__init__(total=total, label="sweep", unit="runs", **kwargs)
         self.errors = 0
 
     def __call__(self, record: dict[str, Any], finished: int, total: int) -> None:
         self.errors += record["status"] == "error"
-        if self.enabled:
-            n = round(30 * finished / max(total, 1))
-            sys.stderr.write(f"\rsweep [{'#' * n}{'.' * (30 - n)}] {finished}/{total} runs"
-                             f"{f' ({self.errors} errors)' if self.errors else ''}\x1b[K")
-            sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+        self.update(done=finished, total=total, state=f"{self.errors} errors" if self.errors else None)
 
 
 def main(args: argparse.Namespace) -> int:
@@ -57,7 +47,7 @@ def main(args: argparse.Namespace) -> int:
     spec = load_sweep(args.sweep)
     out = args.out or f"runs/sweep-{spec.name}"
     engine = RayEngine(args.ray or None, args.jobs) if args.ray is not None else LocalEngine(args.jobs or 1)
-    progress = _Progress(len(spec.runs))
+    progress = SweepProgress(len(spec.runs))
     try:
         result = run_sweep(spec, out, engine, progress)
     finally:

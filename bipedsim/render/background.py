@@ -22,6 +22,7 @@ import os
 import queue
 import signal
 import traceback
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -37,6 +38,8 @@ log = logging.getLogger(__name__)
 START_TIMEOUT_S = 120.0
 #: Seconds the render process waits for a message before checking that the run's process still lives.
 POLL_S = 1.0
+#: Seconds between looks at the render process's frame count while the run waits for it to finish.
+WAIT_POLL_S = 0.2
 
 
 def _exit_on_term(signum: int, frame: Any) -> None:
@@ -44,7 +47,7 @@ def _exit_on_term(signum: int, frame: Any) -> None:
 
 
 def _render_process(world: World, header: RunReport, config: VideoConfig, path: str, bounds_xy: BoundsXY,
-                    inbox: Any, outbox: Any) -> None:
+                    inbox: Any, outbox: Any, frames_done: Any) -> None:
     """The render process: open renderer and recorder, report ready, then draw what the inbox says."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _exit_on_term)  # stop at once, but still finish the mp4 (``finally`` below)
@@ -85,6 +88,7 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
                 replay.cycle(recorder, msg[2])
             elif kind == "end":
                 replay.end(recorder, msg[2])
+            frames_done.value = recorder.frames_written
     except Exception as exc:  # noqa: BLE001 - reported to the run's process, which raises it
         outbox.put(("failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
     finally:
@@ -106,6 +110,7 @@ class BackgroundVideo:
     Attributes:
         renderer_name: ``"egl"`` or ``"tiny"`` once started.
         frames_sent: frames asked of the render process so far.
+        frames_done: frames the render process has written so far (it updates a shared counter).
         frames_written, render_time_s, encode_time_s: the render process's totals, once closed.
     """
 
@@ -125,6 +130,7 @@ class BackgroundVideo:
         self._proc: Any = None
         self._sent = (0, 0)  # routes and escalations sent so far
         self.frames_sent = 0
+        self._frames_done: Any = ctx.Value("l", 0, lock=False)
 
     def start(self, ex: Any) -> None:
         """Start the render process for the executive ``ex`` and wait until it can render and encode.
@@ -137,7 +143,8 @@ class BackgroundVideo:
                            start_footholds=r.start_footholds, goal_xy=r.goal_xy)
         self._proc = self._ctx.Process(
             target=_render_process, name="bipedsim-video",
-            args=(self.world, header, self.config, str(self.path), self.bounds_xy, self._inbox, self._outbox),
+            args=(self.world, header, self.config, str(self.path), self.bounds_xy, self._inbox, self._outbox,
+                  self._frames_done),
             daemon=True)
         self._proc.start()
         try:
@@ -187,8 +194,18 @@ class BackgroundVideo:
         self._send("end", self._news(ex), dataclasses.replace(report, cycles=[]))
         self.frames_sent += self.config.end_frames
 
-    def close(self) -> None:
-        """Let the render process finish every frame it was sent and close the video; idempotent."""
+    @property
+    def frames_done(self) -> int:
+        """Frames the render process has written so far."""
+        return int(self._frames_done.value)
+
+    def close(self, on_wait: Callable[[int, int], None] | None = None) -> None:
+        """Let the render process finish every frame it was sent and close the video; idempotent.
+
+        Args:
+            on_wait: called about five times a second while waiting, with (frames written, frames sent),
+                e.g. for a progress bar.
+        """
         if self._proc is None:
             return
         proc, self._proc = self._proc, None
@@ -196,8 +213,10 @@ class BackgroundVideo:
         try:
             self._inbox.put(("close",))
             while True:
+                if on_wait is not None:
+                    on_wait(self.frames_done, self.frames_sent)
                 try:
-                    msg = self._outbox.get(timeout=POLL_S)
+                    msg = self._outbox.get(timeout=WAIT_POLL_S)
                 except queue.Empty:
                     if not proc.is_alive():
                         break

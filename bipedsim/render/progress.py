@@ -1,70 +1,132 @@
-"""A one-line progress bar on stderr, shown only when stderr is a terminal (quiet in logs and pipes)."""
+"""Progress of long work on stderr: a tqdm bar on a terminal, plain occasional lines elsewhere.
+
+On a terminal the bar is redrawn in place (done of total, elapsed, time left, rate, and a state such as
+``walking`` or ``replanning: edge a-b blocked``). Anywhere else (a pipe, a log file, CI) nothing is redrawn:
+one plain line at most every ``log_interval_s`` seconds, with no carriage returns or escape codes, so logs
+stay readable. The environment variable ``BIPEDSIM_PROGRESS_INTERVAL_S`` sets that interval (e.g. ``5`` in CI).
+"""
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 from typing import TextIO
 
+from tqdm import tqdm
+
+#: The bar on a terminal: ``run office  23%|###      | 69/300 cycles [00:12<00:40, 5.6 cycles/s] walking``.
+BAR_FORMAT = "{desc} {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} {unit} [{elapsed}<{remaining}, {rate_fmt}]{postfix}"
+#: The same without a known total.
+COUNT_FORMAT = "{desc} {n_fmt} {unit} [{elapsed}, {rate_fmt}]{postfix}"
+
+
+def is_terminal(stream: TextIO) -> bool:
+    """Whether ``stream`` is an interactive terminal (so a bar may be redrawn in place)."""
+    return bool(getattr(stream, "isatty", lambda: False)())
+
+
+def _env_interval_s() -> float:
+    try:
+        return max(0.0, float(os.environ.get("BIPEDSIM_PROGRESS_INTERVAL_S", "30")))
+    except ValueError:
+        return 30.0
+
 
 class Progress:
-    """Steps done of a total, with frames written, redrawn in place at most ``interval_s`` apart.
+    """Done of a total (which may grow), with a state text, on a terminal bar or as plain log lines.
 
     Args:
-        total_steps: steps expected (None: unknown, no bar, only counts).
-        label: a word before the bar.
-        stream: where to draw (stderr by default); nothing is written unless it is a terminal.
-        interval_s: least time between redraws.
-        width: bar width in characters.
-        show_frames: also show the frame count.
+        total: work expected (None: unknown; counts without a bar). May be changed by :meth:`update`.
+        label: what is being done, before the bar (``run office``, ``render``, ``sweep``).
+        unit: the unit of the count, plural (``cycles``, ``runs``, ``frames``).
+        stream: where to write (stderr by default).
+        interval_s: least time between redraws on a terminal.
+        log_interval_s: least time between plain lines elsewhere (the first one after this long); None:
+            ``BIPEDSIM_PROGRESS_INTERVAL_S`` from the environment, else 30 s.
+        hold_s: a state other than the first one given (e.g. ``replanning``) stays shown at least this long.
     """
 
-    def __init__(self, total_steps: int | None = None, label: str = "run", stream: TextIO | None = None,
-                 interval_s: float = 0.2, width: int = 30, show_frames: bool = True) -> None:
+    def __init__(self, total: int | None = None, label: str = "run", unit: str = "steps", stream: TextIO | None = None,
+                 interval_s: float = 0.2, log_interval_s: float | None = None, hold_s: float = 2.0) -> None:
         self.stream = stream if stream is not None else sys.stderr
-        self.enabled = bool(getattr(self.stream, "isatty", lambda: False)())
-        self.total_steps = total_steps
+        self.terminal = is_terminal(self.stream)
         self.label = label
-        self.interval_s = interval_s
-        self.width = width
-        self.show_frames = show_frames
-        self.steps = 0
-        self.frames = 0
-        self._last_draw = -float("inf")
-        self._drawn = False
+        self.unit = unit
+        self.total = total
+        self.done = 0
+        self.state = ""
+        self.log_interval_s = log_interval_s if log_interval_s is not None else _env_interval_s()
+        self.hold_s = hold_s
+        self._t0 = time.monotonic()
+        self._last_line = self._t0
+        self._lines = 0
+        self._base_state: str | None = None
+        self._held_until = -float("inf")
+        self._closed = False
+        self._bar: tqdm | None = None
+        if self.terminal:
+            self._bar = tqdm(total=total, desc=label, unit=unit, file=self.stream, mininterval=interval_s,
+                             dynamic_ncols=True, leave=True, bar_format=BAR_FORMAT if total else COUNT_FORMAT)
 
-    def line(self) -> str:
-        """The text of the bar for the current counts."""
-        if self.total_steps:
-            done = min(1.0, self.steps / self.total_steps)
-            n = round(done * self.width)
-            bar = f"[{'#' * n}{'.' * (self.width - n)}] step {self.steps}/{self.total_steps}"
+    def update(self, done: int | None = None, total: int | None = None, state: str | None = None) -> None:
+        """Set the count (absolute), the total and the state; redraw or log when due."""
+        if self._closed:
+            return
+        if state is not None:
+            self._set_state(state)
+        if total is not None and total != self.total:
+            self.total = total
+            if self._bar is not None:
+                self._bar.total = total
+                self._bar.bar_format = BAR_FORMAT
+        if done is not None:
+            step, self.done = done - self.done, done
         else:
-            bar = f"step {self.steps}"
-        return f"{self.label} {bar}  frames {self.frames}" if self.show_frames else f"{self.label} {bar}"
-
-    def update(self, steps: int | None = None, frames: int | None = None, force: bool = False) -> None:
-        """Set the counts and redraw when due."""
-        if steps is not None:
-            self.steps = steps
-        if frames is not None:
-            self.frames = frames
-        if not self.enabled:
+            step = 0
+        if self._bar is not None:
+            self._bar.set_postfix_str(self.state, refresh=False)
+            if step:
+                self._bar.update(step)  # redraws when ``interval_s`` has passed
+            elif state is not None or total is not None:
+                self._bar.refresh()
             return
         now = time.monotonic()
-        if force or now - self._last_draw >= self.interval_s:
-            self.stream.write("\r" + self.line() + "\x1b[K")
-            self.stream.flush()
-            self._last_draw = now
-            self._drawn = True
+        if now - self._last_line >= self.log_interval_s:
+            self._write_line(now)
+
+    def _set_state(self, state: str) -> None:
+        now = time.monotonic()
+        if self._base_state is None:
+            self._base_state = state
+        if state != self._base_state:  # an event (longer search, replanning): hold it on screen
+            self.state, self._held_until = state, now + self.hold_s
+        elif now >= self._held_until:
+            self.state = state
+
+    def line(self) -> str:
+        """The plain text of the progress now (what a non-terminal gets, one per line)."""
+        elapsed = time.monotonic() - self._t0
+        count = f"{self.done}/{self.total}" if self.total else f"{self.done}"
+        state = f", {self.state}" if self.state else ""
+        return f"{self.label}: {count} {self.unit}{state} ({elapsed:.0f} s elapsed)"
+
+    def _write_line(self, now: float) -> None:
+        self.stream.write(self.line() + "\n")
+        self.stream.flush()
+        self._last_line = now
+        self._lines += 1
 
     def close(self) -> None:
-        """Draw the final counts and end the line."""
-        if self.enabled:
-            self.update(force=True)
-            self.stream.write("\n")
-            self.stream.flush()
-            self.enabled = False
+        """End the bar (left on screen); elsewhere a last line if any was written. Idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._bar is not None:
+            self._bar.set_postfix_str(self.state, refresh=False)
+            self._bar.close()
+        elif self._lines:
+            self._write_line(time.monotonic())
 
     def __enter__(self) -> Progress:
         return self

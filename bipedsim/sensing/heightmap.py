@@ -25,14 +25,21 @@ With an exact sensor every variance is zero and this is "highest hit, latest sca
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from bipedsim.atomic import atomic_path
+from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
 SIDE = np.uint8(2)
+#: The names of the states, indexed by their value (``classes`` of a saved ``sensed.npz``).
+STATE_NAMES = ("unknown", "surface", "side")
+#: Format version of :meth:`HeightMap.save_npz` files.
+NPZ_VERSION = 1
 
 #: Hits within this many standard deviations of a cell's highest hit form its upper cluster.
 CLUSTER_SIGMAS = 3.0
@@ -91,6 +98,53 @@ class HeightMap(FramedRaster):
         """An independent copy (arrays copied; the same version and changed box)."""
         return HeightMap(self.frame, self.heights_m.copy(), self.state.copy(), self.version, self.changed_box,
                          self.variance_m2.copy())
+
+    def save_npz(self, path: str | Path) -> None:
+        """Write the map as a compressed NumPy archive (``sensed.npz`` of a run), atomically.
+
+        The archive holds ``heights_m`` (ny, nx) float32 [m], ``classes`` (ny, nx) uint8 (the state: 0 unknown,
+        1 surface, 2 side; names in ``class_names``), ``variance_m2`` (ny, nx) float32 [m^2], ``cell_size_m``
+        () float64 [m], ``origin_xy`` (2,) float64, the world position of the outer corner of cell ``[0, 0]``
+        [m], and ``version`` () int64. Cell ``[iy, ix]`` covers ``origin + (ix, iy) * cell_size`` to one cell
+        further. Read it back with :meth:`load_npz`, or with plain ``numpy.load``.
+        """
+        with atomic_path(path) as tmp, open(tmp, "wb") as f:
+            np.savez_compressed(f, heights_m=self.heights_m.astype(np.float32), classes=self.state.astype(np.uint8),
+                                class_names=np.array(STATE_NAMES), variance_m2=self.variance_m2.astype(np.float32),
+                                cell_size_m=np.float64(self.cell_size_m),
+                                origin_xy=np.asarray(self.origin_xy, np.float64), version=np.int64(NPZ_VERSION))
+
+    @classmethod
+    def load_npz(cls, path: str | Path) -> HeightMap:
+        """Read a map written by :meth:`save_npz` (e.g. ``RUN_DIR/sensed.npz``).
+
+        Raises:
+            ReportError: the file is missing, not a NumPy archive, or lacks an array or has one of the wrong shape.
+        """
+        p = Path(path)
+        try:
+            with np.load(p, allow_pickle=False) as z:
+                arrays = {k: z[k] for k in z.files}
+        except FileNotFoundError:
+            raise ReportError(str(p), "", "file not found") from None
+        except (OSError, ValueError) as exc:
+            raise ReportError(str(p), "", f"not a height map archive ({exc.__class__.__name__})") from None
+        for key in ("heights_m", "classes", "cell_size_m", "origin_xy"):
+            if key not in arrays:
+                raise ReportError(str(p), key, "missing from the archive")
+        heights, classes = arrays["heights_m"], arrays["classes"]
+        if heights.ndim != 2 or classes.shape != heights.shape or arrays["origin_xy"].shape != (2,):
+            raise ReportError(str(p), "heights_m", f"shapes {heights.shape}, {classes.shape} and origin "
+                              f"{arrays['origin_xy'].shape} do not form a (ny, nx) map")
+        cell = float(arrays["cell_size_m"])
+        if not cell > 0:
+            raise ReportError(str(p), "cell_size_m", f"must be positive, got {cell}")
+        ny, nx = heights.shape
+        frame = GridFrame((float(arrays["origin_xy"][0]), float(arrays["origin_xy"][1])), cell, (int(ny), int(nx)))
+        variance = arrays.get("variance_m2")
+        if variance is None or variance.shape != heights.shape:
+            variance = np.zeros(heights.shape, np.float32)
+        return cls(frame, heights.astype(np.float32), classes.astype(np.uint8), variance_m2=variance.astype(np.float32))
 
     def height_std_m(self, box: tuple[int, int, int, int] | None = None, quantile: float = 0.9) -> float:
         """A high quantile of the height standard deviation over the SURFACE cells of ``box`` (0 if none) [m]."""
