@@ -4,9 +4,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
-from pathlib import Path
-from typing import Any
 
 from bipedsim.commands.common import out_dir, positive_float, positive_int
 
@@ -31,6 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def main(args: argparse.Namespace) -> int:
     import bipedsim
     from bipedsim.atomic import write_json_atomic
+    from bipedsim.render.plan_figure import save_plan_png
     from bipedsim.robot.spec import load_robot
 
     world = bipedsim.load_world(args.world)
@@ -40,43 +38,10 @@ def main(args: argparse.Namespace) -> int:
                            heuristic_weight=args.weight, robot=robot)
     plan = result.plan
     write_json_atomic(directory / "report.json", result.to_dict())
-    _figure(result.heightmap, plan, robot, directory / "plan.png", f"{world.name}: {plan.status.value}, "
-            f"{plan.steps} steps, {plan.expansions} expansions, {plan.elapsed_s:.2f} s ({args.heuristic})",
-            result.goal_xy)
+    save_plan_png(result.heightmap, plan, robot.foot_length_m, robot.foot_width_m, directory / "plan.png",
+                  f"{world.name}: {plan.status.value}, {plan.steps} steps, {plan.expansions} expansions, "
+                  f"{plan.elapsed_s:.2f} s ({args.heuristic} heuristic)", result.goal_xy)
     print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions, "
           f"{plan.elapsed_s:.3f} s")
     print(f"wrote {directory / 'report.json'} and {directory / 'plan.png'}")
     return 0 if plan.reached_goal else 1
-
-
-LEFT_RGB = (0.15, 0.35, 0.95)
-RIGHT_RGB = (0.95, 0.55, 0.1)
-
-
-def _figure(hm: Any, plan: Any, robot: Any, path: Path, title: str, goal: tuple[float, float]) -> None:
-    """The height map from above with every foothold drawn as its sole rectangle (start feet hatched)."""
-    from matplotlib.patches import Polygon
-
-    from bipedsim.atomic import atomic_path
-    from bipedsim.render.figures import draw_heightmap, plt
-
-    sx, sy = hm.size_xy
-    fig, ax = plt.subplots(figsize=(min(16.0, 3 + sx * 0.6), min(12.0, 1.5 + sy * 0.6)), dpi=110)
-    draw_heightmap(ax, hm)
-    half_l, half_w = robot.foot_length_m / 2, robot.foot_width_m / 2
-    feet = [(f, True) for f in (plan.start.left, plan.start.right)] + [(f, False) for f in plan.footholds]
-    for f, is_start in feet:
-        c, s = math.cos(f.yaw_rad), math.sin(f.yaw_rad)
-        corners = [(f.x_m + c * u - s * v, f.y_m + s * u + c * v)
-                   for u, v in ((half_l, half_w), (-half_l, half_w), (-half_l, -half_w), (half_l, -half_w))]
-        colour = LEFT_RGB if f.side == "left" else RIGHT_RGB
-        ax.add_patch(Polygon(corners, closed=True, facecolor=colour, edgecolor="black", linewidth=0.4,
-                             alpha=0.85, hatch="///" if is_start else None))
-    mids = plan.midpoints_xy()
-    ax.plot(mids[:, 0], mids[:, 1], "-", color="white", lw=0.6, alpha=0.8)
-    ax.plot([goal[0]], [goal[1]], "*", color="gold", ms=14, mec="black")
-    ax.set_title(title + "\n(left feet blue, right feet orange, start hatched)", fontsize=9)
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)

@@ -53,7 +53,7 @@ def main(args: argparse.Namespace) -> int:
         dt = time.perf_counter() - t0
     png = directory / "sensed.png"
     save_heightmap_png(hm, png, title=f"{world.name}: one scan from ({x:.2f}, {y:.2f}, {yaw:.2f} rad)",
-                       robot_pose=(x, y, yaw))
+                       robot_pose=(x, y, yaw), world=world)
     print(f"rays cast: {scan.rays_cast}  hits: {len(scan.points_xyz)}  cells known: {int(hm.known.sum())}"
           f"  cells seen from the side: {int((hm.seen & ~hm.known).sum())}  time: {dt * 1000:.1f} ms")
     print(f"wrote {png}")

@@ -93,7 +93,8 @@ class DynamicWorld:
         return WorldUpdate(applied, intents)
 
     def edge_history(self, sim_time_s: float, midpoint_xy: tuple[float, float]) -> list[dict[str, Any]]:
-        """Per block: edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s (call once, at the end)."""
+        """Per block: edge, blocked_at_s, reason, expires_at_s, retried_at_s, cleared_at_s and stretch_xy (the
+        blocked stretch of floor ``[[x0, y0], [x1, y1]]`` [m], or None) (call once, at the end)."""
         self.track.append((sim_time_s, midpoint_xy))
         history = self.routes.block_history
         retries = self.routes.retries
@@ -106,7 +107,9 @@ class DynamicWorld:
                              math.inf)
             cleared = self._cleared_at(b, retried, reblocked)
             entries.append({"edge": [b.u, b.v], "blocked_at_s": b.blocked_at_s, "reason": b.reason,
-                            "expires_at_s": b.expires_at_s, "retried_at_s": retried, "cleared_at_s": cleared})
+                            "expires_at_s": b.expires_at_s, "retried_at_s": retried, "cleared_at_s": cleared,
+                            "stretch_xy": ([list(map(float, b.stretch_xy[0])), list(map(float, b.stretch_xy[1]))]
+                                           if b.stretch_xy is not None else None)})
         return entries
 
     def _cleared_at(self, block: BlockedEdge, retried_s: float | None, until_s: float) -> float | None:

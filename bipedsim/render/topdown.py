@@ -1,94 +1,131 @@
-"""The run's top-down picture: floor plan, sensed map, route graph, routes, blocked edges, footholds."""
+"""The run's top-down picture: floor plan, sensed map, obstacles, route graph, routes, blocks, footholds.
+
+Drawn in the shared style (:mod:`bipedsim.render.style`): the sensed map in the terrain colour map with a height
+colour bar; walls dark grey; the world's obstacles as outlines (those appearing later, from events, dashed);
+the graph grey and dotted; the first route green and dashed, the last (after replans) dark green; blocked edges
+red, with the stretch of floor found blocked as a thick red bar; executed footholds in the dark left/right
+shades; start and goal. The legend sits below the axes, outside the map.
+"""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import matplotlib
 import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
-
-from bipedsim.atomic import atomic_path  # noqa: E402
-from bipedsim.execution.report import RunReport  # noqa: E402
-from bipedsim.planning.footsteps import Foothold  # noqa: E402
-from bipedsim.render.figures import heightmap_rgb  # noqa: E402
-from bipedsim.sensing.heightmap import HeightMap  # noqa: E402
-from bipedsim.world import World  # noqa: E402
-
-LEFT_COLOR = "#1f5fd6"
-RIGHT_COLOR = "#d62728"
-
-
-def foot_polygon(x: float, y: float, yaw: float, length_m: float, width_m: float) -> list[tuple[float, float]]:
-    c, s = math.cos(yaw), math.sin(yaw)
-    pts = [(-length_m / 2, -width_m / 2), (length_m / 2, -width_m / 2), (length_m / 2, width_m / 2),
-           (-length_m / 2, width_m / 2)]
-    return [(x + c * u - s * v, y + s * u + c * v) for u, v in pts]
-
-
-def draw_footholds(ax: Any, footholds: Sequence[Foothold], length_m: float, width_m: float, alpha: float = 0.8,
-                   outline: bool = False) -> None:
-    """Foot rectangles, left and right in two colours."""
-    for f in footholds:
-        color = LEFT_COLOR if f.side == "left" else RIGHT_COLOR
-        ax.add_patch(Polygon(foot_polygon(f.x_m, f.y_m, f.yaw_rad, length_m, width_m), closed=True,
-                             facecolor="none" if outline else color, edgecolor=color, alpha=alpha, lw=0.6))
+from bipedsim.execution.report import RunReport
+from bipedsim.render import style
+from bipedsim.render.figures import (
+    draw_footholds,
+    draw_walls,
+    figure_size,
+    foot_legend_handles,
+    height_colorbar,
+    heightmap_rgb,
+    legend_below,
+    map_legend_handles,
+    map_top_m,
+    marker_handle,
+    plt,
+    save_png,
+)
+from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.world import World
+from bipedsim.world.model import AddObstacle, Obstacle
 
 
-def draw_walls(ax: Any, world: World) -> None:
-    for w in world.walls:
-        ax.plot([w.start_xy[0], w.end_xy[0]], [w.start_xy[1], w.end_xy[1]], color="#333333", lw=1.2,
-                solid_capstyle="butt")
+def obstacle_outline_xy(o: Obstacle) -> np.ndarray:
+    """(k, 2) closed outline of an obstacle's footprint [m] (a box's 5 corners, a cylinder's 33 points)."""
+    cx, cy = o.center_xy
+    if o.shape == "cylinder":
+        t = np.linspace(0, 2 * math.pi, 33)
+        return np.column_stack([cx + o.radius_m * np.cos(t), cy + o.radius_m * np.sin(t)])
+    c, s = math.cos(o.yaw_rad), math.sin(o.yaw_rad)
+    hx, hy = o.size_xyz[0] / 2, o.size_xyz[1] / 2
+    pts = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy), (-hx, -hy)]
+    return np.array([(cx + c * u - s * v, cy + s * u + c * v) for u, v in pts])
 
 
-def draw_route(ax: Any, xy: np.ndarray, color: str, label: str, lw: float = 2.0, ls: str = "-") -> None:
-    """A route's polyline, ``xy`` (k, 2) [m]."""
-    ax.plot(xy[:, 0], xy[:, 1], color=color, lw=lw, ls=ls, label=label, alpha=0.9)
+def draw_obstacles(ax: Any, world: World) -> list[Any]:
+    """Outlines of the world's obstacles (solid) and of those events add later (dashed); legend handles."""
+    handles = []
+    for o in world.obstacles:
+        xy = obstacle_outline_xy(o)
+        ax.plot(xy[:, 0], xy[:, 1], "-", color="black", lw=0.9, zorder=4)
+    if world.obstacles:
+        handles.append(marker_handle("none", "black", "obstacle", ls="-", lw=0.9))
+    added = [e.obstacle for e in world.events if isinstance(e, AddObstacle)]
+    for o in added:
+        xy = obstacle_outline_xy(o)
+        ax.plot(xy[:, 0], xy[:, 1], "--", color="black", lw=0.9, zorder=4)
+    if added:
+        handles.append(marker_handle("none", "black", "obstacle from an event", ls="--", lw=0.9))
+    return handles
 
 
-def save_topdown_png(report: RunReport | Mapping[str, Any], world: World, heightmap: HeightMap | None, path: str | Path,
-                     foot_length_m: float, foot_width_m: float) -> None:
-    """Write the run's top-down figure from its report or the report's dict (and the sensed map, if given)."""
+def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightmap: HeightMap | None,
+                   foot_length_m: float, foot_width_m: float) -> Any:
+    """The run's top-down figure (a matplotlib ``Figure``) from its report or the report's dict and the sensed
+    map (if given)."""
     report = RunReport.coerce(report)
     sx, sy = world.size_xy
-    fig, ax = plt.subplots(figsize=(min(18.0, 3 + sx * 0.35), min(14.0, 2 + sy * 0.35)), dpi=110)
+    fig, ax = plt.subplots(figsize=figure_size((sx, sy)), dpi=110, layout="constrained")
+    handles: list[Any] = []
     if heightmap is not None:
+        top = map_top_m(heightmap)
         x0, y0 = heightmap.origin_xy
         hx, hy = heightmap.size_xy
-        ax.imshow(heightmap_rgb(heightmap), origin="lower", extent=(x0, x0 + hx, y0, y0 + hy),
-                  interpolation="nearest", alpha=0.85)
+        ax.imshow(heightmap_rgb(heightmap, top), origin="lower", extent=(x0, x0 + hx, y0, y0 + hy),
+                  interpolation="nearest", alpha=0.9)
+        height_colorbar(ax, top)
+        handles += map_legend_handles(heightmap, top)
     draw_walls(ax, world)
+    handles.append(marker_handle("none", style.WALL, "wall", ls="-", lw=1.4))
+    handles += draw_obstacles(ax, world)
     graph = report.route_graph()
     vertices = graph.vertices_xy
     for u, v in graph.edges:
-        ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color="#888888", lw=0.8,
-                ls=":")
+        ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color=style.GRAPH, lw=0.8,
+                ls=":", zorder=2)
     if vertices:
-        ax.plot([p[0] for p in vertices.values()], [p[1] for p in vertices.values()], "o", color="#555555", ms=3)
-    start_xy = report.start_xy
+        ax.plot([p[0] for p in vertices.values()], [p[1] for p in vertices.values()], "o", color=style.GRAPH, ms=3,
+                zorder=2)
+        handles.append(marker_handle("o", style.GRAPH, "route graph", ms=4, ls=":", lw=0.8))
     routes = report.route_records()
     if routes:
-        draw_route(ax, routes[0].waypoints_xy, "#2ca02c", "initial route", 2.5, "--")
+        xy = routes[0].waypoints_xy
+        ax.plot(xy[:, 0], xy[:, 1], "--", color=style.ROUTE, lw=2.5, alpha=0.9, zorder=5)
+        handles.append(marker_handle("none", style.ROUTE, "first route", ls="--", lw=2.5))
         if len(routes) > 1:
-            draw_route(ax, routes[-1].waypoints_xy, "#17becf", "final route", 2.0)
+            xy = routes[-1].waypoints_xy
+            ax.plot(xy[:, 0], xy[:, 1], "-", color=style.ROUTE_FINAL, lw=2.0, alpha=0.9, zorder=5)
+            handles.append(marker_handle("none", style.ROUTE_FINAL, "last route", ls="-", lw=2.0))
+    blocked = False
     for u, v in report.blocked_edge_pairs():
         if u in vertices and v in vertices:
-            ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color="red", lw=3.5,
-                    label="blocked edge")
-    draw_footholds(ax, report.foothold_records(), foot_length_m, foot_width_m)
-    ax.plot([start_xy[0]], [start_xy[1]], "s", color="black", ms=7, label="start")
+            ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color=style.BLOCKED, lw=2.0,
+                    ls=(0, (4, 2)), zorder=5)
+            blocked = True
+    if blocked:
+        handles.append(marker_handle("none", style.BLOCKED, "blocked edge", ls="--", lw=2.0))
+    stretches: list[Any] = [e["stretch_xy"] for e in report.edge_history if e.get("stretch_xy")]
+    for (x0_, y0_), (x1_, y1_) in stretches:
+        ax.plot([x0_, x1_], [y0_, y1_], "-", color=style.BLOCKED, lw=7, alpha=0.6, solid_capstyle="butt", zorder=5)
+    if stretches:
+        handles.append(marker_handle("none", style.BLOCKED, "floor found blocked", ls="-", lw=6))
+    draw_footholds(ax, report.foothold_records(), foot_length_m, foot_width_m, executed=True)
+    if report.footholds:
+        handles += foot_legend_handles(executed=True)
+    start_xy = report.start_xy
+    ax.plot([start_xy[0]], [start_xy[1]], "s", color=style.START, ms=7, zorder=7)
+    handles.append(marker_handle("s", style.START, "start", ms=7))
     goal_xy = report.goal_position_xy
     if goal_xy is not None:
-        ax.plot([goal_xy[0]], [goal_xy[1]], "*", color="gold", mec="black", ms=14, label="goal")
-    handles, labels = ax.get_legend_handles_labels()
-    uniq = dict(zip(labels, handles, strict=True))
-    ax.legend(uniq.values(), uniq.keys(), loc="upper right", fontsize=8, framealpha=0.85)
+        ax.plot([goal_xy[0]], [goal_xy[1]], "*", color=style.GOAL, mec="black", ms=15, zorder=7)
+        handles.append(marker_handle("*", style.GOAL, "goal", ms=13))
     outcome = "reached the goal" if report.reached_goal else f"failed: {report.failure}"
     ax.set_title(f"{report.world}: {outcome}; {report.steps} steps, "
                  f"{report.path_length_m:.1f} m, {report.replans} replans", fontsize=10)
@@ -97,7 +134,11 @@ def save_topdown_png(report: RunReport | Mapping[str, Any], world: World, height
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    legend_below(fig, handles, ncol=5)
+    return fig
+
+
+def save_topdown_png(report: RunReport | Mapping[str, Any], world: World, heightmap: HeightMap | None, path: str | Path,
+                     foot_length_m: float, foot_width_m: float) -> None:
+    """Write :func:`topdown_figure` to ``path`` as a PNG, atomically."""
+    save_png(topdown_figure(report, world, heightmap, foot_length_m, foot_width_m), path)
