@@ -264,10 +264,18 @@ def test_follow_camera_smooths_and_snaps() -> None:
     for _ in range(300):
         last = cam.update((1.0, 0.0), math.pi / 2, 1 / 30)
     assert last.eye_xyz[1] == pytest.approx(-3.2, abs=1e-3)  # turned to face +y
-    # A wall right behind the robot pulls the camera in at once.
-    walled = FollowCamera(FollowCameraConfig(), clearance=lambda a, b: 0.25)
+    # A wall behind the robot (the eye's ray is blocked below 4 m) raises the camera, smoothly, without diving in.
+    c = FollowCameraConfig()
+    walled = FollowCamera(c, clearance=lambda a, b: 1.0 if b[2] >= 4.0 else 0.25)
     view = walled.update((0.0, 0.0), 0.0, 1 / 30)
-    assert -1.0 < view.eye_xyz[0] < 0.0
+    assert view.eye_xyz[2] >= 4.0 and view.eye_xyz[0] <= -c.min_distance_m  # snaps on the first frame
+    cam = FollowCamera(c, clearance=lambda a, b: 1.0)
+    cam.update((0.0, 0.0), 0.0, 1 / 30)
+    cam.clearance = walled.clearance
+    eyes = [cam.update((0.0, 0.0), 0.0, 1 / 30).eye_xyz for _ in range(90)]
+    steps = [math.dist(a, b) for a, b in zip(eyes, eyes[1:], strict=False)]
+    assert max(steps) < 0.15  # no jump between frames
+    assert eyes[-1][2] >= 3.9 and eyes[-1][0] <= -c.min_distance_m + 1e-6
 
 
 def test_camera_rig_modes() -> None:
@@ -294,3 +302,43 @@ def test_hud_draws_a_band() -> None:
     assert np.array_equal(out[:H // 2], frame[:H // 2])
     assert draw_hud(frame, "") is frame
     assert hud_text(3, 1.25, "walking") == "step 3 | t = 1.2 s | walking"
+
+
+def test_status_line_holds_state_changes_and_shows_the_distance_to_goal() -> None:
+    from types import SimpleNamespace
+
+    from bipedsim.render.status import StatusLine, along_route_m
+
+    assert along_route_m([[0, 0], [4, 0], [4, 3]], (1.0, 0.5)) == pytest.approx(0.5 + 3 + 3)
+    status = StatusLine(hold_s=2.0)
+    fps, per_cycle = 10, 4
+    texts = []
+    for step, state in enumerate(["walking", "replanning: edge a-b blocked"] + ["walking"] * 6, start=1):
+        record = SimpleNamespace(step=step, sim_time_s=float(step), state=state)
+        status.cycle(record, fps)
+        texts += [status.frame_text(record, 12.34) for _ in range(per_cycle)]
+    held = [t for t in texts if "replanning: edge a-b blocked" in t]
+    assert "step 3 | t = 3.0 s | 12.3 m to goal | walking | step 2: replanning: edge a-b blocked" in texts
+    assert len(held) >= 2 * fps  # at least 2 s of video, though the state lasted one cycle (4 frames)
+    assert all("12.3 m to goal" in t for t in texts)
+    assert texts[0] == "step 1 | t = 1.0 s | 12.3 m to goal | walking"
+
+
+def test_title_card_wraps_long_descriptions_and_frames_carry_a_legend() -> None:
+    from PIL import Image, ImageDraw
+
+    from bipedsim.render.cards import wrap_to_width
+    from bipedsim.render.hud import LEGEND, draw_legend, font
+
+    draw = ImageDraw.Draw(Image.new("RGB", (10, 10)))
+    face = font(20)
+    text = "Two east-west halls; the short one is blocked wall to wall by crates too tall to step over."
+    parts = wrap_to_width(draw, text, face, 300)
+    assert len(parts) > 1 and " ".join(parts) == text
+    assert all(draw.textlength(p, font=face) <= 300 for p in parts)
+    frame = np.full((360, 640, 3), 200, np.uint8)
+    out = draw_legend(frame)
+    corner = out[:len(LEGEND) * 12, :80]
+    assert corner.mean() < 150 and np.array_equal(out[200:], frame[200:])
+    left = tuple(round(255 * c) for c in LEGEND[0][1])
+    assert (np.abs(out[:40, :40].astype(int) - left).sum(axis=2) < 3).any()  # the left-foot swatch

@@ -69,6 +69,10 @@ class FollowCameraConfig:
         smoothing_time_s: time constant of the exponential smoothing of target and yaw (0 = rigid).
         fov_deg: vertical field of view.
         min_distance_m: the closest the camera comes when a wall behind the robot pushes it in.
+        occluded_height_m: eye height above the floor when a wall hides the robot from the usual place; the
+            camera rises towards it (and comes in towards ``min_distance_m``) instead of diving in close.
+        occlusion_time_s: time constant of the camera's distance and height changes for a wall (in and up,
+            and back out and down at half the rate), so the view never jumps.
     """
 
     distance_m: float = 3.2
@@ -77,7 +81,9 @@ class FollowCameraConfig:
     lead_m: float = 0.8
     smoothing_time_s: float = 0.6
     fov_deg: float = 60.0
-    min_distance_m: float = 0.6
+    min_distance_m: float = 1.6
+    occluded_height_m: float = 5.0
+    occlusion_time_s: float = 0.5
 
     def __post_init__(self) -> None:
         if self.distance_m <= 0 or self.height_m <= 0:
@@ -107,8 +113,10 @@ class FollowCamera:
 
     The first :meth:`update` snaps to the robot; later ones move a fraction ``1 - exp(-dt / tau)`` of the
     way towards it, so steps and turns become smooth camera motion. With a ``clearance`` function, a wall
-    between the robot and the camera (tested by a ray from 1 m above the robot's base to the eye) pulls the
-    camera in at once; it backs out again smoothly.
+    between the robot and the camera (tested by a ray from 1 m above the robot's base to the eye) makes the
+    camera rise and come in a little, to the first of a few steeper placements that sees the robot, with
+    distance and height smoothed (``occlusion_time_s``); it backs out again at half that rate. So the robot and
+    the plan ahead stay in view without sudden close-ups.
     """
 
     def __init__(self, config: FollowCameraConfig | None = None, clearance: Clearance | None = None) -> None:
@@ -118,6 +126,27 @@ class FollowCamera:
         self._yaw_rad = 0.0
         self._base_z_m = 0.0
         self._distance_m = self.config.distance_m
+        self._height_m = self.config.height_m
+
+    def _placements(self) -> list[tuple[float, float]]:
+        """Eye placements (distance behind, height) from the usual one to the steepest, in 5 even steps."""
+        c = self.config
+        dd, dh = c.min_distance_m - c.distance_m, c.occluded_height_m - c.height_m
+        return [(c.distance_m + dd * t, c.height_m + dh * t) for t in (0.0, 0.25, 0.5, 0.75, 1.0)]
+
+    def _wanted(self, tx: float, ty: float, cy: float, sy: float) -> tuple[float, float]:
+        """The first placement from which the robot's chest is in sight (the steepest if none is)."""
+        c = self.config
+        if self.clearance is None:
+            return c.distance_m, c.height_m
+        chest = (tx, ty, self._base_z_m + SIGHT_HEIGHT_M)
+        best = (-1.0, (c.min_distance_m, c.occluded_height_m))
+        for d, h in self._placements():
+            free = self.clearance(chest, (tx - d * cy, ty - d * sy, self._base_z_m + h))
+            if free >= 0.98:
+                return d, h
+            best = max(best, (free, (d, h)))
+        return best[1]
 
     def reset(self) -> None:
         """Forget the smoothed state; the next update snaps to the robot."""
@@ -140,17 +169,16 @@ class FollowCamera:
             self._base_z_m += alpha * (robot_z_m - self._base_z_m)
         cy, sy = math.cos(self._yaw_rad), math.sin(self._yaw_rad)
         tx, ty = self._target_xy
-        eye_z = self._base_z_m + c.height_m
-        wanted = c.distance_m
-        if self.clearance is not None:
-            # line of sight from the robot's chest to where the eye would be: a wall lower than the eye but
-            # between the two (the robot just past a door or along a wall) must not fill the view
-            far = (tx - c.distance_m * cy, ty - c.distance_m * sy, eye_z)
-            free = self.clearance((tx, ty, self._base_z_m + SIGHT_HEIGHT_M), far)
-            wanted = max(c.min_distance_m, free * c.distance_m - 0.25)
-        # In at once (never look through a wall), out smoothly.
-        self._distance_m = wanted if wanted < self._distance_m or snap else (
-            self._distance_m + alpha * (wanted - self._distance_m))
+        wanted_d, wanted_h = self._wanted(tx, ty, cy, sy)
+        if snap:
+            self._distance_m, self._height_m = wanted_d, wanted_h
+        else:  # smoothly in and up for a wall, out and down at half the rate: no sudden close-ups
+            closing = wanted_d < self._distance_m
+            tau = c.occlusion_time_s * (1.0 if closing else 2.0)
+            k = 1.0 - math.exp(-max(dt_s, 0.0) / tau) if tau > 0 else 1.0
+            self._distance_m += k * (wanted_d - self._distance_m)
+            self._height_m += k * (wanted_h - self._height_m)
+        eye_z = self._base_z_m + self._height_m
         d = self._distance_m
         target = (tx + c.lead_m * cy, ty + c.lead_m * sy, self._base_z_m + c.target_height_m)
         eye = (tx - d * cy, ty - d * sy, eye_z)

@@ -50,8 +50,15 @@ def draw_card(frame: np.ndarray, lines: Sequence[str], style: CardStyle | None =
     h, w = frame.shape[:2]
     img = Image.fromarray((frame.astype(np.float32) * (1.0 - s.dim)).astype(np.uint8))
     draw = ImageDraw.Draw(img)
-    fonts = [font(max(12, round(h * (s.heading_fraction if i == 0 else s.body_fraction))))
-             for i in range(len(lines))]
+    sizes = [max(12, round(h * (s.heading_fraction if i == 0 else s.body_fraction))) for i in range(len(lines))]
+    wrapped: list[str] = []
+    wrapped_sizes: list[int] = []
+    for line, size in zip(lines, sizes, strict=True):  # wrap what is wider than the frame, at word breaks
+        for part in wrap_to_width(draw, line, font(size), 0.92 * w):
+            wrapped.append(part)
+            wrapped_sizes.append(size)
+    lines = wrapped
+    fonts = [font(size) for size in wrapped_sizes]
     heights = [round(f.size * 1.45) for f in fonts]  # type: ignore[union-attr]
     y = (h - sum(heights)) / 2
     for line, face, lh in zip(lines, fonts, heights, strict=True):
@@ -60,6 +67,23 @@ def draw_card(frame: np.ndarray, lines: Sequence[str], style: CardStyle | None =
             draw.text(((w - width) / 2, y), line, font=face, fill=s.text_rgb)
         y += lh
     return np.asarray(img)
+
+
+def wrap_to_width(draw: Any, line: str, face: Any, max_width_px: float) -> list[str]:
+    """``line`` split at spaces into pieces no wider than ``max_width_px`` in ``face`` (a long word stays whole)."""
+    if not line or draw.textlength(line, font=face) <= max_width_px:
+        return [line]
+    out: list[str] = []
+    current = ""
+    for word in line.split(" "):
+        trial = f"{current} {word}" if current else word
+        if current and draw.textlength(trial, font=face) > max_width_px:
+            out.append(current)
+            current = word
+        else:
+            current = trial
+    out.append(current)
+    return out
 
 
 def title_lines(world_name: str, options: Mapping[str, Any], description: str = "") -> list[str]:
@@ -71,7 +95,7 @@ def title_lines(world_name: str, options: Mapping[str, Any], description: str = 
     budget = f"{expansions} expansions" if expansions is not None else f"{opt('footsteps.budget_s', 0):g} s"
     lines = [world_name]
     if description:
-        lines.append(description if len(description) <= 90 else description[:87] + "...")
+        lines.append(description)  # wrapped to the frame's width by draw_card
     lines += ["",
               f"seed {opt('seed')} | subgoal {opt('subgoal.method')} | "
               f"heuristic {opt('footsteps.heuristic')} | footstep budget {budget}",

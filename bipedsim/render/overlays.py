@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import pybullet as p
 
 from bipedsim.errors import OptionsError
+from bipedsim.render import style
 
 log = logging.getLogger(__name__)
 
@@ -100,16 +101,16 @@ class OverlayStyle:
     blocked_width_m: float = 0.22
     vertex_radius_m: float = 0.12
     subgoal_height_m: float = 1.3
-    left: RGBA = (0.10, 0.35, 0.95, 1.0)
-    right: RGBA = (0.95, 0.15, 0.15, 1.0)
-    left_partial: RGBA = (0.60, 0.75, 1.00, 1.0)
-    right_partial: RGBA = (1.00, 0.68, 0.68, 1.0)
-    left_executed: RGBA = (0.03, 0.10, 0.40, 1.0)
-    right_executed: RGBA = (0.40, 0.03, 0.03, 1.0)
-    edge: RGBA = (0.45, 0.45, 0.45, 1.0)
-    route: RGBA = (0.10, 0.75, 0.20, 1.0)
-    blocked: RGBA = (0.90, 0.05, 0.05, 1.0)
-    subgoal: RGBA = (1.00, 0.80, 0.00, 1.0)
+    left: RGBA = style.rgba(style.LEFT)
+    right: RGBA = style.rgba(style.RIGHT)
+    left_partial: RGBA = style.rgba(style.LEFT_PARTIAL)
+    right_partial: RGBA = style.rgba(style.RIGHT_PARTIAL)
+    left_executed: RGBA = style.rgba(style.LEFT_EXECUTED)
+    right_executed: RGBA = style.rgba(style.RIGHT_EXECUTED)
+    edge: RGBA = style.rgba(style.GRAPH)
+    route: RGBA = style.rgba(style.ROUTE)
+    blocked: RGBA = style.rgba(style.BLOCKED)
+    subgoal: RGBA = style.rgba(style.SUBGOAL)
 
     def __post_init__(self) -> None:
         sizes = (self.foot_length_m, self.foot_width_m, self.foot_thickness_m, self.edge_width_m,

@@ -20,9 +20,9 @@ from typing import Any
 from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.planning.footsteps import Foothold
 from bipedsim.render.cards import end_lines, title_lines
-from bipedsim.render.hud import hud_text
 from bipedsim.render.overlays import OverlayState
 from bipedsim.render.run_video import overlay_state
+from bipedsim.render.status import StatusLine, along_route_m
 from bipedsim.render.video import VideoRecorder
 from bipedsim.robot.biped import KinematicBiped
 from bipedsim.robot.spec import load_robot
@@ -104,6 +104,7 @@ class RunReplay:
         self.biped.set_stance(left, right)
         self.events = EventPlayer(world.events, self.scene)
         self._previous_s = 0.0
+        self.status = StatusLine()
         self.extend(report.routes, report.route_waypoints_xy, report.escalations)
         if report.routes and not report.route_waypoints_xy:
             log.info("%s has no route_waypoints_xy (an older report): start/goal links drawn approximately", source)
@@ -153,7 +154,7 @@ class RunReplay:
         """The frames of one cycle: world events due at its start, then the step (or the held stance)."""
         self.events.apply_due(self._previous_s)  # the live run applies due events at the start of each cycle
         self._previous_s = record.sim_time_s
-        text = hud_text(record.step, record.sim_time_s, record.state)
+        self.status.cycle(record, recorder.config.fps)
         n = recorder.config.frames_per_step
         poses = []
         to = record.executed_foothold()
@@ -163,12 +164,12 @@ class RunReplay:
             self.biped.apply(poses[-1])
             self.feet[to.side] = to
             self.known.footholds.append(to.as_list())
-        if not poses:
-            for _ in range(n):
-                recorder.frame(self.state(record, record.route_index, text))
-        for pose in poses:
-            self.biped.apply(pose)
-            recorder.frame(self.state(record, record.route_index, text))
+        _, waypoints = self._route(record.route_index)
+        goal_m = along_route_m(waypoints, self.midpoint_xy) if waypoints else None
+        for i in range(len(poses) if poses else n):
+            if i < len(poses):
+                self.biped.apply(poses[i])
+            recorder.frame(self.state(record, record.route_index, self.status.frame_text(record, goal_m)))
 
     def end(self, recorder: VideoRecorder, report: RunReport) -> None:
         """The end card: outcome, steps, path length and replans of the finished ``report``."""

@@ -12,8 +12,8 @@ from typing import Any
 
 from bipedsim.execution.report import CycleRecord
 from bipedsim.render.cards import end_lines, title_lines
-from bipedsim.render.hud import hud_text
 from bipedsim.render.overlays import Foothold, OverlayState
+from bipedsim.render.status import StatusLine, along_route_m
 from bipedsim.render.video import VideoRecorder
 from bipedsim.robot.biped import BipedPose
 
@@ -73,6 +73,7 @@ class RunVideo:
 
     def __init__(self, recorder: VideoRecorder) -> None:
         self.recorder = recorder
+        self.status = StatusLine()
 
     def state(self, ex: Any, record: CycleRecord | None, text: str) -> OverlayState:
         """What a frame shows right now."""
@@ -90,10 +91,10 @@ class RunVideo:
         self.recorder.card(self.state(ex, None, ""), end_lines(report.to_dict()), self.recorder.config.end_s)
 
     def __call__(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
-        text = hud_text(record.step, record.sim_time_s, record.state)
-        if not poses:  # no step taken: hold the frame for the step's duration
-            for _ in range(ex.frames_per_step):
-                self.recorder.frame(self.state(ex, record, text))
-        for pose in poses:
-            ex.biped.apply(pose)
-            self.recorder.frame(self.state(ex, record, text))
+        self.status.cycle(record, self.recorder.config.fps)
+        route = ex.report.route_records()[record.route_index] if ex.report.routes else None
+        goal_m = along_route_m(route.waypoints_xy, ex.midpoint_xy) if route is not None else None
+        for i in range(len(poses) if poses else ex.frames_per_step):  # no step taken: hold the stance
+            if i < len(poses):
+                ex.biped.apply(poses[i])
+            self.recorder.frame(self.state(ex, record, self.status.frame_text(record, goal_m)))

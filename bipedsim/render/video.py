@@ -37,7 +37,7 @@ from bipedsim.render.camera import (
     ray_clearance,
 )
 from bipedsim.render.cards import CardStyle, draw_card
-from bipedsim.render.hud import HudStyle, draw_hud
+from bipedsim.render.hud import HudStyle, draw_hud, draw_legend
 from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState, OverlayStyle
 from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
 
@@ -296,7 +296,7 @@ class VideoRecorder:
                 b = 2
                 frame[max(0, y - b):y + vp.height_px + b, max(0, x - b):x + vp.width_px + b] = 255
             frame[y:y + vp.height_px, x:x + vp.width_px] = img
-        frame = draw_hud(frame, state.hud_text, self.hud_style)
+        frame = draw_hud(draw_legend(frame), state.hud_text, self.hud_style)
         self.render_time_s += time.perf_counter() - t0
         return frame
 
