@@ -35,7 +35,7 @@ def map_top_m(hm: HeightMap) -> float:
 
 def heightmap_rgb(hm: HeightMap, vmax_m: float | None = None) -> np.ndarray:
     """(ny, nx, 3) float image: terrain heights in the height colour map scaled to ``0..vmax_m`` (None: the
-    terrain's, :func:`map_top_m`); taller cells (walls) grey, unknown cells pale grey, side-only hits purple."""
+    terrain's, :func:`map_top_m`); taller cells (walls) grey, unknown cells pale grey, side-only hits pink."""
     h = hm.heights_m.astype(float)
     top = vmax_m if vmax_m is not None else map_top_m(hm)
     rgb = plt.get_cmap(style.HEIGHT_CMAP)(np.clip(h / top, 0, 1))[..., :3]
@@ -53,14 +53,15 @@ def show_heightmap(ax: Any, hm: HeightMap, vmax_m: float | None = None, alpha: f
               alpha=alpha)
 
 
-def height_colorbar(ax: Any, top_m: float) -> Any:
-    """A colour bar of terrain heights ``0..top_m`` beside ``ax``; returns it."""
+def height_colorbar(ax: Any, top_m: float, alpha: float | None = None) -> Any:
+    """A colour bar of terrain heights ``0..top_m`` beside ``ax`` (as faded as the map, ``alpha``); returns it."""
     sm = plt.cm.ScalarMappable(cmap=style.HEIGHT_CMAP, norm=plt.Normalize(0, top_m))
-    return ax.figure.colorbar(sm, ax=ax, fraction=0.04, pad=0.02, label="terrain height [m]")
+    bar = ax.figure.colorbar(sm, ax=ax, fraction=0.04, pad=0.02, label="terrain height [m]", alpha=alpha)
+    return bar
 
 
 def map_legend_handles(hm: HeightMap, top_m: float) -> list[Any]:
-    """Legend patches for the map's grey and purple cells that are present in ``hm``."""
+    """Legend patches for the map's grey and pink cells that are present in ``hm``."""
     handles = []
     if (hm.state == UNKNOWN).any():
         handles.append(Patch(color=style.UNKNOWN, label="unknown"))

@@ -4,8 +4,8 @@ One scheme everywhere: the **left** foot is blue and the **right** foot orange (
 apart); a foothold **planned** is the plain colour, one **executed** (stepped on) a darker shade, and the
 unexecuted tail of a partial plan a pale one. The **route** is green, anything **blocked** red, the
 **subgoal** yellow, the **goal** a gold star and the **start** a black square. **Walls** are dark grey, cells
-**taller than the terrain scale** (walls, tall obstacles) light grey, **unknown** cells pale grey. Heights
-use one colour map (``viridis``) scaled to the terrain (see :func:`terrain_top_m`).
+**taller than the terrain scale** (walls, tall obstacles) light grey, **unknown** cells pale grey, cells seen
+only from the side pink. Heights use one colour map (``viridis``) scaled to the terrain (see :func:`terrain_top_m`).
 
 Colours are RGB tuples in 0..1 (matplotlib and PyBullet take them as they are; :func:`rgba` adds alpha).
 """
@@ -45,7 +45,7 @@ GRAPH: RGB = (0.45, 0.45, 0.45)
 WALL: RGB = (0.30, 0.30, 0.30)
 TALL: RGB = (0.62, 0.62, 0.62)
 UNKNOWN: RGB = (0.88, 0.88, 0.88)
-SIDE_HIT: RGB = (0.55, 0.15, 0.55)
+SIDE_HIT: RGB = (1.00, 0.45, 0.75)
 
 #: Route-graph vertex kinds of a generated graph.
 VERTEX_KINDS: dict[str, RGB] = {"junction": (0.12, 0.47, 0.71), "door": (0.80, 0.30, 0.60),

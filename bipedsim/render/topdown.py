@@ -36,6 +36,9 @@ from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
 from bipedsim.world.model import AddObstacle, Obstacle
 
+#: The sensed map is faded so the footholds and routes over it stand out.
+MAP_ALPHA = 0.55
+
 
 def obstacle_outline_xy(o: Obstacle) -> np.ndarray:
     """(k, 2) closed outline of an obstacle's footprint [m] (a box's 5 corners, a cylinder's 33 points)."""
@@ -79,8 +82,8 @@ def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightma
         x0, y0 = heightmap.origin_xy
         hx, hy = heightmap.size_xy
         ax.imshow(heightmap_rgb(heightmap, top), origin="lower", extent=(x0, x0 + hx, y0, y0 + hy),
-                  interpolation="nearest", alpha=0.9)
-        height_colorbar(ax, top)
+                  interpolation="nearest", alpha=MAP_ALPHA)
+        height_colorbar(ax, top, MAP_ALPHA)
         handles += map_legend_handles(heightmap, top)
     draw_walls(ax, world)
     handles.append(marker_handle("none", style.WALL, "wall", ls="-", lw=1.4))
@@ -103,10 +106,14 @@ def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightma
             xy = routes[-1].waypoints_xy
             ax.plot(xy[:, 0], xy[:, 1], "-", color=style.ROUTE_FINAL, lw=2.0, alpha=0.9, zorder=5)
             handles.append(marker_handle("none", style.ROUTE_FINAL, "last route", ls="-", lw=2.0))
+    ends: dict[str, Any] = dict(vertices)  # blocked edges may join the start or goal pseudo-vertices
+    ends.setdefault("start", tuple(report.start_xy))
+    if report.goal_position_xy is not None:
+        ends.setdefault("goal", tuple(report.goal_position_xy))
     blocked = False
     for u, v in report.blocked_edge_pairs():
-        if u in vertices and v in vertices:
-            ax.plot([vertices[u][0], vertices[v][0]], [vertices[u][1], vertices[v][1]], color=style.BLOCKED, lw=2.0,
+        if u in ends and v in ends:
+            ax.plot([ends[u][0], ends[v][0]], [ends[u][1], ends[v][1]], color=style.BLOCKED, lw=2.0,
                     ls=(0, (4, 2)), zorder=5)
             blocked = True
     if blocked:
