@@ -2,6 +2,7 @@
 # g1/LICENSE). Written by scripts/make_g1_bundle.py; edit that script, not this file.
 # Lengths in metres, angles in radians; footsteps as in biped.yaml (left swing relative to the right stance).
 name: g1
+description: Unitree G1 (1.3 m, 23 joints, lidar on the head), numerical leg IK; steps up or down 0.08 m.
 urdf: g1/g1_23dof.urdf
 base_link: pelvis
 sensor_link: mid360_link              # the head's lidar: the raycasts start here

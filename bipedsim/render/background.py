@@ -24,6 +24,7 @@ import os
 import queue
 import signal
 import traceback
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +40,8 @@ log = logging.getLogger(__name__)
 START_TIMEOUT_S = 120.0
 #: Seconds the render process waits for a message before checking that the run's process still lives.
 POLL_S = 1.0
+#: Seconds between looks at the render process's news while the run waits for it to finish.
+WAIT_POLL_S = 0.2
 
 
 def _exit_on_term(signum: int, frame: Any) -> None:
@@ -234,11 +237,20 @@ class BackgroundVideo:
         self._send("end", self._news(ex), dataclasses.replace(report, cycles=[]))
         self.frames_sent += self.config.end_frames
 
-    def close(self) -> None:
+    @property
+    def frames_done(self) -> int:
+        """Frames the render process has reported written so far."""
+        return self.frames_written
+
+    def close(self, on_wait: Callable[[int, int], None] | None = None) -> None:
         """Let the render process finish every frame it was sent and close the video; idempotent.
 
         A render process that failed or died leaves no video at ``path`` (``error`` says why; its partial file
         is removed); :meth:`outcome` sums it up for the report.
+
+        Args:
+            on_wait: called about five times a second while waiting, with (frames written, frames sent),
+                e.g. for a progress bar.
         """
         if self._proc is None:
             return
@@ -247,8 +259,10 @@ class BackgroundVideo:
             if proc.is_alive():
                 self._inbox.put(("close",))
             while not self._finished:
+                if on_wait is not None:
+                    on_wait(self.frames_done, self.frames_sent)
                 try:
-                    msg = self._outbox.get(timeout=POLL_S)
+                    msg = self._outbox.get(timeout=WAIT_POLL_S)
                 except queue.Empty:
                     if not proc.is_alive():
                         break

@@ -15,7 +15,7 @@ from bipedsim.specio import SpecReader, join
 __all__ = ["Footstep", "LegGeometry", "RobotSpec", "load_robot", "parse_robot"]
 
 TOP_KEYS = ("name", "urdf", "base_link", "sensor_link", "foot", "stance_width", "max_step_up", "max_step_down",
-            "step_over_height", "body_radius", "legs", "home", "ik", "footsteps")
+            "step_over_height", "body_radius", "legs", "home", "ik", "footsteps", "description")
 IK_CHOICES = ("auto", "numerical")
 
 
@@ -39,6 +39,7 @@ class RobotSpec:
         chains: ``"left"``/``"right"`` -> the leg's chain from the hip to the sole frame.
         home_rad: joint name -> angle of the home posture [rad] (joints not named stay at 0).
         closed_form: True when the closed-form leg IK applies; else the numerical IK is used.
+        description: one line about the robot (listed by ``bipedsim worlds``).
     """
 
     name: str
@@ -58,6 +59,7 @@ class RobotSpec:
     chains: dict[str, LegChain] = field(default_factory=dict, compare=False)
     home_rad: dict[str, float] = field(default_factory=dict)
     closed_form: bool = True
+    description: str = ""
 
     @property
     def max_step_length_m(self) -> float:
@@ -175,4 +177,5 @@ def parse_robot(r: SpecReader) -> RobotSpec:
         chains=legs.chains,
         home_rad=home,
         closed_form=legs.closed_form,
+        description=r.string(d["description"], "description").strip() if d.get("description") is not None else "",
     )
