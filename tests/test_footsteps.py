@@ -448,10 +448,9 @@ def test_an_expansion_budget_never_reads_the_clock(robot: RobotSpec, terrain_tru
 
 
 def _walk(name: str, overrides: dict[str, object]) -> list[list[float | str]]:
-    from bipedsim.world.spec import load_world
-
     from bipedsim.execution.executive import Executive
     from bipedsim.execution.options import RunOptions
+    from bipedsim.world import load_world
 
     ex = Executive(load_world(name), RunOptions().with_overrides(overrides))
     try:

@@ -18,6 +18,7 @@ from bipedsim.execution.options import MonitorOptions, RunOptions
 from bipedsim.execution.report import foot_midpoints_xy, polyline_length_m
 from bipedsim.execution.stages import FootstepSearchStage, MonitorStage
 from bipedsim.planning.footsteps import Foothold, FootstepConfig, FootstepPlan, PlanStatus, SearchBudget, Stance
+from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.heightmap import SURFACE, HeightMap
 
 #: A 10 x 4 m floor, all sensed, with a cost-to-go falling towards +x (the subgoal at x = 9 m).
@@ -56,6 +57,7 @@ class RecordingPlanner:
 
     def __init__(self) -> None:
         self.calls: list[dict[str, Any]] = []
+        self.robot = load_robot("biped")
 
     def plan(self, heightmap: HeightMap, start: Stance, goal_xy: tuple[float, float], heuristic: Any,
              **kwargs: Any) -> FootstepPlan:

@@ -79,6 +79,8 @@ class FootstepConfig:
         far_heuristic_weight: the weight when the search aims at a subgoal beyond the horizon (the sensed
             frontier is at the robot's feet, so there is no local goal): only a partial plan can come back,
             and a greedier search reaches farther within the budget.
+        far_max_expansions: expansion cap of such a far search (it can only end partial; the cap keeps its
+            cycle in milliseconds rather than the whole budget).
         local_goal_tolerance_m: goal tolerance of a receding-horizon (local) goal and of a subgoal that is not
             the final goal [m].
         min_local_goal_distance_m: a local goal nearer than this to the robot is no goal: the search then aims
@@ -100,6 +102,7 @@ class FootstepConfig:
     goal_tolerance_m: float = 0.25
     heuristic_weight: float = 1.0
     far_heuristic_weight: float = 1.5
+    far_max_expansions: int = 2500
     local_goal_tolerance_m: float = 0.4
     min_local_goal_distance_m: float = 0.6
     window_snap_m: float = 1.0
@@ -122,7 +125,7 @@ class FootstepConfig:
                 raise OptionsError(f"footsteps.{name} must be >= 0, got {getattr(self, name)}")
         if self.budget_expansions is not None and self.budget_expansions < 1:
             raise OptionsError(f"footsteps.budget_expansions must be at least 1, got {self.budget_expansions}")
-        for name in ("check_every", "max_expansions"):
+        for name in ("check_every", "max_expansions", "far_max_expansions"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"footsteps.{name} must be at least 1, got {getattr(self, name)}")
         for name in ("heuristic_weight", "far_heuristic_weight"):

@@ -154,7 +154,8 @@ class FootstepPlanner:
     def plan(self, heightmap: HeightMap, start: Stance, goal_xy: tuple[float, float], heuristic: Heuristic,
              *, budget: SearchBudget | None = None, goal_tolerance_m: float | None = None,
              heuristic_weight: float | None = None, seed: FootstepPlan | None = None,
-             window_box_xy: tuple[float, float, float, float] | None = None) -> FootstepPlan:
+             window_box_xy: tuple[float, float, float, float] | None = None,
+             max_expansions: int | None = None) -> FootstepPlan:
         """Plan footholds from ``start`` until the feet's midpoint is within the goal tolerance.
 
         Per-call values override the config's (None: the config's).
@@ -170,6 +171,7 @@ class FootstepPlanner:
                 admissible heuristic); None: ``config.heuristic_weight``.
             seed: the previous plan's unused remainder (module docstring, "Seeding").
             window_box_xy: (xmin, ymin, xmax, ymax) planning window [m], overriding ``config.window_m``.
+            max_expansions: a further expansion cap of this search (None: only the budget's).
 
         Returns:
             the plan: COMPLETE (goal reached), PARTIAL (best partial: the expanded state with the lowest
@@ -211,6 +213,8 @@ class FootstepPlanner:
         else:
             assert budget.seconds is not None
             cap, budget_s = cfg.max_expansions, max(0.0, budget.seconds - (time.perf_counter() - t0))
+        if max_expansions is not None:
+            cap = min(cap, max(1, int(max_expansions)))
         if grid is not None:
             hvals = np.ascontiguousarray(grid.values_m, dtype=np.float64)
             off_x, off_y = model.frame.cell_coords(*grid.origin_xy)
