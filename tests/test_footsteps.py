@@ -227,6 +227,58 @@ def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
     check_plan(plan, hm, robot, planner)
 
 
+@pytest.mark.parametrize("case", range(3))
+def test_anytime_plans_hold_their_bound(robot: RobotSpec, case: int) -> None:
+    """The anytime search's plans cost at most epsilon x the optimum (a uniform-cost search), per first weight."""
+    rng = np.random.default_rng(10 + case)
+    hm = flat_map((1.6, 0.9))
+    hm.heights_m[:] = rng.uniform(0.0, 0.006, hm.shape).astype(np.float32)
+    add_box(hm, 0.6 + 0.05 * case, 0.0, 0.66 + 0.05 * case, 0.55 + 0.1 * case, [0.08, 0.3, 0.11][case])
+    start = Stance.initial(0.2, 0.45, 0.0, robot.stance_width_m, hm)
+    goal = (1.35, 0.45)
+    optimal = FootstepPlanner(robot, whole_map(budget_s=60.0)).plan(hm, start, goal, EuclideanHeuristic(goal),
+                                                                    heuristic_weight=0.0)
+    assert optimal.reached_goal and optimal.epsilon == 1.0
+    planner = FootstepPlanner(robot, whole_map(budget_s=60.0))
+    aw = planner.admissible_weight
+    for first in (3.0, 2.0):
+        # one round only (the cap stops it after the first plan), then every round down to the admissible weight
+        greedy = planner.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=aw,
+                              anytime_weight=first * aw, budget=SearchBudget.of_expansions(10_000_000))
+        assert greedy.reached_goal and greedy.epsilon is not None and greedy.epsilon >= 1.0
+        assert greedy.cost <= greedy.epsilon * optimal.cost + 1e-9
+        assert greedy.cost == pytest.approx(optimal.cost, rel=1e-6)  # the last round is at epsilon 1
+        assert greedy.epsilon == pytest.approx(1.0)
+        check_plan(greedy, hm, robot, planner)
+    # a weighted first plan alone: the bound is the weight, and it holds
+    one = FootstepPlanner(robot, whole_map(budget_s=60.0))
+    w0 = 2.5 * aw
+    rough = one.plan(hm, start, goal, EuclideanHeuristic(goal), heuristic_weight=w0)
+    assert rough.reached_goal and rough.epsilon == pytest.approx(2.5)
+    assert optimal.cost <= rough.cost <= rough.epsilon * optimal.cost + 1e-9
+
+
+def test_anytime_search_improves_within_the_budget(robot: RobotSpec) -> None:
+    """Capped after its first round, the anytime search returns a plan no worse than weighted A*'s, with its
+    bound; given room it reaches epsilon 1 with fewer expansions than the rounds would take from scratch."""
+    hm = flat_map((2.0, 1.0))
+    add_box(hm, 0.9, 0.0, 0.96, 0.65, 0.3)
+    start = Stance.initial(0.2, 0.5, 0.0, robot.stance_width_m, hm)
+    goal = (1.7, 0.5)
+    planner = FootstepPlanner(robot, whole_map(budget_s=60.0))
+    aw = planner.admissible_weight
+    h = EuclideanHeuristic(goal)
+    rounds = [planner.plan(hm, start, goal, h, heuristic_weight=w * aw) for w in (3.0, 2.5, 2.0, 1.5, 1.0)]
+    ara = planner.plan(hm, start, goal, h, heuristic_weight=aw, anytime_weight=3.0 * aw)
+    assert ara.reached_goal and ara.epsilon == pytest.approx(1.0)
+    assert ara.cost == pytest.approx(rounds[-1].cost, rel=1e-6)
+    assert ara.expansions < sum(r.expansions for r in rounds)
+    first = planner.plan(hm, start, goal, h, heuristic_weight=aw, anytime_weight=3.0 * aw,
+                         budget=SearchBudget.of_expansions(rounds[0].expansions + 5))
+    assert first.reached_goal and first.epsilon is not None and first.epsilon <= 3.0 + 1e-9
+    assert first.cost <= rounds[0].cost + 1e-9
+
+
 def test_terrain_world_bar_stairs(robot: RobotSpec, terrain_truth: HeightMap, terrain_world: object) -> None:
     from bipedsim.world import World
 

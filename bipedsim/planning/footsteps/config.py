@@ -79,6 +79,11 @@ class FootstepConfig:
         far_heuristic_weight: the weight when the search aims at a subgoal beyond the horizon (the sensed
             frontier is at the robot's feet, so there is no local goal): only a partial plan can come back,
             and a greedier search reaches farther within the budget.
+        anytime_weight: with a value above ``heuristic_weight``, the anytime search (ARA*): a first plan at this
+            weight, then improved round by round, the weight lowered by ``anytime_weight_step`` down to
+            ``heuristic_weight`` while the budget lasts, reusing the search; the plan's ``epsilon`` is the bound
+            reached. None: plain A* at ``heuristic_weight``.
+        anytime_weight_step: the weight's decrease per round of the anytime search.
         far_max_expansions: expansion cap of such a far search (it can only end partial; the cap keeps its
             cycle in milliseconds rather than the whole budget).
         local_goal_tolerance_m: goal tolerance of a receding-horizon (local) goal and of a subgoal that is not
@@ -103,6 +108,8 @@ class FootstepConfig:
     heuristic_weight: float = 1.0
     far_heuristic_weight: float = 1.5
     far_max_expansions: int = 2500
+    anytime_weight: float | None = None
+    anytime_weight_step: float = 0.5
     local_goal_tolerance_m: float = 0.4
     min_local_goal_distance_m: float = 0.6
     window_snap_m: float = 1.0
@@ -131,6 +138,10 @@ class FootstepConfig:
         for name in ("heuristic_weight", "far_heuristic_weight"):
             if not _finite(getattr(self, name)) >= 1.0:
                 raise OptionsError(f"footsteps.{name} must be >= 1, got {getattr(self, name)}")
+        if self.anytime_weight is not None and not _finite(self.anytime_weight) >= 1.0:
+            raise OptionsError(f"footsteps.anytime_weight must be >= 1 or null, got {self.anytime_weight}")
+        if not _finite(self.anytime_weight_step) > 0:
+            raise OptionsError(f"footsteps.anytime_weight_step must be positive, got {self.anytime_weight_step}")
         if not isinstance(self.terrain, TerrainConfig):
             raise OptionsError(f"footsteps.terrain must be a terrain section, got {self.terrain!r}")
 

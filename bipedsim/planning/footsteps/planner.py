@@ -155,7 +155,7 @@ class FootstepPlanner:
              *, budget: SearchBudget | None = None, goal_tolerance_m: float | None = None,
              heuristic_weight: float | None = None, seed: FootstepPlan | None = None,
              window_box_xy: tuple[float, float, float, float] | None = None,
-             max_expansions: int | None = None) -> FootstepPlan:
+             max_expansions: int | None = None, anytime_weight: float | None = None) -> FootstepPlan:
         """Plan footholds from ``start`` until the feet's midpoint is within the goal tolerance.
 
         Per-call values override the config's (None: the config's).
@@ -172,6 +172,8 @@ class FootstepPlanner:
             seed: the previous plan's unused remainder (module docstring, "Seeding").
             window_box_xy: (xmin, ymin, xmax, ymax) planning window [m], overriding ``config.window_m``.
             max_expansions: a further expansion cap of this search (None: only the budget's).
+            anytime_weight: the anytime search's first weight (None: ``config.anytime_weight``; at or below the
+                weight: plain A*).
 
         Returns:
             the plan: COMPLETE (goal reached), PARTIAL (best partial: the expanded state with the lowest
@@ -230,21 +232,28 @@ class FootstepPlanner:
             h_scale=weight * self.cost_per_m * c, h_unreachable=cfg.unreachable_penalty, budget_s=budget_s,
             grid_off_x=off_x, grid_off_y=off_y, grid_ratio=ratio, grid_inv_cell=inv_c)
 
-        (status, expansions, _elapsed, cost, path_i, path_z, generated, n_seeds,
-         exhausted) = fs.footstep_astar(model.arrays, params, trans, self._trans_cost, root_f, root_i, root_succ,
-                                        seeds, hvals, grid is not None, self._index, int(cap),
-                                        int(cfg.check_every))
+        w0 = cfg.anytime_weight if anytime_weight is None else check_search_weight(anytime_weight)
+        eps0 = w0 / weight if w0 is not None and weight > 0 and w0 > weight else 1.0
+        eps_step = cfg.anytime_weight_step / weight if weight > 0 else 1.0
+        (status, expansions, _elapsed, cost, path_i, path_z, generated, n_seeds, exhausted,
+         bound) = fs.footstep_astar(model.arrays, params, trans, self._trans_cost, root_f, root_i, root_succ,
+                                    seeds, hvals, grid is not None, self._index, int(cap), int(cfg.check_every),
+                                    float(eps0), float(eps_step))
         footholds = tuple(
             Foothold(*model.lattice_xy(int(r[0]), int(r[1])), float(z), tcfg.bin_yaw_rad(int(r[2])), SIDES[int(r[3])])
             for r, z in zip(path_i, path_z, strict=True))
         st = _STATUS[int(status)]
         if st is PlanStatus.PARTIAL and not footholds:
             st = PlanStatus.NO_PLAN
+        # the kernel's bound is relative to the heuristic at this weight; the plan's, to the admissible one (a
+        # weight above the admissible one multiplies the bound by their ratio)
+        epsilon = (float(bound) * max(1.0, weight / self.admissible_weight)
+                   if st is PlanStatus.COMPLETE and math.isfinite(bound) else None)
         elapsed = time.perf_counter() - t0
         log.debug("footstep plan: %s, %d steps, %d expansions, %.1f ms", st.value, len(footholds), expansions,
                   elapsed * 1000)
         return FootstepPlan(st, footholds, float(cost), int(expansions), elapsed, start, int(generated),
-                            int(n_seeds), bool(exhausted), start_estimate_m)
+                            int(n_seeds), bool(exhausted), start_estimate_m, epsilon)
 
     def _root(self, model: TerrainModel, start: Stance) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The start stance for the compiled search: ``root_f`` (6,) float64, ``root_i`` (3,) int32 and the

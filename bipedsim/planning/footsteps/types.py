@@ -106,6 +106,9 @@ class FootstepPlan:
         exhausted: the search ran out of states (the goal is unreachable in the window).
         start_estimate_m: the heuristic's estimate at the start stance's midpoint [m]; ``inf``: the heuristic
             sees no way from the start to the goal (the search still runs, such states cost a penalty).
+        epsilon: the suboptimality bound of a complete plan: its cost is at most ``epsilon`` times the optimal
+            cost, relative to the heuristic at the planner's admissible weight (exact where that heuristic never
+            overestimates: the Euclidean one); None for a partial plan or an anytime round cut by the budget.
     """
 
     status: PlanStatus
@@ -118,6 +121,7 @@ class FootstepPlan:
     seeded_steps: int = 0
     exhausted: bool = False
     start_estimate_m: float = math.nan
+    epsilon: float | None = None
 
     @property
     def reached_goal(self) -> bool:

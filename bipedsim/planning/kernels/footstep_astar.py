@@ -39,6 +39,10 @@ STATUS_NO_PLAN = 2
 F_X, F_Y, F_Z, F_G, F_H = 0, 1, 2, 3, 4
 I_LI, I_LJ, I_B, I_SIDE, I_PARENT = 0, 1, 2, 3, 4
 
+# Node states (``nc``): open (or never expanded), closed this round, closed and improved since (the anytime
+# search's INCONS list), expanded in an earlier anytime round and not reopened since.
+_OPEN, _CLOSED, _INCONS, _SETTLED = 0, 1, 2, 3
+
 #: Initial capacity of the node arrays and the heap.
 _INITIAL_NODES = 4096
 
@@ -284,10 +288,12 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
 def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: np.ndarray, count: int,
            keys: np.ndarray, items: np.ndarray, hsize: int, trans: np.ndarray, trans_cost: np.ndarray,
            root_succ: np.ndarray, hgrid: np.ndarray, use_grid: bool, index: np.ndarray,
-           node: int) -> tuple[int, int, bool]:
+           node: int, eps: float, anytime: bool) -> tuple[int, int, bool]:
     """Generate, evaluate and open (or improve) the successors of ``node``.
 
-    The node arrays and the heap must have room for one entry per transition.
+    The node arrays and the heap must have room for one entry per transition. Open nodes enter the heap
+    with the key ``g + eps * h``. Plain A* (``anytime`` False) never reopens a closed node; the anytime search
+    records an improved closed node as inconsistent (``nc`` = :data:`_INCONS`) for the next round instead.
 
     Returns:
         (count, hsize, whether some step from ``node`` is feasible).
@@ -309,7 +315,8 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
         if li < 0 or lj < 0 or lj >= index.shape[2] or li >= index.shape[3]:
             continue
         idx = index[side, b, lj, li]
-        if idx >= 0 and nc[idx]:
+        closed = idx >= 0 and (nc[idx] == _CLOSED or nc[idx] == _INCONS)
+        if closed and not anytime:
             has_successor = True
             continue
         ok, zn, c = place_foot(w, p, li, lj, b, z, fx, fy, fz, False)
@@ -331,7 +338,11 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
             nf[idx, F_G] = gn
             ni[idx, I_PARENT] = node
             nf[idx, F_H] = hn
-            hsize = heap_push(keys, items, hsize, gn + hn, idx)
+            if closed:
+                nc[idx] = _INCONS
+            else:
+                nc[idx] = _OPEN
+                hsize = heap_push(keys, items, hsize, gn + eps * hn, idx)
             continue
         new = count
         count += 1
@@ -340,7 +351,7 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
         nc[new] = 0
         nf[new, F_H] = hn
         index[side, b, lj, li] = new
-        hsize = heap_push(keys, items, hsize, gn + hn, new)
+        hsize = heap_push(keys, items, hsize, gn + eps * hn, new)
     return count, hsize, has_successor
 
 
@@ -370,9 +381,16 @@ def extract_path(nf: np.ndarray, ni: np.ndarray, end: int) -> tuple[np.ndarray, 
 @numba.njit(cache=True)
 def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_cost: np.ndarray,
                    root_f: np.ndarray, root_i: np.ndarray, root_succ: np.ndarray, seeds: np.ndarray,
-                   hgrid: np.ndarray, use_grid: bool, index: np.ndarray, max_expansions: int, check_every: int
-                   ) -> tuple[int, int, float, float, np.ndarray, np.ndarray, int, int, bool]:
-    """Run the A*.
+                   hgrid: np.ndarray, use_grid: bool, index: np.ndarray, max_expansions: int, check_every: int,
+                   eps0: float = 1.0, eps_step: float = 0.5
+                   ) -> tuple[int, int, float, float, np.ndarray, np.ndarray, int, int, bool, float]:
+    """Run the A*, or with ``eps0`` > 1 the anytime search (ARA*, Likhachev et al. 2003).
+
+    The anytime search runs rounds of weighted A* on the keys ``g + eps * h``, from ``eps = eps0`` down by
+    ``eps_step`` to 1, reusing the search between rounds: a round stops once no open key is below the best
+    goal's cost; nodes improved after their expansion are kept (INCONS) and reopened with the open list under
+    the next, lower ``eps``. It stops at ``eps = 1``, when the open list runs empty, or when the budget is
+    spent, returning the best complete plan found (else the best partial plan, as plain A*).
 
     Args:
         w: the window's arrays (the foothold grids are filled as the search needs them).
@@ -390,10 +408,14 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
         index: (2, yaw_bins, nly, nlx) int32 all -1; restored to all -1 on return.
         max_expansions: expansion cap.
         check_every: expansions between wall-clock checks (when ``p.budget_s`` is finite).
+        eps0: the anytime search's first inflation of the heuristic (1: plain A*, one round).
+        eps_step: its decrease per round.
 
     Returns:
         (status, expansions, elapsed_s, cost, path_i (n, 4) int32 ``[i, j, bin, side]``, path_z (n,) float64,
-        generated nodes, number of seed footholds accepted, whether the open list ran empty).
+        generated nodes, number of seed footholds accepted, whether the open list ran empty, bound): ``bound``
+        is the suboptimality bound of a complete plan relative to the heuristic as given (``cost <= bound *``
+        the optimal cost when ``h`` never overestimates; plain A*: 1), ``inf`` for a partial plan.
     """
     t0 = _now()
     clocked = math.isfinite(p.budget_s)
@@ -421,34 +443,83 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
     expansions = 0
     result = -1
     timed_out = False
-    while hsize > 0:
-        node, hsize = heap_pop(keys, items, hsize)
-        if nc[node]:
-            continue
-        nc[node] = 1
-        expansions += 1
-        par = ni[node, I_PARENT]
-        g = nf[node, F_G]
-        ddx = 0.5 * (nf[node, F_X] + nf[par, F_X]) - p.goal_x
-        ddy = 0.5 * (nf[node, F_Y] + nf[par, F_Y]) - p.goal_y
-        if ddx * ddx + ddy * ddy <= gtol2:
-            result = node
+    capped = False
+    anytime = eps0 > 1.0
+    eps = eps0
+    bound = math.inf
+    if anytime:
+        # seeding pushed with unweighted keys: re-key the open list under eps0
+        hsize = 0
+        for m in range(1, count):
+            if nc[m] == _OPEN:
+                hsize = heap_push(keys, items, hsize, nf[m, F_G] + eps * nf[m, F_H], m)
+    g_inc = nf[incumbent, F_G] if incumbent >= 0 else math.inf
+    while True:
+        while hsize > 0:
+            if anytime and keys[0] >= g_inc:
+                break
+            node, hsize = heap_pop(keys, items, hsize)
+            if nc[node] != _OPEN:
+                continue
+            nc[node] = _CLOSED
+            expansions += 1
+            par = ni[node, I_PARENT]
+            g = nf[node, F_G]
+            ddx = 0.5 * (nf[node, F_X] + nf[par, F_X]) - p.goal_x
+            ddy = 0.5 * (nf[node, F_Y] + nf[par, F_Y]) - p.goal_y
+            if ddx * ddx + ddy * ddy <= gtol2:
+                if not anytime:
+                    result = node
+                    break
+                if g < g_inc:
+                    incumbent, g_inc = node, g
+                continue
+            if expansions >= max_expansions:
+                capped = True
+                break
+            if clocked and expansions % check_every == 0 and _now() - t0 > p.budget_s:
+                timed_out = True
+                break
+            nf, ni, nc = _reserve_nodes(nf, ni, nc, count, ntrans)
+            keys, items = heap_reserve(keys, items, hsize, ntrans)
+            count, hsize, has_successor = expand(w, p, nf, ni, nc, count, keys, items, hsize, trans, trans_cost,
+                                                 root_succ, hgrid, use_grid, index, node, eps, anytime)
+            # the best partial plan never ends in a dead end (a stance from which no step is feasible): the
+            # robot would stand there for good, e.g. facing a wall with the swing foot on the wall's side
+            if node != 1 and has_successor:
+                h = nf[node, F_H]
+                if h < best_h or (h == best_h and g < best_g):
+                    best, best_h, best_g = node, h, g
+        if not anytime:
+            if result >= 0:
+                bound = 1.0
             break
-        if expansions >= max_expansions:
+        if incumbent >= 0 and not (timed_out or capped):
+            # ARA*'s bound after a whole round: its eps, or better, the incumbent's cost over the least
+            # unweighted f left in the open and inconsistent nodes (an interrupted round keeps the last bound)
+            f_min = math.inf
+            for m in range(1, count):
+                if nc[m] == _OPEN or nc[m] == _INCONS:
+                    f = nf[m, F_G] + nf[m, F_H]
+                    if f < f_min:
+                        f_min = f
+            round_bound = eps
+            if f_min >= g_inc:
+                round_bound = 1.0
+            elif f_min > 0.0:
+                round_bound = min(eps, g_inc / f_min)
+            bound = min(bound, round_bound)
+        if timed_out or capped or eps <= 1.0 or incumbent < 0:
             break
-        if clocked and expansions % check_every == 0 and _now() - t0 > p.budget_s:
-            timed_out = True
-            break
-        nf, ni, nc = _reserve_nodes(nf, ni, nc, count, ntrans)
-        keys, items = heap_reserve(keys, items, hsize, ntrans)
-        count, hsize, has_successor = expand(w, p, nf, ni, nc, count, keys, items, hsize, trans, trans_cost,
-                                             root_succ, hgrid, use_grid, index, node)
-        # the best partial plan never ends in a dead end (a stance from which no step is feasible): the robot
-        # would stand there for good, e.g. facing a wall with the swing foot on the wall's side
-        if node != 1 and has_successor:
-            h = nf[node, F_H]
-            if h < best_h or (h == best_h and g < best_g):
-                best, best_h, best_g = node, h, g
+        eps = max(1.0, eps - eps_step)
+        hsize = 0
+        for m in range(1, count):
+            st = nc[m]
+            if st == _OPEN or st == _INCONS:
+                nc[m] = _OPEN
+                hsize = heap_push(keys, items, hsize, nf[m, F_G] + eps * nf[m, F_H], m)
+            elif st == _CLOSED:
+                nc[m] = _SETTLED
 
     status = STATUS_PARTIAL
     if incumbent >= 0 and (result < 0 or nf[incumbent, F_G] < nf[result, F_G]):
@@ -466,5 +537,5 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
     for m in range(2, count):
         index[ni[m, I_SIDE], ni[m, I_B], ni[m, I_LJ], ni[m, I_LI]] = -1
     elapsed = _now() - t0
-    exhausted = hsize == 0 and result < 0 and not timed_out
-    return status, expansions, elapsed, cost, path_i, path_z, count, n_seeds, exhausted
+    exhausted = hsize == 0 and result < 0 and not timed_out and (not anytime or incumbent < 0)
+    return status, expansions, elapsed, cost, path_i, path_z, count, n_seeds, exhausted, bound
