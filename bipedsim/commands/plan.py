@@ -24,27 +24,37 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--budget", type=positive_float, default=30.0, help="planning budget [s]")
     p.add_argument("--max-expansions", type=positive_int, default=20_000_000, help="expansion cap")
     p.add_argument("--weight", type=float, default=None, help="heuristic weight (default: the planner's)")
+    p.add_argument("--anytime-weight", type=float, default=None, metavar="W",
+                   help="anytime search (ARA*): first weight W, lowered to --weight while the budget lasts; the "
+                        "report's epsilon is the bound reached")
     p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
     p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")
 
 
 def main(args: argparse.Namespace) -> int:
+    import time
+
     import bipedsim
     from bipedsim.atomic import write_json_atomic
     from bipedsim.robot.spec import load_robot
 
+    t0 = time.perf_counter()
     world = bipedsim.load_world(args.world)
+    load_s = time.perf_counter() - t0
     robot = load_robot(args.robot)
     directory = out_dir(args.out, f"runs/plan-{world.name}")
     result = bipedsim.plan(world, heuristic=args.heuristic, budget_s=args.budget, max_expansions=args.max_expansions,
-                           heuristic_weight=args.weight, robot=robot)
+                           heuristic_weight=args.weight, robot=robot, anytime_weight=args.anytime_weight,
+                           load_s=load_s)
     plan = result.plan
     write_json_atomic(directory / "report.json", result.to_dict())
     _figure(result.heightmap, plan, robot, directory / "plan.png", f"{world.name}: {plan.status.value}, "
             f"{plan.steps} steps, {plan.expansions} expansions, {plan.elapsed_s:.2f} s ({args.heuristic})",
             result.goal_xy)
-    print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions, "
-          f"{plan.elapsed_s:.3f} s")
+    eps = "" if plan.epsilon is None else f", epsilon {plan.epsilon:.3f}"
+    print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions{eps}; "
+          f"load {result.load_s:.3f} s, map {result.map_s:.3f} s, heuristic {result.heuristic_s:.3f} s, "
+          f"search {plan.elapsed_s:.3f} s")
     print(f"wrote {directory / 'report.json'} and {directory / 'plan.png'}")
     return 0 if plan.reached_goal else 1
 

@@ -106,7 +106,8 @@ class Recorder:
             partial=plan.status != PlanStatus.COMPLETE, plan=[f.as_list() for f in plan.footholds],
             executed=executed.as_list() if executed is not None else None,
             subgoal_xy=[round(subgoal_xy[0], 3), round(subgoal_xy[1], 3)], route_index=len(self.report.routes) - 1,
-            expansions=plan.expansions, swing_lift_m=swing_lift_m, look_around_scans=look_around_scans)
+            expansions=plan.expansions, swing_lift_m=swing_lift_m, look_around_scans=look_around_scans,
+            epsilon=None if plan.epsilon is None else round(plan.epsilon, 4))
         self.report.cycles.append(record)
         return record
 

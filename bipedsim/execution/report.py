@@ -205,6 +205,8 @@ class CycleRecord:
         swing_lift_m: the swing foot's lift of the step taken [m] (None: no step; lets a video of the run be
             re-rendered with the same swing arcs without the sensed map).
         look_around_scans: extra scans the head panned for before planning this cycle (0: none).
+        epsilon: the suboptimality bound of this cycle's complete plan (``FootstepPlan.epsilon``; None: a
+            partial plan, or a report written before the bound was recorded).
     """
 
     step: int
@@ -219,6 +221,7 @@ class CycleRecord:
     expansions: int
     swing_lift_m: float | None = None
     look_around_scans: int = 0
+    epsilon: float | None = None
 
     def plan_footholds(self) -> tuple[Foothold, ...]:
         """The plan shown this cycle, as foothold records."""
@@ -250,6 +253,7 @@ class CycleRecord:
         if executed is not None:
             r.foothold_row(executed, k + "executed")
         lift = obj.get("swing_lift_m")
+        eps = obj.get("epsilon")
         return cls(step=r.integer(obj["step"], k + "step"), sim_time_s=r.number(obj["sim_time_s"], k + "sim_time_s"),
                    state=r.string(obj["state"], k + "state"), status=r.string(obj["status"], k + "status"),
                    partial=r.boolean(obj["partial"], k + "partial"),
@@ -258,7 +262,8 @@ class CycleRecord:
                    route_index=r.integer(obj["route_index"], k + "route_index"),
                    expansions=r.integer(obj["expansions"], k + "expansions"),
                    swing_lift_m=None if lift is None else r.number(lift, k + "swing_lift_m"),
-                   look_around_scans=r.integer(obj.get("look_around_scans", 0), k + "look_around_scans"))
+                   look_around_scans=r.integer(obj.get("look_around_scans", 0), k + "look_around_scans"),
+                   epsilon=None if eps is None else r.number(eps, k + "epsilon"))
 
 
 @dataclass
@@ -294,7 +299,13 @@ class RunReport:
 
     # -- writing -------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """The report's JSON form; a cycle without a suboptimality bound has no ``epsilon`` key (as before it
+        was recorded)."""
+        d = asdict(self)
+        for c in d["cycles"]:
+            if c.get("epsilon") is None:
+                c.pop("epsilon", None)
+        return d
 
     def without_timing(self) -> dict[str, Any]:
         """The report with wall-clock fields removed (for comparing runs)."""

@@ -74,7 +74,8 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
                              heuristic: FullKnowledgeHeuristic = "costtogo",
                              heuristic_weight: float | str = 1.0, body_radius_m: float | None = None,
                              budget_s: float = 120.0, max_expansions: int = 50_000_000,
-                             check_start_feasible: bool = False) -> FullKnowledgePlan:
+                             check_start_feasible: bool = False,
+                             anytime_weight: float | None = None) -> FullKnowledgePlan:
     """Plan footsteps from the world's start to its goal on a ground-truth height map.
 
     Args:
@@ -88,6 +89,7 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
         budget_s: wall-clock cap of the search [s].
         max_expansions: expansion cap of the search.
         check_start_feasible: give a ``start_invalid`` plan when the start stance is not feasible on the map.
+        anytime_weight: the anytime search's first weight (None: plain A* at ``heuristic_weight``).
 
     Returns:
         The plan (complete, or the best partial plan when a cap was hit) and its timings.
@@ -107,6 +109,6 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     (x, y), yaw = world.start.position_xy, world.start.yaw_rad
     start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
     plan = planner.plan(heightmap, start, goal_xy, h, budget=SearchBudget.of_seconds(budget_s),
-                        heuristic_weight=weight)
+                        heuristic_weight=weight, anytime_weight=anytime_weight)
     t2 = time.perf_counter()
     return FullKnowledgePlan(plan, heuristic, weight, admissible, t1 - t0, t2 - t1, start)

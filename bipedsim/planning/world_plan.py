@@ -8,6 +8,7 @@ stance, within a wall-clock budget and an expansion cap (the best partial plan w
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -33,6 +34,8 @@ class WorldPlan:
         goal_xy: the goal position [m].
         heightmap: the ground-truth map planned on.
         heuristic_s: time to build the heuristic [s].
+        map_s: time to build the ground-truth height map [s] (0 when it was given).
+        load_s: time to load the world, as the caller measured it [s] (0: not measured).
     """
 
     world: World
@@ -42,6 +45,8 @@ class WorldPlan:
     goal_xy: tuple[float, float]
     heightmap: HeightMap
     heuristic_s: float
+    map_s: float = 0.0
+    load_s: float = 0.0
 
     @property
     def reached_goal(self) -> bool:
@@ -57,8 +62,12 @@ class WorldPlan:
             "status": p.status.value,
             "expansions": p.expansions,
             "generated": p.generated,
-            "planning_s": round(p.elapsed_s, 4),
+            "planning_s": round(self.load_s + self.map_s + self.heuristic_s + p.elapsed_s, 4),
+            "load_s": round(self.load_s, 4),
+            "map_s": round(self.map_s, 4),
             "heuristic_s": round(self.heuristic_s, 4),
+            "search_s": round(p.elapsed_s, 4),
+            "epsilon": None if p.epsilon is None else round(p.epsilon, 4),
             "cost": round(p.cost, 4),
             "steps": p.steps,
             "path_length_m": round(p.path_length_m, 4),
@@ -70,7 +79,8 @@ class WorldPlan:
 
 def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: float = 30.0,
          max_expansions: int = 20_000_000, heuristic_weight: float | None = None,
-         robot: RobotSpec | None = None, heightmap: HeightMap | None = None) -> WorldPlan:
+         robot: RobotSpec | None = None, heightmap: HeightMap | None = None,
+         anytime_weight: float | None = None, load_s: float = 0.0) -> WorldPlan:
     """Plan footsteps with full knowledge from the world's start pose to its goal.
 
     Args:
@@ -81,6 +91,8 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
         heuristic_weight: A* weight of the heuristic (finite, >= 0); None: ``FootstepConfig``'s (1).
         robot: the robot (default: the bundled biped).
         heightmap: the ground-truth map to plan on; None: built from the world's scene.
+        anytime_weight: the anytime search's first weight (None: plain A*; see ``FootstepConfig``).
+        load_s: the caller's time to load the world [s], reported as ``load_s`` (in ``planning_s``).
 
     Returns:
         The plan (complete, or the best partial one when a cap was hit) with its start, map and timings.
@@ -100,13 +112,16 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
         heuristic_weight = FootstepConfig().heuristic_weight
     else:
         heuristic_weight = check_search_weight(heuristic_weight)
+    t_map = time.perf_counter()
     if heightmap is None:
         from bipedsim.sensing.ground_truth import ground_truth_heightmap
         from bipedsim.world.scene import BuildingScene
 
         with BuildingScene.create(world) as scene:
             heightmap = ground_truth_heightmap(scene)
+    map_s = time.perf_counter() - t_map
     fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
-                                  budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True)
+                                  budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
+                                  anytime_weight=anytime_weight)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s)
+    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s)

@@ -515,7 +515,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
         hsize = 0
         for m in range(1, count):
             st = nc[m]
-            if st == _OPEN or st == _INCONS:
+            if st == _OPEN or st == _INCONS:  # noqa: SIM109 (numba: plain comparisons)
                 nc[m] = _OPEN
                 hsize = heap_push(keys, items, hsize, nf[m, F_G] + eps * nf[m, F_H], m)
             elif st == _CLOSED:
