@@ -23,7 +23,7 @@ def test_worlds_lists_every_bundled_world_and_robot_with_its_description(capsys:
     assert "stairs up and down" in out  # terrain's description
     assert main(["worlds", "--json"]) == 0
     cat = json.loads(capsys.readouterr().out)
-    assert set(cat["worlds"]) == set(bundled_worlds()) and set(cat["robots"]) == {"biped"}
+    assert set(cat["worlds"]) == set(bundled_worlds()) and set(cat["robots"]) == {"biped", "g1"}
     assert all(cat["worlds"].values()) and all(cat["robots"].values()), "every bundled file has a description"
 
 

@@ -213,8 +213,8 @@ def _robot(tmp_path: Path, old: str, new: str) -> Path:
 
 
 @pytest.mark.parametrize(("old", "new", "words"), [
-    (f"urdf: {ROBOTS / 'biped.urdf'}", "urdf: /etc/passwd", "robot.yaml:5: urdf: /etc/passwd is not a URDF"),
-    (f"urdf: {ROBOTS / 'biped.urdf'}", "urdf: /nonexistent.urdf", "robot.yaml:5: urdf: URDF file not found"),
+    (f"urdf: {ROBOTS / 'biped.urdf'}", "urdf: /etc/passwd", "robot.yaml:6: urdf: /etc/passwd is not a URDF"),
+    (f"urdf: {ROBOTS / 'biped.urdf'}", "urdf: /nonexistent.urdf", "robot.yaml:6: urdf: URDF file not found"),
     (f"urdf: {ROBOTS / 'biped.urdf'}", f"urdf: {FIXTURES}", "is a folder"),
     ("{dx: 0.40, dy: 0.20", "{dx: 1000, dy: 0.20", "longer than the legs reach"),
 ])

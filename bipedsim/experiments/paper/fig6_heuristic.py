@@ -103,7 +103,7 @@ def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
     goal = world.goal.position_xy
     start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
     truth = CostToGoPlanner(robot, CostToGoConfig(cell_size_m=0.05, body_radius_m=0.0)).compute(hm, goal)
-    big = FootstepConfig(budget_s=cap_s, max_expansions=2_000_000_000, heuristic_weight=1.2, window_m=None,
+    big = FootstepConfig(budget_s=cap_s, max_expansions=100_000_000, heuristic_weight=1.2, window_m=None,
                          terrain=TerrainConfig.strict_swing())
 
     # Warm up the compiled kernels so that no timing below includes compilation.
