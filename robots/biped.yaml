@@ -8,7 +8,8 @@ stance_width: 0.18                    # nominal distance between the feet's cent
 max_step_up: 0.15                     # highest rise between consecutive footholds
 max_step_down: 0.15
 step_over_height: 0.12                # swing clearance: terrain swept by the swing foot must stay below this
-body_radius: 0.25                     # footprint of the body for the mid-tier planner
+body_radius: 0.25                     # body footprint: mid-tier clearance; footstep body disc around the pelvis
+# body_box: {length: 0.3, width: 0.5}  # optional: a box body footprint for the footstep planner instead of the disc
 legs: {hip_width: 0.18, thigh: 0.30, shin: 0.30, ankle_height: 0.05}
 footsteps:
   # On the planner's lattice (0.04 m, 16 yaw bins of 0.3927 rad) these values are exact for a straight stance.

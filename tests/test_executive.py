@@ -63,6 +63,12 @@ def test_every_executed_foothold_and_swing_is_valid_on_ground_truth(
 
 
 @pytest.mark.parametrize("name", bundled_worlds())
+def test_no_executed_stance_brings_a_wall_within_the_body_radius_of_the_pelvis(
+        world_runs: dict[str, dict[str, Any]], name: str) -> None:
+    assert world_runs[name]["body_violations"] == []
+
+
+@pytest.mark.parametrize("name", bundled_worlds())
 def test_urdf_feet_stand_on_the_last_footholds(world_runs: dict[str, dict[str, Any]], name: str) -> None:
     for dxy_m, dz_m, dyaw_rad in world_runs[name]["foot_errors"]:
         assert dxy_m < 0.01 and dz_m < 0.01 and dyaw_rad < math.radians(2)

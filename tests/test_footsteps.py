@@ -20,12 +20,14 @@ from bipedsim.planning.footsteps import (
     SearchBudget,
     Stance,
     TerrainConfig,
+    body_is_clear,
     foothold_cost,
     foothold_is_feasible,
     lattice_transitions,
     swing_is_clear,
 )
 from bipedsim.planning.heuristic import EuclideanHeuristic
+from bipedsim.planning.kernels.body import body_clear
 from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap
@@ -71,6 +73,7 @@ def check_plan(plan: FootstepPlan, hm: HeightMap, robot: RobotSpec, planner: Foo
         dz = f.z_m - fixed.z_m
         assert -robot.max_step_down_m - 1e-6 <= dz <= robot.max_step_up_m + 1e-6
         assert swing_is_clear(hm, moving, f, robot, tcfg), f"step {n}: swing from {moving} to {f} not clear"
+        assert body_is_clear(hm, fixed, f, robot, tcfg), f"step {n}: body of stance {fixed}, {f} not clear"
         # relative pose in the stance foot's frame, mirrored for a right swing
         c, s = math.cos(fixed.yaw_rad), math.sin(fixed.yaw_rad)
         rx, ry = f.x_m - fixed.x_m, f.y_m - fixed.y_m
@@ -196,6 +199,8 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
             xn, yn = k * i + 0.5, k * j + 0.5
             if not swing_clear(model.swing, px, py, xn, yn, max(pz, zn) + robot.step_over_height_m):
                 continue
+            if not body_clear(model.body, x, y, z, int(b0), xn, yn, zn, b, tcfg.yaw_bins):
+                continue
             best[nkey] = gn
             parent[nkey] = key
             info[nkey] = ((xn, yn, zn, i, j, b, side), (x, y, z))
@@ -207,7 +212,7 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
 @pytest.mark.parametrize("case", range(3))
 def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
     rng = np.random.default_rng(case)
-    hm = flat_map((1.2, 0.8))
+    hm = flat_map((1.2, 1.2 if case == 1 else 0.8))  # case 1: room for the body beside the tall box
     hm.heights_m[:] = rng.uniform(0.0, 0.006, hm.shape).astype(np.float32)   # rough: breaks cost ties
     add_box(hm, 0.5 + 0.05 * case, 0.0, 0.56 + 0.05 * case, 0.5 + 0.1 * case, [0.08, 0.3, 0.11][case])
     if case == 2:

@@ -20,7 +20,9 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
 
     Returns:
         ``report`` (the report as a dict), ``violations`` (one line per executed foothold that is infeasible
-        on the true map or whose swing does not clear the true terrain), ``foot_errors`` (the URDF's last foot
+        on the true map or whose swing does not clear the true terrain), ``body_violations`` (one line per
+        executed stance with true terrain more than the robot's body clearance height above the higher foot
+        within the body radius of the feet's midpoint, where the pelvis stands), ``foot_errors`` (the URDF's last foot
         poses against the last footholds: ``[dxy_m, dz_m, dyaw_rad]`` per side).
     """
     from bipedsim.execution.executive import Executive
@@ -36,6 +38,7 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
     feet = {f.side: f for f in (ex.stance.left, ex.stance.right)}
     truth: dict[str, Any] = {"map": None, "events": -1}
     violations: list[str] = []
+    body_violations: list[str] = []
 
     def check(ex: Executive, record: CycleRecord, _poses: list[BipedPose]) -> None:
         if record.executed is None:
@@ -50,6 +53,10 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
         if not swing_is_clear(truth["map"], feet[side], new, ex.robot):
             violations.append(f"step {record.step}: swing to {record.executed} does not clear the true terrain")
         feet[side] = new
+        near = _nearest_tall_m(truth["map"], feet["left"], feet["right"], ex.robot.body_radius_m,
+                               ex.robot.body_clearance_height_m)
+        if near < ex.robot.body_radius_m:
+            body_violations.append(f"step {record.step}: a wall or tall obstacle {near:.3f} m from the pelvis")
 
     ex.observers.append(check)
     try:
@@ -61,7 +68,28 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
             foot_errors.append([math.hypot(xyz[0] - f.x_m, xyz[1] - f.y_m), abs(xyz[2] - f.z_m), abs(dyaw)])
     finally:
         ex.close()
-    return {"report": report.to_dict(), "violations": violations, "foot_errors": foot_errors}
+    return {"report": report.to_dict(), "violations": violations, "body_violations": body_violations,
+            "foot_errors": foot_errors}
+
+
+def _nearest_tall_m(hm: Any, a: Any, b: Any, radius_m: float, clearance_m: float) -> float:
+    """Distance from the midpoint of feet ``a`` and ``b`` to the nearest cell centre of ``hm`` (within
+    ``radius_m`` plus a cell) rising more than ``clearance_m`` above the higher foot; ``inf`` when none."""
+    import numpy as np
+
+    mx, my = (a.x_m + b.x_m) / 2, (a.y_m + b.y_m) / 2
+    c = hm.cell_size_m
+    ox, oy = hm.origin_xy
+    r = int(math.ceil(radius_m / c)) + 1
+    ix, iy = int((mx - ox) / c), int((my - oy) / c)
+    x0, y0 = max(0, ix - r), max(0, iy - r)
+    x1, y1 = min(hm.shape[1], ix + r + 1), min(hm.shape[0], iy + r + 1)
+    tall = hm.heights_m[y0:y1, x0:x1] > max(a.z_m, b.z_m) + clearance_m + 1e-6
+    jy, jx = np.nonzero(tall)
+    if not len(jx):
+        return math.inf
+    d = np.hypot(ox + (x0 + jx + 0.5) * c - mx, oy + (y0 + jy + 0.5) * c - my)
+    return float(d.min())
 
 
 def run_many(names: list[str], workers: int) -> dict[str, dict[str, Any]]:

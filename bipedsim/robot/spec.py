@@ -9,7 +9,7 @@ from bipedsim.errors import RobotSpecError
 from bipedsim.specio import SpecReader, join
 
 TOP_KEYS = ("name", "urdf", "foot", "stance_width", "max_step_up", "max_step_down", "step_over_height",
-            "body_radius", "legs", "footsteps")
+            "body_radius", "body_box", "legs", "footsteps")
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,10 @@ class RobotSpec:
         stance_width_m: nominal distance between the feet's centres [m].
         max_step_up_m, max_step_down_m: largest height change between consecutive footholds [m].
         step_over_height_m: swing clearance: swept terrain must stay below this above the feet [m].
-        body_radius_m: body footprint radius for the mid tier [m].
+        body_radius_m: body footprint radius [m]: the mid tier's clearance, and the footstep planner's body
+            disc around the feet's midpoint unless ``body_box_m`` is given.
+        body_box_m: (length along the stance's yaw, width) of a box body footprint for the footstep planner's
+            body check [m]; None: the disc of ``body_radius_m``.
         legs: leg geometry for the kinematic biped.
         footsteps: the transition set (left-foot swing relative to the right stance foot).
     """
@@ -71,6 +74,15 @@ class RobotSpec:
     legs: LegGeometry
     footsteps: tuple[Footstep, ...]
     source: Path | None = None
+    body_box_m: tuple[float, float] | None = None
+
+    @property
+    def body_clearance_height_m(self) -> float:
+        """Terrain higher than this above the higher foot, inside the body footprint, collides with the body [m].
+
+        The larger of the step-over height and the largest step up: what a foot may step onto is no wall.
+        """
+        return max(self.step_over_height_m, self.max_step_up_m)
 
     @property
     def max_step_length_m(self) -> float:
@@ -109,6 +121,11 @@ def parse_robot(r: SpecReader) -> RobotSpec:
                               r.number(r.require(m, "cost", k), join(k, "cost"), positive=True)))
     if not steps:
         r.fail("footsteps", "needs at least one transition")
+    body_box = None
+    if d.get("body_box") is not None:
+        box = r.mapping(d["body_box"], "body_box", ("length", "width"))
+        body_box = (r.number(r.require(box, "length", "body_box"), "body_box.length", positive=True),
+                    r.number(r.require(box, "width", "body_box"), "body_box.width", positive=True))
     foot_w = r.number(r.require(foot, "width", "foot"), "foot.width", positive=True)
     for i, s in enumerate(steps):
         if s.dy_m < foot_w:
@@ -127,4 +144,5 @@ def parse_robot(r: SpecReader) -> RobotSpec:
         legs=legs,
         footsteps=tuple(steps),
         source=r.path,
+        body_box_m=body_box,
     )

@@ -18,6 +18,7 @@ from bipedsim.planning.footsteps.planner import FootstepPlanner
 from bipedsim.planning.footsteps.terrain import (
     TerrainConfig,
     TerrainModel,
+    body_is_clear,
     build_terrain_model,
     foothold_cost,
     foothold_is_feasible,
@@ -27,6 +28,6 @@ from bipedsim.planning.footsteps.types import Foothold, FootstepPlan, GroundHeig
 
 __all__ = [
     "Foothold", "FootstepConfig", "FootstepPlan", "FootstepPlanner", "GroundHeight", "HeuristicName", "PlanStatus",
-    "SearchBudget", "Side", "Stance", "TerrainConfig", "TerrainModel", "build_terrain_model", "foothold_cost",
-    "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear",
+    "SearchBudget", "Side", "Stance", "TerrainConfig", "TerrainModel", "body_is_clear", "build_terrain_model",
+    "foothold_cost", "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear",
 ]

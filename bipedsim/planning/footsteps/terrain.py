@@ -26,8 +26,16 @@ of the step-over height (None: none), which count as their own height or as an u
 higher: the front face of a low bar, seen from the side, is not a wall. Footholds never stand on unknown cells
 either way.
 
+Body clearance: the body stands over the feet's midpoint (the pelvis); a stance is infeasible when terrain
+inside the body footprint there (the disc of ``robot.body_radius_m`` grown by half a cell diagonal, or the
+box ``robot.body_box_m`` turned to the stance's yaw) rises more than ``robot.body_clearance_height_m`` (the
+larger of the step-over height and the largest step up) above the higher foot: a wall or a tall obstacle, not
+a step the foot may take. Unknown and SIDE cells count as in the swing check. The body grid holds, per window
+cell, the highest such terrain around it minus the clearance height, so the search compares it with the
+higher foot; ``check_body`` False turns the check off.
+
 Per window, :class:`TerrainModel` holds the map cells of the window, the swing grid (the disc max-filter of
-the heights, ``scipy.ndimage.maximum_filter``) and lazily filled per-yaw-bin foothold grids (feasibility,
+the heights, ``scipy.ndimage.maximum_filter``), the body grid and lazily filled per-yaw-bin foothold grids (feasibility,
 cost, height), filled by the compiled search on first use of a lattice point. A model is reused while the map
 version, the map object and the window are unchanged. The compiled rules are in
 :mod:`bipedsim.planning.kernels.foothold`; this module is their Python side.
@@ -44,6 +52,7 @@ from scipy import ndimage
 from bipedsim.errors import OptionsError
 from bipedsim.grid import GridFrame
 from bipedsim.planning.footsteps.types import Foothold
+from bipedsim.planning.kernels.body import body_clear
 from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
@@ -86,6 +95,7 @@ class TerrainConfig:
             check; None: unknown cells block every swing.
         low_side_fraction: SIDE cells seen no higher than this fraction of the step-over height are low faces,
             not walls, in the swing check; None: every SIDE cell is a wall.
+        check_body: check each stance's body footprint (module docstring, "Body clearance").
     """
 
     yaw_bins: int = 16
@@ -99,6 +109,7 @@ class TerrainConfig:
     swing_radius_m: float | None = None
     unknown_swing_fraction: float | None = 0.8
     low_side_fraction: float | None = 1.0
+    check_body: bool = True
 
     def __post_init__(self) -> None:
         for name in ("yaw_bins", "lattice_cells"):
@@ -215,6 +226,87 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
     return ndimage.maximum_filter(h, footprint=disc_footprint(radius_m, cell_size_m), mode="nearest")
 
 
+def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> np.ndarray:
+    """``ndimage.maximum_filter(values, footprint=disc_footprint(...), mode="nearest")``, computed fast.
+
+    The disc is a stack of row strips: one 1-D running maximum per strip width, then the maximum of the
+    strips shifted by their row offsets (equal to the 2-D filter, tested; far cheaper for large radii).
+
+    Args:
+        values: (ny, nx) float array.
+        radius_m: disc radius [m]; cell_size_m: cell size [m].
+
+    Returns:
+        (ny, nx) array of the same dtype.
+    """
+    fp = disc_footprint(radius_m, cell_size_m)
+    r = fp.shape[0] // 2
+    if r == 0:
+        return values.copy()
+    padded = np.pad(values, ((r, r), (0, 0)), mode="edge")
+    rows: dict[int, np.ndarray] = {}
+    out: np.ndarray | None = None
+    ny = values.shape[0]
+    for dy in range(-r, r + 1):
+        half = int(fp[dy + r].sum()) // 2
+        if half not in rows:
+            rows[half] = ndimage.maximum_filter1d(padded, 2 * half + 1, axis=1, mode="nearest")
+        strip = rows[half][r + dy:r + dy + ny]
+        out = strip.copy() if out is None else np.maximum(out, strip, out=out)
+    assert out is not None
+    return out
+
+
+def box_footprint(length_m: float, width_m: float, yaw_rad: float, cell_size_m: float) -> np.ndarray:
+    """(2r+1, 2r+1) bool: cells whose centres lie in the box ``length_m`` x ``width_m`` turned by ``yaw_rad``."""
+    half_l, half_w = length_m / 2, width_m / 2
+    r = int(math.ceil(math.hypot(half_l, half_w) / cell_size_m))
+    d = np.arange(-r, r + 1) * cell_size_m
+    px, py = np.meshgrid(d, d)
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    u, v = c * px + s * py, -s * px + c * py
+    return np.asarray((np.abs(u) <= half_l + 1e-9) & (np.abs(v) <= half_w + 1e-9))
+
+
+def body_grid(heights_m: np.ndarray, state: np.ndarray, robot: RobotSpec, config: TerrainConfig,
+              cell_size_m: float) -> np.ndarray:
+    """The window's body grid (module docstring, "Body clearance").
+
+    Args:
+        heights_m: (ny, nx) float heights; state: (ny, nx) uint8 cell states.
+        robot: the robot (body footprint, clearance height); config: the terrain settings.
+        cell_size_m: cell size [m].
+
+    Returns:
+        (body_bins, ny, nx) float32: the highest terrain in the body footprint around each cell minus the
+        clearance height; one bin for a disc, ``config.yaw_bins`` for a box (the stance's yaw bin).
+        ``check_body`` False: all ``-inf``, one bin.
+    """
+    ny, nx = heights_m.shape
+    if not config.check_body:
+        return np.full((1, ny, nx), -np.inf, np.float32)
+    h = heights_m.astype(np.float32, copy=True)
+    unknown = min(config.unknown_swing_height_for(robot), WALL_HEIGHT_M)
+    side = state == SIDE
+    low_side = config.low_side_height_for(robot)
+    if low_side is not None:
+        low = side & (h <= low_side)
+        h[low] = np.maximum(h[low], unknown)
+        side &= ~low
+    h[side] = WALL_HEIGHT_M
+    h[state == UNKNOWN] = unknown
+    clearance = np.float32(robot.body_clearance_height_m)
+    if robot.body_box_m is None:
+        # the disc grows by half a cell diagonal: the midpoint may lie anywhere in the cell it is looked up in
+        radius_m = robot.body_radius_m + cell_size_m * math.sqrt(0.5)
+        return (disc_max_filter(h, radius_m, cell_size_m) - clearance)[None]
+    out = np.empty((config.yaw_bins, ny, nx), np.float32)
+    for b in range(config.yaw_bins):
+        fp = box_footprint(*robot.body_box_m, b * config.yaw_step_rad, cell_size_m)
+        out[b] = ndimage.maximum_filter(h, footprint=fp, mode="nearest") - clearance
+    return out
+
+
 @dataclass
 class TerrainModel:
     """One planning window's terrain arrays (see the module docstring).
@@ -226,6 +318,7 @@ class TerrainModel:
         heights: (ny, nx) float32 window heights.
         state: (ny, nx) uint8 window states.
         swing: (ny, nx) float32 swing grid.
+        body: (body_bins, ny, nx) float32 body grid (:func:`body_grid`).
         fp_off, fp_n: sole offsets per yaw bin (:func:`footprint_offsets`).
         fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
         fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m].
@@ -247,6 +340,7 @@ class TerrainModel:
     fh_cost: np.ndarray
     key: tuple[object, ...]
     support_tol_m: float = 0.0
+    body: np.ndarray = field(default_factory=lambda: np.full((1, 1, 1), -np.inf, np.float32))
     _arrays: WindowArrays | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
@@ -264,7 +358,7 @@ class TerrainModel:
         """The window's arrays as the compiled search takes them."""
         if self._arrays is None:
             self._arrays = WindowArrays(self.heights, self.state, self.swing, self.fp_off, self.fp_n,
-                                        self.fh_status, self.fh_z, self.fh_cost, self.k)
+                                        self.fh_status, self.fh_z, self.fh_cost, self.k, self.body)
         return self._arrays
 
     @property
@@ -313,7 +407,7 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
         raise ValueError(f"empty planning window {box} for a {nx} x {ny} map")
     clipped = (ix0, iy0, ix1, iy1)
     key = (id(hm), hm.version, clipped, hm.origin_xy, hm.cell_size_m, config, robot.foot_length_m,
-           robot.foot_width_m, robot.step_over_height_m)
+           robot.foot_width_m, robot.step_over_height_m, robot.body_radius_m, robot.body_box_m, robot.max_step_up_m)
     if previous is not None and previous.key == key:
         return previous
     c = hm.cell_size_m
@@ -330,7 +424,8 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
         box=clipped, frame=map_frame(hm).window(clipped), k=k,
         heights=heights, state=state, swing=swing, fp_off=fp_off, fp_n=fp_n,
         fh_status=np.zeros(shape, np.int8), fh_z=np.zeros(shape, np.float32),
-        fh_cost=np.zeros(shape, np.float32), key=key, support_tol_m=noise_support_tol_m(hm, config, clipped))
+        fh_cost=np.zeros(shape, np.float32), key=key, support_tol_m=noise_support_tol_m(hm, config, clipped),
+        body=body_grid(heights, state, robot, config, c))
 
 
 def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
@@ -389,3 +484,27 @@ def swing_is_clear(heightmap: HeightMap, start: Foothold, end: Foothold, robot: 
                       cfg.unknown_swing_height_for(robot), cfg.low_side_height_for(robot))
     limit = max(start.z_m, end.z_m) + robot.step_over_height_m
     return bool(swing_clear(grid, ax - ix0, ay - iy0, bx - ix0, by - iy0, limit))
+
+
+def body_is_clear(heightmap: HeightMap, a: Foothold, b: Foothold, robot: RobotSpec,
+                  terrain: TerrainConfig | None = None) -> bool:
+    """Whether the stance of feet ``a`` and ``b`` keeps its body clear of the terrain (the search's own test).
+
+    The foot heights are taken from the feet (``z_m``); ``terrain`` None: the strictest swing settings
+    (:meth:`TerrainConfig.strict_swing`: unknown and SIDE cells are walls).
+    """
+    cfg = terrain or TerrainConfig.strict_swing()
+    frame = map_frame(heightmap)
+    c = frame.cell_size_m
+    reach = robot.body_radius_m if robot.body_box_m is None else math.hypot(*robot.body_box_m) / 2
+    margin = int(math.ceil(reach / c)) + 2
+    ax, ay = frame.cell_coords(a.x_m, a.y_m)
+    bx, by = frame.cell_coords(b.x_m, b.y_m)
+    mx, my = int(math.floor(0.5 * (ax + bx))), int(math.floor(0.5 * (ay + by)))
+    ix0, iy0 = max(0, mx - margin), max(0, my - margin)
+    ix1, iy1 = min(frame.nx, mx + margin + 1), min(frame.ny, my + margin + 1)
+    if ix1 <= ix0 or iy1 <= iy0:
+        return False
+    grid = body_grid(heightmap.heights_m[iy0:iy1, ix0:ix1], heightmap.state[iy0:iy1, ix0:ix1], robot, cfg, c)
+    return bool(body_clear(grid, ax - ix0, ay - iy0, a.z_m, cfg.yaw_bin(a.yaw_rad), bx - ix0, by - iy0, b.z_m,
+                           cfg.yaw_bin(b.yaw_rad), cfg.yaw_bins))

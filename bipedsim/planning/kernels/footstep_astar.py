@@ -28,6 +28,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from bipedsim.planning.kernels.body import body_clear
 from bipedsim.planning.kernels.foothold import FH_BAD, FH_OK, FH_UNSEEN, eval_foothold, swing_clear
 from bipedsim.planning.kernels.heap import heap_new, heap_pop, heap_push, heap_reserve
 
@@ -95,6 +96,7 @@ class WindowArrays(NamedTuple):
         fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold states (FH_UNSEEN / FH_OK / FH_BAD).
         fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m]; fh_cost: same shape, float32 location costs.
         k: map cells per lattice cell.
+        body: (body_bins, ny, nx) float32 body grid (:mod:`bipedsim.planning.kernels.body`).
     """
 
     heights: np.ndarray
@@ -106,6 +108,7 @@ class WindowArrays(NamedTuple):
     fh_z: np.ndarray
     fh_cost: np.ndarray
     k: int
+    body: np.ndarray
 
 
 @numba.njit(cache=True)
@@ -253,10 +256,12 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
         ok, z, c = place_foot(w, p, li, lj, b, nf[prev, F_Z], nf[par, F_X], nf[par, F_Y], nf[par, F_Z], True)
         if not ok:
             break
-        node = count
-        count += 1
         x = w.k * li + 0.5
         y = w.k * lj + 0.5
+        if not body_clear(w.body, nf[prev, F_X], nf[prev, F_Y], nf[prev, F_Z], ni[prev, I_B], x, y, z, b, nbins):
+            break
+        node = count
+        count += 1
         nf[node, F_X], nf[node, F_Y], nf[node, F_Z] = x, y, z
         nf[node, F_G] = nf[prev, F_G] + trans_cost[tmatch] + c
         ni[node, I_LI], ni[node, I_LJ], ni[node, I_B], ni[node, I_SIDE], ni[node, I_PARENT] = li, lj, b, side, prev
@@ -309,11 +314,16 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
         if li < 0 or lj < 0 or lj >= index.shape[2] or li >= index.shape[3]:
             continue
         idx = index[side, b, lj, li]
+        xn = k * li + 0.5
+        yn = k * lj + 0.5
         if idx >= 0 and nc[idx]:
-            has_successor = True
+            has_successor = has_successor or body_clear(w.body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
             continue
         ok, zn, c = place_foot(w, p, li, lj, b, z, fx, fy, fz, False)
         if not ok:
+            continue
+        # the body of the new stance (feet at the node and the new foothold) clear of walls and tall obstacles
+        if not body_clear(w.body, x, y, z, b0, xn, yn, zn, b, nbins):
             continue
         gn = g + trans_cost[t] + c
         if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
@@ -323,8 +333,6 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
         if not swing_clear(w.swing, fx, fy, k * li + 0.5, k * lj + 0.5, max(fz, zn) + p.step_over_height_m):
             continue
         has_successor = True
-        xn = k * li + 0.5
-        yn = k * lj + 0.5
         # the midpoint (and so the heuristic) changes with the parent
         hn = heuristic(0.5 * (xn + x), 0.5 * (yn + y), p, hgrid, use_grid)
         if idx >= 0:
