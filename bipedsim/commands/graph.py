@@ -21,6 +21,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--linking", choices=("geodesic", "los", "nearest"), default="geodesic",
                    help="start/goal linking: k nearest along the floor, k nearest in line of sight, or the paper's "
                         "nearest vertex")
+    p.add_argument("--body-radius", type=float, default=None, metavar="M",
+                   help="body clearance: edges whose passage is narrower than the body are left out and listed "
+                        "(default: the robot's body radius; 0: the walls-only plan)")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -34,9 +37,11 @@ def main(args: argparse.Namespace) -> int:
         graph_from_world,
     )
     from bipedsim.render.graph_figure import GraphPanel, save_graph_png
+    from bipedsim.robot.spec import load_robot
     from bipedsim.world import load_world
 
     world = load_world(args.world)
+    body_radius_m = load_robot().body_radius_m if args.body_radius is None else max(0.0, args.body_radius)
     directory = out_dir(args.out, f"runs/graph-{world.name}")
     config = RouteConfig(linking=args.linking)
     t0 = time.perf_counter()
@@ -50,7 +55,16 @@ def main(args: argparse.Namespace) -> int:
     panels = []
     status = 0
     for title, graph, kinds in graphs:
-        result = RoutePlanner(world, config, graph=graph).plan(world.start.position_xy, world.goal.position_xy)
+        planner = RoutePlanner(world, config, graph=graph, body_radius_m=body_radius_m)
+        for u, v, width_m in planner.narrow_edges:
+            print(f"{title}: edge {u} - {v} left out: its passage is {width_m:.2f} m wide, narrower than the "
+                  f"body ({2 * body_radius_m:.2f} m)")
+        graph = planner.graph
+        problem = planner.endpoint_problem(world.start.position_xy, world.goal.position_xy)
+        if problem is not None:
+            status = 1
+            print(f"{title}: {problem.failure}: {problem.message}")
+        result = planner.plan(world.start.position_xy, world.goal.position_xy)
         route = result if isinstance(result, Route) else None
         panels.append(GraphPanel(title, graph, route, kinds))
         n_v, n_e = graph.graph.number_of_nodes(), graph.graph.number_of_edges()

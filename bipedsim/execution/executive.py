@@ -106,8 +106,9 @@ class Executive:
         self.rng = np.random.default_rng(o.seed)
         self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
         self.sensor = RaycastSensor(self.client, o.sensor)
-        self.routes = RoutePlanner(world, o.route)
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)
+        # the route tier connects only what the body passes: the cost-to-go's inflation
+        self.routes = RoutePlanner(world, o.route, body_radius_m=self.costtogo.classifier.body_radius_m)
         self.footsteps = FootstepPlanner(self.robot, o.footsteps)
         self.biped = KinematicBiped(self.client, self.robot)
         self.stages = Stages(
@@ -220,8 +221,18 @@ class Executive:
 
     # -- the cycle --------------------------------------------------------------------------------------
     def start(self) -> None:
-        """Plan the first route (or end the run with ``no_route``)."""
-        if self.route is None and not self._done and isinstance(self._plan_route(), NoRoute):
+        """Plan the first route (or end the run with ``no_route``, or with ``start_invalid`` / ``goal_invalid``
+        when the body cannot reach the goal from the start: recorded as an escalation with the narrowest width
+        and where it is)."""
+        if self.route is not None or self._done:
+            return
+        problem = self.routes.endpoint_problem(self.midpoint_xy, self.goal_xy, self.robot.body_clearance_height_m)
+        if problem is not None:
+            log.warning("%s", problem.message)
+            self.recorder.escalation(problem.failure, problem.to_dict(), self.step, self.sim_time_s)
+            self._fail(problem.failure)
+            return
+        if isinstance(self._plan_route(), NoRoute):
             self._fail("no_route")
 
     def cycle(self) -> CycleRecord | None:

@@ -54,13 +54,18 @@ class FloorGeodesics:
         clearance_m: cells closer than this to a wall cost up to ``1 + wall_penalty`` per metre [m].
         wall_penalty: extra cost per metre right at a wall (falls linearly to 0 at ``clearance_m``).
         pull_margin_m: string pulling keeps straight segments this far from the walls [m].
+        body_radius_m: paths keep to floor where a body of this radius passes
+            (:mod:`bipedsim.planning.route.clearance`), except near their two ends [m]; 0: any free cell.
     """
 
     def __init__(self, world: World, cell_size_m: float = 0.1, clearance_m: float = 0.35,
-                 wall_penalty: float = 3.0, pull_margin_m: float = 0.15) -> None:
+                 wall_penalty: float = 3.0, pull_margin_m: float = 0.15, body_radius_m: float = 0.0) -> None:
         self.raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cell_size_m)
         free = ~self.raster.occupied
         wall_dist_m = ndimage.distance_transform_edt(free) * cell_size_m
+        self.body_radius_m = body_radius_m
+        # clearance as in planning.route.clearance (to the nearest wall cell), known to a cell
+        self._body_free = free & (wall_dist_m >= body_radius_m - cell_size_m)
         self._weight = 1.0 + wall_penalty * np.clip((clearance_m - wall_dist_m) / clearance_m, 0.0, 1.0)
         self._free = free
         self._straddle = np.zeros_like(free)
@@ -120,8 +125,17 @@ class FloorGeodesics:
             parts.append(shapely.LineString(ends).buffer(1.5 * self.cell_size_m, cap_style="flat"))
         return shapely.union_all(parts)
 
-    def _passable(self, regions: Sequence[shapely.Geometry]) -> np.ndarray:
+    def _passable(self, regions: Sequence[shapely.Geometry], ends_xy: np.ndarray | None = None) -> np.ndarray:
         passable = self._free.copy()
+        if self.body_radius_m > 0 and ends_xy is not None:
+            # the body's floor, and every free cell near the ends (a robot by a wall may step away from it)
+            near = np.zeros_like(passable)
+            for x, y in np.asarray(ends_xy, dtype=float).reshape(-1, 2):
+                near[self.cell((x, y))] = True
+            r = int(math.ceil(self.body_radius_m / self.cell_size_m)) + 2
+            yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
+            near = ndimage.binary_dilation(near, structure=yy * yy + xx * xx <= r * r)
+            passable &= self._body_free | near
         for region in regions:
             x0, y0, x1, y1 = region.bounds
             (iy0, ix0), (iy1, ix1) = self.cell((x0, y0)), self.cell((x1, y1))
@@ -144,7 +158,7 @@ class FloorGeodesics:
             (target index, path) pairs, shortest path first; targets that cannot be reached are left out.
         """
         src = (float(source_xy[0]), float(source_xy[1]))
-        passable = self._passable(regions)
+        passable = self._passable(regions, np.vstack([[src], np.asarray(targets_xy, dtype=float).reshape(-1, 2)]))
         sy, sx = self.cell(src)
         dist = dijkstra_grid(passable, self._weight, self._straddle, 0.0, self.cell_size_m, sy, sx)
         cells = [self.cell(t) for t in np.asarray(targets_xy, dtype=float).reshape(-1, 2)]

@@ -4,9 +4,10 @@ The paper (section 3.1) links start and goal to their nearest graph vertex; its 
 came from that linking. Three rules, each a :class:`LinkingStrategy` named by its option (``route.linking``):
 
 - ``geodesic`` (:class:`FloorPathLinking`, the default): the ``k_link`` nearest vertices along the free floor
-  of the floor plan (walls only, :mod:`bipedsim.planning.route.floor_geodesic`); a link's cost is the length
-  of that path and its corner waypoints become route vertices, so a route leaves a room that sees no vertex
-  through its door. When the floor reaches no vertex, the ``los`` rule applies.
+  of the floor plan (walls only, :mod:`bipedsim.planning.route.floor_geodesic`) where the robot's body passes
+  (:mod:`bipedsim.planning.route.clearance`); a link's cost is the length of that path and its corner
+  waypoints become route vertices, so a route leaves a room that sees no vertex through its door. When the
+  floor reaches no vertex, the ``los`` rule applies.
 - ``los`` (:class:`LineOfSightLinking`): the ``k_link`` nearest vertices in line of sight with straight-line
   costs; the nearest vertex, through walls, when none is visible.
 - ``nearest`` (:class:`NearestVertexLinking`): the paper's rule.
@@ -55,11 +56,15 @@ class Link:
     via_xy: np.ndarray | None = None
 
 
-def floor_geodesics(world: World) -> FloorGeodesics:
-    """Paths along the free floor of ``world`` at 0.1 m cells, coarser on big floors (about a million cells)."""
+def floor_cell_size_m(world: World) -> float:
+    """The floor raster's cell: 0.1 m, coarser on big floors (about a million cells)."""
     sx, sy = world.size_xy
-    cell_m = max(0.1, math.sqrt(sx * sy / MAX_LINK_CELLS))
-    return FloorGeodesics(world, cell_size_m=cell_m)
+    return max(0.1, math.sqrt(sx * sy / MAX_LINK_CELLS))
+
+
+def floor_geodesics(world: World, body_radius_m: float = 0.0) -> FloorGeodesics:
+    """Paths along the free floor of ``world`` (:func:`floor_cell_size_m`) where a body of ``body_radius_m`` passes."""
+    return FloorGeodesics(world, cell_size_m=floor_cell_size_m(world), body_radius_m=body_radius_m)
 
 
 class LinkingStrategy(ABC):
@@ -183,10 +188,12 @@ class FloorPathLinking(LinkingStrategy):
 
     option = "geodesic"
 
-    def __init__(self, world: World, graph: RouteGraph, visibility: WallVisibility, k_link: int) -> None:
+    def __init__(self, world: World, graph: RouteGraph, visibility: WallVisibility, k_link: int,
+                 body_radius_m: float = 0.0) -> None:
         super().__init__(graph)
         self.world = world
         self.k_link = k_link
+        self.body_radius_m = body_radius_m
         self.fallback = LineOfSightLinking(graph, visibility, k_link)
         self._geodesics: FloorGeodesics | None = None
 
@@ -196,9 +203,9 @@ class FloorPathLinking(LinkingStrategy):
 
     @property
     def geodesics(self) -> FloorGeodesics:
-        """Paths along the free floor (built on first use)."""
+        """Paths along the free floor where the body passes (built on first use)."""
         if self._geodesics is None:
-            self._geodesics = floor_geodesics(self.world)
+            self._geodesics = floor_geodesics(self.world, self.body_radius_m)
         return self._geodesics
 
     def links(self, xy: tuple[float, float], regions: Sequence[shapely.Geometry]) -> list[Link]:
@@ -221,8 +228,10 @@ LINKING_RULES: dict[str, type[LinkingStrategy]] = {
 
 
 def linking_strategy(option: str, world: World, graph: RouteGraph, visibility: WallVisibility,
-                     k_link: int) -> LinkingStrategy:
+                     k_link: int, body_radius_m: float = 0.0) -> LinkingStrategy:
     """The linking rule named ``option`` (``route.linking``) for routes over ``graph`` in ``world``.
+
+    Floor paths (``geodesic``) keep to floor where a body of ``body_radius_m`` passes.
 
     Raises:
         OptionsError: no rule has that name.
@@ -232,4 +241,7 @@ def linking_strategy(option: str, world: World, graph: RouteGraph, visibility: W
     except KeyError:
         raise OptionsError(f"route linking must be one of {', '.join(map(repr, LINKING_RULES))}, "
                            f"got {option!r}") from None
-    return rule.create(world, graph, visibility, k_link)
+    strategy = rule.create(world, graph, visibility, k_link)
+    if isinstance(strategy, FloorPathLinking):
+        strategy.body_radius_m = body_radius_m
+    return strategy

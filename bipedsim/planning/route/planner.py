@@ -22,10 +22,17 @@ import numpy as np
 import shapely
 
 from bipedsim.planning.route.blocks import BlockedEdge, EdgeBlocks, EdgeRetry, crosses, stretch_ahead
+from bipedsim.planning.route.clearance import EndpointProblem, FloorClearance
 from bipedsim.planning.route.config import RouteConfig
 from bipedsim.planning.route.floor_geodesic import FloorGeodesics
 from bipedsim.planning.route.graph import GOAL, PSEUDO_VERTICES, START, RouteGraph, edge_key, link_owner
-from bipedsim.planning.route.linking import FloorPathLinking, LinkingStrategy, floor_geodesics, linking_strategy
+from bipedsim.planning.route.linking import (
+    FloorPathLinking,
+    LinkingStrategy,
+    floor_cell_size_m,
+    floor_geodesics,
+    linking_strategy,
+)
 from bipedsim.planning.route.route import NoRoute, Route
 from bipedsim.planning.route.visibility import WallVisibility
 from bipedsim.world import World
@@ -40,15 +47,30 @@ class RoutePlanner:
         world: the world (its walls for line of sight, its graph unless ``graph`` is given).
         config: planner settings.
         graph: a graph to use instead of the world's.
+        body_radius_m: the robot's body clearance (the cost-to-go's inflation) [m]: floor-path links keep to
+            floor the body passes, graph edges whose passage is narrower than the body are left out
+            (:attr:`narrow_edges`), and :meth:`endpoint_problem` tells a start or goal the body cannot reach.
+            0: any free floor connects (the walls-only plan).
+
+    Attributes:
+        narrow_edges: the graph's edges left out because their passage is narrower than the body, as
+            ``(u, v, width_m)`` with the passage's narrowest width at the raster's resolution.
     """
 
-    def __init__(self, world: World, config: RouteConfig | None = None, graph: RouteGraph | None = None) -> None:
+    def __init__(self, world: World, config: RouteConfig | None = None, graph: RouteGraph | None = None,
+                 body_radius_m: float = 0.0) -> None:
         self.world = world
         self.config = config or RouteConfig()
-        self.graph = graph if graph is not None else RouteGraph.from_world(world)
+        self.body_radius_m = float(body_radius_m)
+        graph = graph if graph is not None else RouteGraph.from_world(world)
+        self.narrow_edges: tuple[tuple[str, str, float], ...] = ()
+        self._clearance: FloorClearance | None = None
+        if self.body_radius_m > 0:
+            graph, self.narrow_edges = self._without_narrow_edges(graph)
+        self.graph = graph
         self.visibility = WallVisibility.from_world(world)
         self.linking: LinkingStrategy = linking_strategy(self.config.linking, world, self.graph, self.visibility,
-                                                         self.config.k_link)
+                                                         self.config.k_link, self.body_radius_m)
         self.blocks = EdgeBlocks(self.config.expiry_s)
         self._last_start_xy: tuple[float, float] | None = None
         self._last_goal_xy: tuple[float, float] | None = None
@@ -61,8 +83,40 @@ class RoutePlanner:
         if isinstance(self.linking, FloorPathLinking):
             return self.linking.geodesics
         if self._geodesics is None:
-            self._geodesics = floor_geodesics(self.world)
+            self._geodesics = floor_geodesics(self.world, self.body_radius_m)
         return self._geodesics
+
+    @property
+    def clearance(self) -> FloorClearance:
+        """The body clearance of the floor plan (built on first use, on the floor raster's cells)."""
+        if self._clearance is None:
+            self._clearance = FloorClearance(self.world, floor_cell_size_m(self.world))
+        return self._clearance
+
+    def _without_narrow_edges(self, graph: RouteGraph) -> tuple[RouteGraph, tuple[tuple[str, str, float], ...]]:
+        narrow = []
+        for u, v in graph.edges():
+            a, b = graph.position(u), graph.position(v)
+            if not self.clearance.passes(a, b, self.body_radius_m):
+                narrow.append((u, v, self.clearance.passage_width_m(a, b)))
+        if not narrow:
+            return graph, ()
+        kept = graph.graph.copy()
+        kept.remove_edges_from([(u, v) for u, v, _ in narrow])
+        for u, v, w in narrow:
+            log.info("route graph: edge (%s, %s) left out: its passage is %.2f m wide, the body %.2f m", u, v, w,
+                     2 * self.body_radius_m)
+        return RouteGraph(kept, generated=graph.generated), tuple(narrow)
+
+    def endpoint_problem(self, start_xy: Sequence[float], goal_xy: Sequence[float],
+                         tall_m: float = 0.0) -> EndpointProblem | None:
+        """Why the body cannot get from ``start_xy`` to ``goal_xy`` (:mod:`.clearance`); None when it may.
+
+        Args:
+            start_xy, goal_xy: the run's start and goal [m].
+            tall_m: an obstacle whose top is above this [m] and whose footprint holds start or goal holds it.
+        """
+        return self.clearance.endpoint_problem(start_xy, goal_xy, self.body_radius_m, tall_m)
 
     # ----- blocked edges -------------------------------------------------------------------------------
 
