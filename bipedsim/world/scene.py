@@ -36,15 +36,25 @@ def mesh_cache_dir() -> Path:
     return d
 
 
+#: Part of every OBJ's name: change it when the way the OBJ text is made from a mesh changes.
+_OBJ_FORMAT = b"flat-normals-v1"
+
+
 def write_obj(mesh: trimesh.Trimesh) -> Path:
-    """Write ``mesh`` with flat-shaded normals to an OBJ named by its content; returns the path."""
-    flat = mesh.copy()
-    flat.unmerge_vertices()
-    text = flat.export(file_type="obj", include_normals=True, include_texture=False)
-    assert isinstance(text, str)
-    digest = hashlib.sha1(text.encode()).hexdigest()[:20]
-    path = mesh_cache_dir() / f"{digest}.obj"
+    """Write ``mesh`` with flat-shaded normals to an OBJ named by its content; returns the path.
+
+    The name hashes the mesh's vertices and faces, so a mesh already in the cache is not exported again
+    (exporting a building of thousands of walls as text takes seconds).
+    """
+    digest_in = hashlib.sha1(_OBJ_FORMAT)
+    digest_in.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
+    digest_in.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+    path = mesh_cache_dir() / f"{digest_in.hexdigest()[:20]}.obj"
     if not path.exists():
+        flat = mesh.copy()
+        flat.unmerge_vertices()
+        text = flat.export(file_type="obj", include_normals=True, include_texture=False)
+        assert isinstance(text, str)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
         tmp.write_text(text)
         os.replace(tmp, path)
