@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from bipedsim.planning.route import RoutePlanner
+from bipedsim.planning.route import NoRoute, Route, RoutePlanner
 from bipedsim.planning.route.clearance import FloorClearance
 from bipedsim.world import GraphSpec, Pose2D, Wall, World
 
@@ -37,6 +37,8 @@ def test_a_goal_behind_a_gap_narrower_than_the_body_is_goal_invalid_with_the_gap
     assert {(u, v) for u, v, _ in routes.narrow_edges} == {("hall", "door"), ("door", "room")}
     assert all(w < 0.5 for _, _, w in routes.narrow_edges)
     assert RoutePlanner(world).narrow_edges == ()
+    assert isinstance(routes.plan(world.start.position_xy, world.goal.position_xy), NoRoute)  # no direct link
+    assert isinstance(RoutePlanner(world).plan(world.start.position_xy, world.goal.position_xy), Route)
     assert RoutePlanner(world).endpoint_problem(world.start.position_xy, world.goal.position_xy) is None
 
 

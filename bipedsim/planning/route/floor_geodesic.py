@@ -125,16 +125,19 @@ class FloorGeodesics:
             parts.append(shapely.LineString(ends).buffer(1.5 * self.cell_size_m, cap_style="flat"))
         return shapely.union_all(parts)
 
-    def _passable(self, regions: Sequence[shapely.Geometry], ends_xy: np.ndarray | None = None) -> np.ndarray:
+    def _passable(self, regions: Sequence[shapely.Geometry], source_xy: tuple[float, float] | None = None,
+                  targets_xy: np.ndarray | None = None) -> np.ndarray:
         passable = self._free.copy()
-        if self.body_radius_m > 0 and ends_xy is not None:
-            # the body's floor, and every free cell near the ends (a robot by a wall may step away from it)
+        if self.body_radius_m > 0 and source_xy is not None:
+            # the body's floor, every free cell near the source (a robot by a wall may step away from it) and
+            # the target cells themselves (a vertex in a door narrower than the body stays out of reach)
             near = np.zeros_like(passable)
-            for x, y in np.asarray(ends_xy, dtype=float).reshape(-1, 2):
-                near[self.cell((x, y))] = True
+            near[self.cell(source_xy)] = True
             r = int(math.ceil(self.body_radius_m / self.cell_size_m)) + 2
             yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
             near = ndimage.binary_dilation(near, structure=yy * yy + xx * xx <= r * r)
+            for x, y in np.asarray(targets_xy if targets_xy is not None else (), dtype=float).reshape(-1, 2):
+                near[self.cell((x, y))] = True
             passable &= self._body_free | near
         for region in regions:
             x0, y0, x1, y1 = region.bounds
@@ -158,7 +161,7 @@ class FloorGeodesics:
             (target index, path) pairs, shortest path first; targets that cannot be reached are left out.
         """
         src = (float(source_xy[0]), float(source_xy[1]))
-        passable = self._passable(regions, np.vstack([[src], np.asarray(targets_xy, dtype=float).reshape(-1, 2)]))
+        passable = self._passable(regions, src, np.asarray(targets_xy, dtype=float))
         sy, sx = self.cell(src)
         dist = dijkstra_grid(passable, self._weight, self._straddle, 0.0, self.cell_size_m, sy, sx)
         cells = [self.cell(t) for t in np.asarray(targets_xy, dtype=float).reshape(-1, 2)]

@@ -219,7 +219,8 @@ class RoutePlanner:
             for link in self.linking.links(end_xy, regions):
                 h.add_edge(end, link.vertex, length_m=link.length_m, via_xy=link.via_xy, via_from=end)
         if (self.linking.allows_direct_link and self.config.direct_link and self.visibility.visible(s_xy, g_xy)
-                and not crosses(s_xy, g_xy, regions)):
+                and not crosses(s_xy, g_xy, regions)
+                and (self.body_radius_m <= 0 or self.clearance.passes(s_xy, g_xy, self.body_radius_m))):
             h.add_edge(START, GOAL, length_m=math.dist(s_xy, g_xy))
 
         def heuristic(a: str, b: str) -> float:
