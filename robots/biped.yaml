@@ -11,7 +11,8 @@ stance_width: 0.18                    # nominal distance between the feet's cent
 max_step_up: 0.15                     # highest rise between consecutive footholds
 max_step_down: 0.15
 step_over_height: 0.12                # swing clearance: terrain swept by the swing foot must stay below this
-body_radius: 0.25                     # footprint of the body for the mid-tier planner
+body_radius: 0.25                     # body footprint: mid-tier clearance; footstep body disc around the pelvis
+# body_box: {length: 0.3, width: 0.5}  # optional: a box body footprint for the footstep planner instead of the disc
 legs:                                 # the revolute joints from hip to ankle, and the link at the sole centre
   left:
     joints: [left_hip_yaw, left_hip_roll, left_hip_pitch, left_knee, left_ankle_pitch, left_ankle_roll]

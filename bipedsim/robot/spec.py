@@ -15,7 +15,7 @@ from bipedsim.specio import SpecReader, join
 __all__ = ["Footstep", "LegGeometry", "RobotSpec", "load_robot", "parse_robot"]
 
 TOP_KEYS = ("name", "urdf", "base_link", "sensor_link", "foot", "stance_width", "max_step_up", "max_step_down",
-            "step_over_height", "body_radius", "legs", "home", "ik", "footsteps", "description")
+            "step_over_height", "body_radius", "body_box", "legs", "home", "ik", "footsteps", "description")
 IK_CHOICES = ("auto", "numerical")
 
 
@@ -30,7 +30,10 @@ class RobotSpec:
         stance_width_m: nominal distance between the feet's centres [m].
         max_step_up_m, max_step_down_m: largest height change between consecutive footholds [m].
         step_over_height_m: swing clearance: swept terrain must stay below this above the feet [m].
-        body_radius_m: body footprint radius for the mid tier [m].
+        body_radius_m: body footprint radius [m]: the mid tier's clearance, and the footstep planner's body
+            disc around the feet's midpoint unless ``body_box_m`` is given.
+        body_box_m: (length along the stance's yaw, width) of a box body footprint for the footstep planner's
+            body check [m]; None: the disc of ``body_radius_m``.
         legs: leg geometry (measured from the URDF) for the pelvis planner and the closed-form IK.
         footsteps: the transition set (left-foot swing relative to the right stance foot).
         source: the YAML file it was read from.
@@ -60,6 +63,15 @@ class RobotSpec:
     home_rad: dict[str, float] = field(default_factory=dict)
     closed_form: bool = True
     description: str = ""
+    body_box_m: tuple[float, float] | None = None
+
+    @property
+    def body_clearance_height_m(self) -> float:
+        """Terrain higher than this above the higher foot, inside the body footprint, collides with the body [m].
+
+        The larger of the step-over height and the largest step up: what a foot may step onto is no wall.
+        """
+        return max(self.step_over_height_m, self.max_step_up_m)
 
     @property
     def max_step_length_m(self) -> float:
@@ -155,6 +167,11 @@ def parse_robot(r: SpecReader) -> RobotSpec:
         if length_m > reach_m:
             r.fail(join("footsteps", i), f"a step of {length_m:g} m is longer than the legs reach "
                    f"(2 x the hip-to-ankle reach = {reach_m:g} m)")
+    body_box = None
+    if d.get("body_box") is not None:
+        box = r.mapping(d["body_box"], "body_box", ("length", "width"))
+        body_box = (r.number(r.require(box, "length", "body_box"), "body_box.length", positive=True),
+                    r.number(r.require(box, "width", "body_box"), "body_box.width", positive=True))
     for i, s in enumerate(steps):
         if s.dy_m < foot_w:
             r.fail(join(join("footsteps", i), "dy"), f"{s.dy_m:g} m puts the feet on top of each other "
@@ -178,4 +195,5 @@ def parse_robot(r: SpecReader) -> RobotSpec:
         home_rad=home,
         closed_form=legs.closed_form,
         description=r.string(d["description"], "description").strip() if d.get("description") is not None else "",
+        body_box_m=body_box,
     )
