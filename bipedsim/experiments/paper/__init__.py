@@ -11,8 +11,8 @@
 - :mod:`~bipedsim.experiments.paper.sensing`: sensor range, resolution and noise (no figure).
 
 Shared: :mod:`.runs` (worlds, run specs, the sweep), :mod:`.truth` (ground truth and full-knowledge plans),
-:mod:`.tables` (sections, Markdown tables, measures), :mod:`.drawing` (figure pieces over
-:mod:`bipedsim.render`), :mod:`.blockage` (Figs. 10 and 11), :mod:`.readme` (the write-up) and
+:mod:`.tables` (sections, Markdown tables, measures), :mod:`.stats` (spread over seeds, verdicts),
+:mod:`.drawing` (figure pieces over :mod:`bipedsim.render`), :mod:`.blockage` (Figs. 10 and 11), :mod:`.readme` (the write-up) and
 :mod:`.reproduce` (all of it in order).
 """
 
@@ -20,10 +20,10 @@ from bipedsim.experiments.paper.fig6_heuristic import report_lines as fig6_repor
 from bipedsim.experiments.paper.fig6_heuristic import run_fig6
 from bipedsim.experiments.paper.readme import MachineInfo, write_readme
 from bipedsim.experiments.paper.reproduce import plan_runs, reproduce
-from bipedsim.experiments.paper.runs import BUDGET_EXPANSIONS, SEED, PaperRuns, run_executed
+from bipedsim.experiments.paper.runs import BUDGET_EXPANSIONS, SEEDS, PaperRuns, run_executed, seeds
 from bipedsim.experiments.paper.tables import Section
 
 __all__ = [
-    "BUDGET_EXPANSIONS", "SEED", "MachineInfo", "PaperRuns", "Section", "fig6_report_lines", "plan_runs",
-    "reproduce", "run_executed", "run_fig6", "write_readme",
+    "BUDGET_EXPANSIONS", "SEEDS", "MachineInfo", "PaperRuns", "Section", "fig6_report_lines", "plan_runs",
+    "reproduce", "run_executed", "run_fig6", "seeds", "write_readme",
 ]

@@ -24,7 +24,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from bipedsim.experiments.paper.tables import Section, table  # noqa: E402
+from bipedsim.experiments.paper.stats import against  # noqa: E402
+from bipedsim.experiments.paper.tables import Section, spread_text, table  # noqa: E402
 from bipedsim.planning.costtogo import CostToGo, CostToGoConfig, CostToGoPlanner  # noqa: E402
 from bipedsim.planning.footsteps import (  # noqa: E402
     FootstepConfig,
@@ -54,6 +55,13 @@ BUDGET_S = 0.4
 CAP_S = 300.0
 #: The unguided search's cap in the quick version of the reproduction [s].
 QUICK_CAP_S = 1.0
+#: The heuristic weights: the executive's (1.0) and the setting this figure was first reproduced at (1.2).
+WEIGHTS = (1.0, 1.2)
+#: Timings of every complete search (full and quick reproduction).
+REPEATS = 5
+QUICK_REPEATS = 2
+#: Plan costs within this fraction of each other are "the same path".
+SAME_COST_TOLERANCE = 0.01
 
 
 def summarize(name: str, plan: FootstepPlan, total_s: float, truth: CostToGo, ctg_s: float = 0.0) -> dict[str, Any]:
@@ -84,16 +92,31 @@ def draw_plan(ax: Any, hm: HeightMap, plan: FootstepPlan, goal_xy: tuple[float, 
     ax.set_yticks([])
 
 
-def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
-    """Run the four plans on ``trap``, write ``out/fig6.png`` and ``out/fig4_costtogo.png``.
+def _timed(fn: Any, repeats: int) -> tuple[Any, list[float]]:
+    """``fn()`` run ``repeats`` times: the last result and every wall time [s]."""
+    times: list[float] = []
+    result = None
+    for _ in range(repeats):
+        t = time.perf_counter()
+        result = fn()
+        times.append(time.perf_counter() - t)
+    return result, times
+
+
+def run_fig6(out: Path, cap_s: float, budget_s: float, weights: tuple[float, ...] = WEIGHTS,
+             repeats: int = REPEATS) -> dict[str, Any]:
+    """Run the plans on ``trap`` at every weight, write ``out/fig6.png`` and ``out/fig4_costtogo.png``.
 
     Args:
         out: the output folder (made if missing).
         cap_s: time cap of the unguided searches [s].
         budget_s: total budget of the partial plans, the guided one's cost-to-go included [s].
+        weights: the A* heuristic weights (the executive's 1.0, the paper's setting 1.2).
+        repeats: timings of every complete search (the median is quoted; expansions do not vary).
 
     Returns:
-        The experiment's report (JSON-ready): start, goal, the four rows of :func:`summarize`, the expansion ratio.
+        The experiment's report (JSON-ready): start, goal, per weight the rows of :func:`summarize` (with every
+        timing under ``times_s``) and the expansion ratio.
     """
     out.mkdir(parents=True, exist_ok=True)
     world = load_world("trap")
@@ -103,105 +126,125 @@ def run_fig6(out: Path, cap_s: float, budget_s: float) -> dict[str, Any]:
     goal = world.goal.position_xy
     start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)
     truth = CostToGoPlanner(robot, CostToGoConfig(cell_size_m=0.05, body_radius_m=0.0)).compute(hm, goal)
-    big = FootstepConfig(budget_s=cap_s, max_expansions=2_000_000_000, heuristic_weight=1.2, window_m=None,
-                         terrain=TerrainConfig.strict_swing())
+
+    def config(weight: float) -> FootstepConfig:
+        return FootstepConfig(budget_s=cap_s, max_expansions=2_000_000_000, heuristic_weight=weight, window_m=None,
+                              terrain=TerrainConfig.strict_swing())
 
     # Warm up the compiled kernels so that no timing below includes compilation.
     warm = CostToGoPlanner(robot).compute(hm, goal)
-    FootstepPlanner(robot, big).plan(hm, start, goal, warm, budget=SearchBudget.of_seconds(0.05))
+    FootstepPlanner(robot, config(1.0)).plan(hm, start, goal, warm, budget=SearchBudget.of_seconds(0.05))
+    per_weight: dict[str, Any] = {}
+    drawn: dict[str, FootstepPlan] = {}
+    for weight in weights:
+        big = config(weight)
+        rows: list[dict[str, Any]] = []
+        e_full, e_times = _timed(lambda big=big: FootstepPlanner(robot, big).plan(hm, start, goal,
+                                                                                    EuclideanHeuristic(goal)), repeats)
+        rows.append({**summarize("euclidean, unlimited", e_full, float(np.median(e_times)), truth),
+                     "times_s": e_times})
 
-    rows: list[dict[str, Any]] = []
-    t = time.perf_counter()
-    e_full = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal))
-    rows.append(summarize("euclidean, unlimited", e_full, time.perf_counter() - t, truth))
+        def guided(big: FootstepConfig = big) -> tuple[FootstepPlan, float]:
+            t = time.perf_counter()
+            ctg = CostToGoPlanner(robot).compute(hm, goal)
+            return FootstepPlanner(robot, big).plan(hm, start, goal, ctg), time.perf_counter() - t
 
-    t = time.perf_counter()
-    ctg = CostToGoPlanner(robot).compute(hm, goal)
-    ctg_s = time.perf_counter() - t
-    c_full = FootstepPlanner(robot, big).plan(hm, start, goal, ctg)
-    rows.append(summarize("costtogo, unlimited", c_full, time.perf_counter() - t, truth, ctg_s))
-
-    t = time.perf_counter()
-    e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal),
-                                              budget=SearchBudget.of_seconds(budget_s))
-    rows.append(summarize(f"euclidean, {budget_s:g} s", e_part, time.perf_counter() - t, truth))
-
-    t = time.perf_counter()
-    ctg_b = CostToGoPlanner(robot).compute(hm, goal)
-    ctg_b_s = time.perf_counter() - t
-    c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b,
-                                              budget=SearchBudget.of_seconds(max(budget_s - ctg_b_s, 1e-3)))
-    rows.append(summarize(f"costtogo, {budget_s:g} s", c_part, time.perf_counter() - t, truth, ctg_b_s))
-
+        (c_full, ctg_s), c_times = _timed(guided, repeats)
+        rows.append({**summarize("costtogo, unlimited", c_full, float(np.median(c_times)), truth, ctg_s),
+                     "times_s": c_times})
+        t = time.perf_counter()
+        e_part = FootstepPlanner(robot, big).plan(hm, start, goal, EuclideanHeuristic(goal),
+                                                  budget=SearchBudget.of_seconds(budget_s))
+        rows.append({**summarize(f"euclidean, {budget_s:g} s", e_part, time.perf_counter() - t, truth),
+                     "times_s": [time.perf_counter() - t]})
+        t = time.perf_counter()
+        ctg_b = CostToGoPlanner(robot).compute(hm, goal)
+        ctg_b_s = time.perf_counter() - t
+        c_part = FootstepPlanner(robot, big).plan(hm, start, goal, ctg_b,
+                                                  budget=SearchBudget.of_seconds(max(budget_s - ctg_b_s, 1e-3)))
+        rows.append({**summarize(f"costtogo, {budget_s:g} s", c_part, time.perf_counter() - t, truth, ctg_b_s),
+                     "times_s": [time.perf_counter() - t]})
+        per_weight[f"{weight:g}"] = {"runs": rows, "euclidean_complete": e_full.reached_goal,
+                                     "expansion_ratio": rows[0]["expansions"] / max(rows[1]["expansions"], 1)}
+        if weight == weights[-1]:
+            drawn = {"e_part": e_part, "c_part": c_part, "full": c_full if c_full.reached_goal else e_full}
+        if not math.isfinite(rows[3]["end_true_costtogo_m"]):
+            log.warning("the cost-to-go partial plan ends off the reachable grid")
+    w_last = weights[-1]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), dpi=110)
-    draw_plan(axes[0], hm, e_part, goal, f"Euclidean, {budget_s:g} s: {e_part.status.value}, "
+    e_part, c_part, full = drawn["e_part"], drawn["c_part"], drawn["full"]
+    draw_plan(axes[0], hm, e_part, goal, f"Euclidean, {budget_s:g} s, weight {w_last:g}: {e_part.status.value}, "
               f"{e_part.expansions} exp.")
-    draw_plan(axes[1], hm, c_part, goal, f"cost-to-go, {budget_s:g} s: {c_part.status.value}, "
+    draw_plan(axes[1], hm, c_part, goal, f"cost-to-go, {budget_s:g} s, weight {w_last:g}: {c_part.status.value}, "
               f"{c_part.expansions} exp.")
-    full = c_full if c_full.reached_goal else e_full
-    draw_plan(axes[2], hm, full, goal, f"complete path ({'cost-to-go' if full is c_full else 'Euclidean'}): "
-              f"{full.steps} steps, {full.path_length_m:.1f} m")
+    draw_plan(axes[2], hm, full, goal, f"complete path: {full.steps} steps, {full.path_length_m:.1f} m")
     axes[0].legend(loc="lower left", fontsize=7)
     fig.suptitle("Local-minimum terrain (paper Fig. 6): partial plans under a budget, and the complete path")
     save_png(fig, out / "fig6.png")
+    ctg = CostToGoPlanner(robot).compute(hm, goal)
     save_costtogo_png(ctg, out / "fig4_costtogo.png", f"trap: cost-to-go to the goal ({ctg.cell_size_m:g} m "
-                      f"cells, {ctg_s * 1e3:.1f} ms)", start.midpoint_xy)
-    if not math.isfinite(rows[3]["end_true_costtogo_m"]):
-        log.warning("the cost-to-go partial plan ends off the reachable grid")
+                      "cells)", start.midpoint_xy)
     return {"world": "trap", "start_xy": list(world.start.position_xy), "goal_xy": list(goal),
-            "euclidean_cap_s": cap_s, "budget_s": budget_s,
-            "start_true_costtogo_m": truth.estimate_m(*start.midpoint_xy), "paper": PAPER, "runs": rows,
-            "euclidean_complete": e_full.reached_goal,
-            "expansion_ratio": rows[0]["expansions"] / max(rows[1]["expansions"], 1)}
+            "euclidean_cap_s": cap_s, "budget_s": budget_s, "repeats": repeats,
+            "start_true_costtogo_m": truth.estimate_m(*start.midpoint_xy), "paper": PAPER, "weights": per_weight}
 
 
 def report_lines(report: dict[str, Any]) -> list[str]:
     """The report of :func:`run_fig6` as a plain-text table beside the paper's figures."""
-    rows = report["runs"]
     lines = [f"trap: start {tuple(report['start_xy'])} -> goal {tuple(report['goal_xy'])}; true cost-to-go at start "
-             f"{report['start_true_costtogo_m']:.2f} m; Euclidean cap {report['euclidean_cap_s']:g} s",
-             f"{'run':<24}{'status':<10}{'expansions':>12}{'time':>11}{'ctg':>9}{'end':>16}{'end ctg [m]':>13}"]
-    for r in rows:
-        lines.append(f"{r['heuristic']:<24}{r['status']:<10}{r['expansions']:>12d}{r['total_s'] * 1e3:>9.0f}ms"
-                     f"{r['costtogo_s'] * 1e3:>7.1f}ms  ({r['end_xy'][0]:5.2f},{r['end_xy'][1]:5.2f})"
-                     f"{r['end_true_costtogo_m']:>13.2f}")
+             f"{report['start_true_costtogo_m']:.2f} m; Euclidean cap {report['euclidean_cap_s']:g} s; "
+             f"{report['repeats']} timings per complete search (median)"]
+    for weight, w in report["weights"].items():
+        lines.append(f"weight {weight}: {'run':<24}{'status':<10}{'expansions':>12}{'time':>11}{'cost':>9}"
+                     f"{'end ctg [m]':>13}")
+        for r in w["runs"]:
+            lines.append(f"           {r['heuristic']:<24}{r['status']:<10}{r['expansions']:>12d}"
+                         f"{r['total_s'] * 1e3:>9.0f}ms{r['cost']:>9.2f}{r['end_true_costtogo_m']:>13.2f}")
+        lines.append(f"           expansions ratio Euclidean / cost-to-go = {w['expansion_ratio']:.0f}x")
     lines.append(f"paper: Euclidean {PAPER['euclidean_full_s']:g} s to the full path, cost-to-go "
-                 f"{PAPER['costtogo_full_s'] * 1e3:.0f} ms "
-                 f"(~{PAPER['euclidean_full_s'] / PAPER['costtogo_full_s']:.0f}x);"
-                 f" partial plans in {PAPER['budget_s'] * 1e3:.0f} ms: only the cost-to-go one heads the right way")
-    bound = "" if report["euclidean_complete"] else " (Euclidean did not finish within its cap: a lower bound)"
-    lines.append(f"here: expansions ratio Euclidean / cost-to-go = {report['expansion_ratio']:.0f}x{bound}"
-                 f"; time ratio {rows[0]['total_s'] / max(rows[1]['total_s'], 1e-9):.0f}x; partial ends at "
-                 f"{rows[2]['end_true_costtogo_m']:.2f} m (Euclidean) vs {rows[3]['end_true_costtogo_m']:.2f} m "
-                 f"(cost-to-go) from the goal")
+                 f"{PAPER['costtogo_full_s'] * 1e3:.0f} ms")
     return lines
 
 
 def section(out: Path, quick: bool) -> Section:
-    """Section 1 of the write-up: run the experiment and compare it with the paper's figures."""
-    rep = run_fig6(out, QUICK_CAP_S if quick else CAP_S, BUDGET_S)
-    r = rep["runs"]
-    e_full, c_full, e_part, c_part = r
-    speedup = e_full["total_s"] / max(c_full["total_s"], 1e-9)
-    rows = [[x["heuristic"], x["status"], x["expansions"], f"{x['total_s'] * 1e3:.0f}", f"{x['costtogo_s'] * 1e3:.0f}",
-             x["steps"], f"{x['end_true_costtogo_m']:.2f}"] for x in r]
-    cap_note = "" if rep["euclidean_complete"] else (
-        f" The unguided search did not finish within its {rep['euclidean_cap_s']:g} s cap, so its figures are lower "
-        "bounds.")
-    lines = [f"Paper: {PAPER_CLAIM}. Full knowledge of `trap`, start {tuple(rep['start_xy'])}, goal "
-             f"{tuple(rep['goal_xy'])}; true cost-to-go at the start {rep['start_true_costtogo_m']:.2f} m.", ""]
-    lines += table(["search", "status", "expansions", "time [ms]", "of which cost-to-go [ms]", "steps",
-                    "end: true cost-to-go to goal [m]"], rows)
-    lines += [f"Without the mid tier the search needs {rep['expansion_ratio']:.0f}x the expansions and "
-              f"{speedup:.0f}x the time (paper: 117 s / 0.56 s = 209x). Under {BUDGET_S:g} s the unguided "
-              f"partial plan ends {e_part['end_true_costtogo_m']:.2f} m (walking) from the goal, the guided one "
-              f"{c_part['end_true_costtogo_m']:.2f} m ({c_part['status']}).{cap_note} Our absolute times are far "
-              "below the paper's (a 2004 Pentium 4 and a different search implementation); the ratio is what "
-              "compares.", "", "![Fig. 6](fig6.png)", "", "![cost-to-go](fig4_costtogo.png)", ""]
-    worse = speedup < 209
-    verdict = (f"same effect, smaller ratio ({speedup:.0f}x vs 209x)" if worse and c_part["status"] == "complete"
-               else "same effect" if c_part["status"] == "complete" else "worse: guided partial plan incomplete")
-    head = ["Fig. 6 local minimum (trap)", "117 s vs 0.56 s (209x)",
-            f"{e_full['total_s']:.2f} s vs {c_full['total_s'] * 1e3:.0f} ms ({speedup:.0f}x), "
-            f"{rep['expansion_ratio']:.0f}x expansions", verdict]
-    return Section("1. Local minimum: heuristic vs none (Fig. 6)", lines, head)
+    """Section 1 of the write-up: run the experiment at both weights and compare it with the paper's figures."""
+    rep = run_fig6(out, QUICK_CAP_S if quick else CAP_S, BUDGET_S, WEIGHTS, QUICK_REPEATS if quick else REPEATS)
+    rows: list[list[Any]] = []
+    verdicts = []
+    head_parts = []
+    for weight, w in rep["weights"].items():
+        e_full, c_full, e_part, c_part = w["runs"]
+        for x in w["runs"]:
+            rows.append([weight, x["heuristic"], x["status"], x["expansions"], spread_text([t * 1e3 for t in
+                         x["times_s"]], 0), f"{x['costtogo_s'] * 1e3:.0f}", x["steps"], f"{x['cost']:.2f}",
+                         f"{x['end_true_costtogo_m']:.2f}"])
+        speed = [a / b for a, b in zip(e_full["times_s"], c_full["times_s"], strict=True)]
+        both = e_full["status"] == "complete" and c_full["status"] == "complete"
+        same = against(f"Fig. 6 weight {weight}: guided / unguided plan cost (same path?)", "cost ratio",
+                       [c_full["cost"] / e_full["cost"] if both else None], 1.0, SAME_COST_TOLERANCE)
+        verdicts.append(same)
+        head_parts.append(f"weight {weight}: {e_full['expansions']} vs {c_full['expansions']} expansions "
+                          f"({w['expansion_ratio']:.0f}x), time {spread_text(speed, 0)}x; costs {e_full['cost']:.2f} "
+                          f"vs {c_full['cost']:.2f}")
+    lines = [f"Paper: {PAPER_CLAIM}; both planners return the same path. Full knowledge of `trap`, start "
+             f"{tuple(rep['start_xy'])}, goal {tuple(rep['goal_xy'])}; true cost-to-go at the start "
+             f"{rep['start_true_costtogo_m']:.2f} m. Both searches at the executive's weight (1.0) and at 1.2 (this "
+             f"reproduction's earlier setting for the paper's figure); {rep['repeats']} timings per complete search, "
+             "median [quartiles] (min-max); partial plans timed once; expansions are deterministic.", ""]
+    lines += table(["weight", "search", "status", "expansions", "time [ms]", "of which cost-to-go [ms]", "steps",
+                    "plan cost", "end: true cost-to-go to goal [m]"], rows)
+    for weight, w in rep["weights"].items():
+        e_full, c_full, e_part, c_part = w["runs"]
+        bound = "" if w["euclidean_complete"] else (f" (the unguided search hit its {rep['euclidean_cap_s']:g} s "
+                                                    "cap: a lower bound)")
+        lines.append(f"- weight {weight}: {w['expansion_ratio']:.0f}x the expansions without the mid tier{bound}; "
+                     f"guided plan cost {c_full['cost']:.2f} vs unguided {e_full['cost']:.2f} "
+                     f"({100 * (c_full['cost'] / e_full['cost'] - 1):+.1f} %); under {rep['budget_s']:g} s the "
+                     f"unguided partial plan ends {e_part['end_true_costtogo_m']:.2f} m from the goal, the guided "
+                     f"one {c_part['end_true_costtogo_m']:.2f} m ({c_part['status']}).")
+    lines += ["", "![Fig. 6](fig6.png)", "", "![cost-to-go](fig4_costtogo.png)", ""]
+    w1 = rep["weights"][f"{WEIGHTS[0]:g}"]["runs"]
+    head = ["Fig. 6 local minimum (trap)", "117 s vs 0.56 s (209x); same path", "; ".join(head_parts),
+            "; ".join(f"same path at weight {w}? {v.verdict}" for w, v in zip(rep["weights"], verdicts, strict=True))
+            + ("" if w1[3]["status"] == "complete" else "; guided partial plan incomplete")]
+    return Section("1. Local minimum: heuristic vs none (Fig. 6)", lines, head, verdicts, rep)

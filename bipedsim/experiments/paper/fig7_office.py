@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -17,9 +16,21 @@ from bipedsim.experiments import path_metrics as pm  # noqa: E402
 from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
 from bipedsim.experiments.paper.runs import PaperRuns, Reports  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, outcome, planning_ms, ratio, table  # noqa: E402
+from bipedsim.experiments.paper.stats import against  # noqa: E402
+from bipedsim.experiments.paper.tables import (  # noqa: E402
+    Section,
+    fmt,
+    length_if_reached,
+    outcomes,
+    per_seed,
+    planning_ms,
+    ratio,
+    ratios,
+    spread_text,
+    table,
+)
 from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
-from bipedsim.planning.full_knowledge import ADMISSIBLE, FullKnowledgePlan  # noqa: E402
+from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 
 PAPER_CLAIM = "paths mostly similar; the run keeps to the hall centres"
 #: South-west office 1 to north-west office 3: label, start and goal [m].
@@ -32,20 +43,10 @@ CARROT_RUN = "fig7/carrot"
 #: The east-west hall the offset is measured in: its south and north walls (y) and east end (x) [m].
 HALL_Y_M = (10.0, 12.0)
 HALL_X_MAX_M = 19.0
-
-
-@dataclass(frozen=True)
-class Fig7Plans:
-    """The experiment's full-knowledge plans.
-
-    Attributes:
-        weight1: the weight-1 plan (the reference of the subgoal and sensing experiments).
-        reference: the plan the executed runs are compared with: the optimal one where it reached the goal (not
-            planned in the quick version), else the weight-1 plan.
-    """
-
-    weight1: FullKnowledgePlan
-    reference: FullKnowledgePlan
+#: A length ratio within this of 1 is "the same" as the optimum.
+RATIO_TOLERANCE = 0.05
+#: Hall-centre offsets within this of each other are "the same" [m].
+OFFSET_TOLERANCE_M = 0.05
 
 
 def add_runs(runs: PaperRuns) -> None:
@@ -67,48 +68,58 @@ def _offset(xy: np.ndarray) -> float:
     return hall_offset_m(xy, HALL_Y_M[0], HALL_Y_M[1], HALL_X_MAX_M)
 
 
-def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, Fig7Plans]:
-    """Section 2 of the write-up and ``fig7_office.png``."""
+def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, FullKnowledgePlan]:
+    """Section 2 of the write-up and ``fig7_office.png``; returns the yardstick (the optimal plan) too."""
     world = runs.worlds[WORLD]
-    fk = truth.plan(world, "office")
-    opt = None if runs.quick else truth.plan(world, "office", ADMISSIBLE, 0.0)
+    opt = truth.yardstick(world, "office")
+    fk1 = truth.plan(world, "office")
     ex, car = reps[VERTEX_RUN], reps[CARROT_RUN]
-    yard = opt if opt is not None and opt.plan.reached_goal else fk
+    yard_m = opt.plan.path_length_m
     rows: list[list[Any]] = []
-    for label, p in (("full knowledge, admissible weight (optimal)", opt), ("full knowledge, weight 1", fk)):
-        if p is not None:
-            rows.append([label, p.plan.status.value, p.plan.steps, p.plan.path_length_m,
-                         ratio(p.plan.path_length_m, yard.plan.path_length_m), f"{p.total_s:.2f} s total",
-                         _offset(p.plan.midpoints_xy())])
-    for label, r in (("executed, vertex subgoals", ex), ("executed, carrot subgoals", car)):
-        if r is not None:
-            rows.append([label, outcome(r), r["steps"], r["path_length_m"],
-                         ratio(r["path_length_m"], yard.plan.path_length_m),
-                         f"{planning_ms(r):.1f} ms/cycle", _offset(pm.midpoints_xy(r))])
+    for label, p in (("optimal (admissible search): the yardstick", opt), ("full knowledge, weight 1", fk1)):
+        rows.append([label, p.plan.status.value, p.plan.steps, f"{p.plan.path_length_m:.2f}",
+                     f"{ratio(p.plan.path_length_m, yard_m):.3f}", f"{p.plan.expansions} expansions, {p.total_s:.2f} s",
+                     f"{_offset(p.plan.midpoints_xy()):.2f}"])
+    r_ex, r_car = ratios(ex, yard_m), ratios(car, yard_m)
+    off_ex = per_seed(ex, lambda r: _offset(pm.midpoints_xy(r)))
+    off_car = per_seed(car, lambda r: _offset(pm.midpoints_xy(r)))
+    for label, rs, q, off in (("executed, vertex subgoals", ex, r_ex, off_ex),
+                              ("executed, carrot subgoals", car, r_car, off_car)):
+        rows.append([label, outcomes(rs), spread_text(per_seed(rs, lambda r: float(r["steps"])), 0),
+                     spread_text(per_seed(rs, length_if_reached)), spread_text(q, 3),
+                     spread_text(per_seed(rs, planning_ms), 1) + " ms/cycle", spread_text(off)])
+    opt_off = _offset(plan_xy(opt))
+    v_len = against("Fig. 7: executed (vertex) / optimal length", "length ratio", r_ex, 1.0, RATIO_TOLERANCE)
+    v_off = against("Fig. 7: executed (vertex) hall-centre offset vs the optimal plan's", "offset [m]", off_ex,
+                    opt_off, OFFSET_TOLERANCE_M)
     lines = [f"Paper: {PAPER_CLAIM}. `office` from {DENSE_PAIR[0]} ({DENSE_PAIR[1]} -> {DENSE_PAIR[2]}); "
-             f"ratios are to the {'optimal' if yard is opt else 'weight-1 full-knowledge'} plan.", ""]
-    lines += table(["path", "status", "steps", "length [m]", "length ratio", "planning", "mean offset from "
-                    "hall centre [m]"], rows)
-    r_ex = ratio(ex["path_length_m"] if ex else None, yard.plan.path_length_m)
-    off_ex = _offset(run_xy(ex))
-    off_fk = _offset(plan_xy(yard))
-    centre = "keeps closer to" if off_ex < off_fk else "does not keep closer to"
-    yard_name = "optimal" if yard is opt else "full-knowledge"
-    lines += [f"The executed run is {100 * (r_ex - 1):.1f} % longer than the {yard_name} path and {centre} the hall "
-              f"centre than it does ({off_ex:.2f} m vs {off_fk:.2f} m mean offset in the hall).", "",
+             f"{len(runs.seeds)} seeds per executed run; ratios are to the optimal plan (the yardstick). Cells over "
+             "seeds read median [quartiles] (min-max, n).", ""]
+    lines += table(["path", "outcome", "steps", "length [m]", "length ratio", "planning",
+                    "mean offset from hall centre [m]"], rows)
+    lines += [f"Executed (vertex) / optimal length: median {v_len.median_diff + 1:.3f}, 95% CI "
+              f"{v_len.lo + 1:.3f}-{v_len.hi + 1:.3f}: {v_len.verdict} of 1 (tolerance {RATIO_TOLERANCE:g}). "
+              f"Hall-centre offset {fmt(v_off.median_diff + opt_off)} m vs the optimal plan's {opt_off:.2f} m: "
+              f"{v_off.verdict} (lower is closer to the centre, tolerance {OFFSET_TOLERANCE_M:g} m).", "",
               "![Fig. 7](fig7_office.png)", ""]
     fig, ax = plt.subplots(figsize=(6.5, 6.8))
-    draw_world(ax, world, ex["graph"] if ex else None)
-    draw_path(ax, plan_xy(yard), "tab:blue", "full knowledge" + (" (optimal)" if yard is opt else ""))
-    draw_path(ax, run_xy(ex), "tab:red", "executed (vertex)")
-    draw_path(ax, run_xy(car), "tab:orange", "executed (carrot)", ls="--", lw=1.2)
+    first_ex = next((r for r in ex if r is not None), None)
+    draw_world(ax, world, first_ex["graph"] if first_ex else None)
+    draw_path(ax, plan_xy(opt), "tab:blue", "optimal (full knowledge)")
+    for k, r in enumerate(ex):
+        draw_path(ax, run_xy(r), "tab:red", "executed (vertex), every seed" if k == 0 else "_", lw=0.8)
+    for k, r in enumerate(car):
+        draw_path(ax, run_xy(r), "tab:orange", "executed (carrot), every seed" if k == 0 else "_", ls="--", lw=0.8)
     endpoints(ax, world)
     ax.set_xlim(0, 21)
     ax.set_ylim(0, 24)
     ax.legend(loc="upper left", fontsize=8)
-    ax.set_title("office, dense-graph corner: full-knowledge path vs executed runs (paper Fig. 7)", fontsize=9)
+    ax.set_title("office, dense-graph corner: optimal path vs executed runs (paper Fig. 7)", fontsize=9)
     save(fig, out / "fig7_office.png")
-    verdict = "similar" if r_ex < 1.15 else "worse: executed path clearly longer"
     head = ["Fig. 7 office, dense corner", "mostly similar to optimal",
-            f"executed / {'optimal' if yard is opt else 'full-knowledge'} length {r_ex:.3f}", verdict]
-    return Section("2. Dense graph: optimal vs executed (Fig. 7)", lines, head), Fig7Plans(fk, yard)
+            f"executed / optimal length {spread_text(r_ex, 3)}", v_len.verdict]
+    data = {"yardstick": {"admissible": opt.admissible, "weight": opt.heuristic_weight,
+                          "length_m": yard_m, "expansions": opt.plan.expansions, "time_s": opt.total_s},
+            "weight1_length_m": fk1.plan.path_length_m, "vertex_ratio": r_ex, "carrot_ratio": r_car,
+            "vertex_offset_m": off_ex, "optimal_offset_m": opt_off}
+    return Section("2. Dense graph: optimal vs executed (Fig. 7)", lines, head, [v_len, v_off], data), opt

@@ -2,6 +2,11 @@
 
 The rules for linking start and goal: the paper's nearest vertex, the k nearest vertices in line of sight, and
 the k nearest by path over the floor plan (the default).
+
+The paper's rule is run as the paper describes its planner: the single nearest vertex (walls ignored), no direct
+start-goal link, and a blockage removes only the graph edge (``route.block_stretch_m`` at its minimum) rather
+than also the stretch of floor ahead of the robot. What still differs from the paper: the terrain is sensed
+(4 m range) and the cost-to-go grid covers what has been seen, and the progress monitor is this project's.
 """
 
 from __future__ import annotations
@@ -18,8 +23,9 @@ import numpy as np  # noqa: E402
 
 from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
-from bipedsim.experiments.paper.runs import PaperRuns, Reports  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, edges_text, fmt, outcome, ratio, table  # noqa: E402
+from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
+from bipedsim.experiments.paper.stats import against, compare  # noqa: E402
+from bipedsim.experiments.paper.tables import Section, edges_text, outcomes, ratios, spread_text, table  # noqa: E402
 from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 from bipedsim.planning.route import WallVisibility  # noqa: E402
@@ -34,14 +40,25 @@ SPARSE_PAIRS = [
     ("SE2 -> NE1", (32.9, 5.0), (28.1, 18.0)),
     ("SE3 -> NE0", (37.6, 4.0), (23.4, 20.0)),
 ]
-#: Linking rule (the ``route.linking`` option) -> its name in the write-up.
-METHODS = {"nearest": "nearest-vertex", "los": "line-of-sight", "geodesic": "floor-path"}
+#: The pairs of the full reproduction and of the quick version (indices into :data:`SPARSE_PAIRS`).
+FULL_PAIRS = (0, 1, 2, 5)
+QUICK_PAIRS = (0, 1)
+#: Linking rule (run key) -> its name in the write-up.
+METHODS = {"nearest": "nearest-vertex (paper)", "los": "line-of-sight", "geodesic": "floor-path"}
+#: Option overrides of every rule.
+OVERRIDES: dict[str, dict[str, Any]] = {
+    "nearest": {"route.linking": "nearest", "route.direct_link": False, "route.block_stretch_m": 0.01},
+    "los": {"route.linking": "los"},
+    "geodesic": {},  # the default linking
+}
 COLOURS = {"nearest": ("tab:red", "-"), "los": ("tab:orange", ":"), "geodesic": ("tab:green", "--")}
+#: Ratios within this of each other are "the same".
+RATIO_TOLERANCE = 0.05
 
 
 def sparse_pairs(quick: bool) -> list[tuple[str, tuple[float, float], tuple[float, float]]]:
-    """The room pairs of the experiment: the first two in the quick version."""
-    return SPARSE_PAIRS[:2] if quick else SPARSE_PAIRS
+    """The room pairs of the experiment (:data:`FULL_PAIRS` or :data:`QUICK_PAIRS`)."""
+    return [SPARSE_PAIRS[i] for i in (QUICK_PAIRS if quick else FULL_PAIRS)]
 
 
 def world_label(i: int) -> str:
@@ -50,54 +67,85 @@ def world_label(i: int) -> str:
 
 
 def run_key(i: int, method: str) -> str:
-    """The run of room pair ``i`` with linking rule ``method`` (or ``carrot``: floor-path linking, carrot subgoals)."""
+    """The run of room pair ``i`` with linking rule ``method``."""
     return f"fig8/{i}/{method}"
 
 
 def add_runs(runs: PaperRuns) -> None:
-    """One world per room pair; a run per linking rule and one with carrot subgoals."""
+    """One world per room pair; a run per linking rule."""
     office = wv.world_document("office")
     for i, (_, a, b) in enumerate(sparse_pairs(runs.quick)):
         w = runs.world(world_label(i), wv.with_start_goal(office, world_label(i), a, b))
-        runs.run(run_key(i, "nearest"), w, {"route.linking": "nearest"})
-        runs.run(run_key(i, "los"), w, {"route.linking": "los"})
-        runs.run(run_key(i, "geodesic"), w)  # the default linking
-        runs.run(run_key(i, "carrot"), w, {"subgoal.method": "carrot"})
+        for method, overrides in OVERRIDES.items():
+            runs.run(run_key(i, method), w, overrides)
+
+
+def wall_links(rep: Report, vis: WallVisibility) -> list[str]:
+    """The start and goal links of a run's first route graph that cross a wall (``u-v``)."""
+    verts = rep["graph"]["vertices"]
+    out = []
+    for u, v in rep["graph"]["edges"]:
+        if {u, v} & {"start", "goal"} and u in verts and v in verts and not vis.visible(verts[u], verts[v]):
+            out.append(f"{u}-{v}")
+    return out
+
+
+def explain_failure(rep: Report | None, world: Any, vis: WallVisibility) -> str:
+    """Why a run failed, from its report: failure and step, escalations by kind, blocked edges, where it ended,
+    and the start/goal links that cross a wall."""
+    if rep is None:
+        return "error (no report)"
+    kinds: dict[str, int] = {}
+    for e in rep["escalations"]:
+        kinds[e["kind"]] = kinds.get(e["kind"], 0) + 1
+    end = run_xy(rep)[-1]
+    gx, gy = world.goal.position_xy
+    crossing = wall_links(rep, vis)
+    return (f"{rep['failure']} at step {rep['steps']}; escalations "
+            + (", ".join(f"{k} {n}" for k, n in sorted(kinds.items())) or "none")
+            + f"; blocked {edges_text(rep['blocked_edges']) or 'nothing'}; ended "
+            f"{math.hypot(end[0] - gx, end[1] - gy):.1f} m from the goal; links through a wall: "
+            + (", ".join(crossing) or "none"))
 
 
 def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
             ) -> tuple[Section, dict[int, FullKnowledgePlan]]:
-    """Section 3 of the write-up and ``fig8_sparse.png``; returns the full-knowledge plan of every pair too."""
+    """Section 3 of the write-up and ``fig8_sparse.png``; returns the yardstick of every pair too."""
     rows: list[list[Any]] = []
     fks: dict[int, FullKnowledgePlan] = {}
     pairs = sparse_pairs(runs.quick)
-    fig, axes = plt.subplots(2, math.ceil(len(pairs) / 2), figsize=(4.2 * math.ceil(len(pairs) / 2), 8.4),
-                             squeeze=False)
-    ratios: dict[str, list[float]] = {m: [] for m in METHODS}
+    ncol = math.ceil(len(pairs) / 2)
+    fig, axes = plt.subplots(2, ncol, figsize=(4.2 * ncol, 8.4), squeeze=False)
+    all_ratios: dict[str, list[float | None]] = {m: [] for m in METHODS}
     failures: list[str] = []
+    data: dict[str, Any] = {"pairs": {}}
     for i, (label, _, _) in enumerate(pairs):
         world = runs.worlds[world_label(i)]
-        fk = fks[i] = truth.plan(world, "office")
+        fk = fks[i] = truth.yardstick(world, "office")
         vis = WallVisibility.from_world(world)
         sees = ["yes" if vis.visible_from(p, np.array(list(world.graph.vertices.values()))).any() else "no"
                 for p in (world.start.position_xy, world.goal.position_xy)]
-        row: list[Any] = [label, " / ".join(sees), fk.plan.path_length_m]
+        row: list[Any] = [label, " / ".join(sees), f"{fk.plan.path_length_m:.2f} ({fk.plan.expansions} exp., "
+                          f"{fk.total_s:.1f} s)"]
+        data["pairs"][label] = {"yardstick_m": fk.plan.path_length_m, "admissible": fk.admissible}
         for method in METHODS:
-            r = reps[run_key(i, method)]
-            q = ratio(r["path_length_m"] if r and r["reached_goal"] else None, fk.plan.path_length_m)
-            ratios[method].append(q)
-            row += [outcome(r), q]
-            if r is not None and not r["reached_goal"]:
-                failures.append(f"{label} ({METHODS[method]}): {r['failure']} after blocking "
-                                f"{edges_text(r['blocked_edges']) or 'nothing'}")
+            rs = reps[run_key(i, method)]
+            q = ratios(rs, fk.plan.path_length_m)
+            all_ratios[method] += q
+            data["pairs"][label][method] = q
+            row += [outcomes(rs), spread_text(q, 3)]
+            for seed, r in zip(runs.seeds, rs, strict=True):
+                if r is None or not r["reached_goal"]:
+                    failures.append(f"{label}, {METHODS[method]}, seed {seed}: {explain_failure(r, world, vis)}")
         rows.append(row)
-        ax = axes[i // axes.shape[1], i % axes.shape[1]]
-        r0 = reps[run_key(i, "nearest")]
+        ax = axes[i // ncol, i % ncol]
+        r0 = next((r for r in reps[run_key(i, "nearest")] if r is not None), None)
         draw_world(ax, world, r0["graph"] if r0 else None)
-        draw_path(ax, plan_xy(fk), "tab:blue", "full knowledge")
+        draw_path(ax, plan_xy(fk), "tab:blue", "optimal")
         for method, name in METHODS.items():
             colour, ls = COLOURS[method]
-            draw_path(ax, run_xy(reps[run_key(i, method)]), colour, f"{name} linking", ls=ls)
+            for k, r in enumerate(reps[run_key(i, method)]):
+                draw_path(ax, run_xy(r), colour, f"{name} linking" if k == 0 else "_", ls=ls, lw=0.8)
         endpoints(ax, world)
         ax.set_xlim(20, 40)
         ax.set_ylim(0, 24)
@@ -105,37 +153,35 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
     for j in range(len(pairs), axes.size):
         axes.flat[j].axis("off")
     axes.flat[0].legend(loc="lower left", fontsize=7)
-    fig.suptitle("office, sparse-graph corner (paper Fig. 8)", fontsize=10)
+    fig.suptitle("office, sparse-graph corner (paper Fig. 8), every seed", fontsize=10)
     save(fig, out / "fig8_sparse.png")
-    med = {m: float(np.nanmedian(v)) if not all(math.isnan(x) for x in v) else math.nan for m, v in ratios.items()}
-    fails = {m: sum(1 for x in v if math.isnan(x)) for m, v in ratios.items()}
+    n = len(pairs) * len(runs.seeds)
+    success = {m: sum(1 for x in v if x is not None) for m, v in all_ratios.items()}
     lines = [f"Paper: {PAPER_CLAIM}. `office` north-east corner: no vertex inside the rooms, hall vertices "
-             "5-10 m apart. Three linking rules for start and goal: the paper's nearest vertex, the k nearest "
-             "vertices in line of sight (nearest vertex when none is in sight), and the k nearest by path over the "
-             "floor plan (the default). Ratios are executed length / full-knowledge (weight 1) length.", ""]
-    header = ["pair", "start / goal see a vertex", "full knowledge [m]"]
+             f"5-10 m apart; {len(pairs)} room pairs x {len(runs.seeds)} seeds. Three linking rules for start and "
+             "goal: the paper's nearest vertex (walls ignored, no direct start-goal link, a blockage removes only "
+             "the edge, as the paper's planner), the k nearest vertices in line of sight (nearest vertex when none "
+             "is in sight), and the k nearest by path over the floor plan (the default). Unlike the paper's runs, "
+             "the terrain is sensed (4 m range) and the progress monitor is this project's. Ratios are executed "
+             "length / the optimal plan's (admissible search, its expansions and time in the third column).", ""]
+    header = ["pair", "start / goal see a vertex", "optimal [m]"]
     for name in METHODS.values():
         header += [f"{name}: outcome", f"{name}: ratio"]
     lines += table(header, rows)
-    lines += ["Median ratio over the runs that arrived: "
-              + ", ".join(f"{name} {fmt(med[m], 3)} ({fails[m]} of {len(pairs)} failed)"
-                          for m, name in METHODS.items()) + ".", ""]
+    lines += ["Over all pairs and seeds: " + ", ".join(
+        f"{name} reached {success[m]}/{n}, ratio {spread_text(all_ratios[m], 3)}" for m, name in METHODS.items())
+        + ".", ""]
     if failures:
-        lines += ["Failed runs: " + "; ".join(failures) + ". Where a start or goal sees no vertex, the nearest-vertex "
-                  "rule (and the line-of-sight rule's fallback) links through a wall; the robot gets stuck on the near "
-                  "side of that wall, the monitor blocks that link and the route tier may have no route left "
-                  "(`no_route`).", ""]
+        lines += ["Failed runs, from their reports:", ""] + [f"- {f}" for f in failures] + [""]
     lines += ["![Fig. 8](fig8_sparse.png)", ""]
-    worst = max((x for x in ratios["geodesic"] if not math.isnan(x)), default=math.nan)
-    if fails["geodesic"]:
-        verdict = f"worse: {fails['geodesic']} of {len(pairs)} pairs fail with floor-path linking"
-    elif fails["nearest"]:
-        verdict = (f"better: floor-path linking reaches all {len(pairs)}; the paper's rule fails "
-                   f"{fails['nearest']} (no_route)")
-    else:
-        verdict = ("floor-path linking at least as good" if med["geodesic"] <= med["nearest"] + 1e-9
-                   else "worse: floor-path linking does not beat nearest here")
+    verdicts = [compare(f"Fig. 8: {METHODS[m]} vs floor-path, same pair and seed", "length ratio",
+                        all_ratios[m], all_ratios["geodesic"], RATIO_TOLERANCE) for m in ("nearest", "los")]
+    verdicts.append(against("Fig. 8: floor-path / optimal length", "length ratio", all_ratios["geodesic"], 1.0,
+                            RATIO_TOLERANCE))
+    data["reached"] = success
+    data["runs"] = n
     head = ["Fig. 8 office, sparse corner", "near-optimal except wrong start/goal vertex",
-            f"median ratio nearest {fmt(med['nearest'], 3)}, line-of-sight {fmt(med['los'], 3)}, floor-path "
-            f"{fmt(med['geodesic'], 3)} (worst {fmt(worst, 3)})", verdict]
-    return Section("3. Sparse graph: linking (Fig. 8)", lines, head), fks
+            "; ".join(f"{name}: reached {success[m]}/{n}, ratio {spread_text(all_ratios[m], 3)}"
+                      for m, name in METHODS.items()),
+            f"floor-path vs optimal: {verdicts[2].verdict}; nearest (paper) vs floor-path: {verdicts[0].verdict}"]
+    return Section("3. Sparse graph: linking (Fig. 8)", lines, head, verdicts, data), fks

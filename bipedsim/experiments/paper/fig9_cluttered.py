@@ -14,7 +14,16 @@ import numpy as np  # noqa: E402
 from bipedsim.experiments import path_metrics as pm  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
 from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, outcome, ratio, table  # noqa: E402
+from bipedsim.experiments.paper.tables import (  # noqa: E402
+    Section,
+    length_if_reached,
+    outcomes,
+    per_seed,
+    ratios,
+    reached,
+    spread_text,
+    table,
+)
 from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 
@@ -46,31 +55,40 @@ def _plan_use(fk: FullKnowledgePlan, world: Any, run: Report | None, robot: Any)
 
 
 def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, FullKnowledgePlan]:
-    """Section 4 of the write-up and ``fig9_cluttered.png``; returns the full-knowledge plan too."""
+    """Section 4 of the write-up and ``fig9_cluttered.png``; returns the yardstick (the optimal plan) too."""
     world = runs.worlds[WORLD]
-    fk = truth.plan(world, WORLD)
+    fk = truth.yardstick(world, WORLD)
     robot = truth.robot
     rows: list[list[Any]] = []
+    uses: dict[str, list[pm.ObstacleUse | None]] = {}
+    data: dict[str, Any] = {"yardstick_m": fk.plan.path_length_m, "admissible": fk.admissible}
     for label, key in (("vertex", VERTEX_RUN), ("carrot", CARROT_RUN)):
-        rk = reps[key]
-        if rk is None:
-            rows.append([label, "error"] + ["-"] * 10)
-            continue
-        u = pm.obstacle_use(world, rk, robot.max_step_up_m, robot.step_over_height_m)
-        rows.append([label, outcome(rk), rk["route_lengths_m"][0], rk["path_length_m"],
-                     ratio(rk["path_length_m"], fk.plan.path_length_m), u.on_route, u.on_route_too_high,
-                     f"{u.stepped_onto} ({u.steps_onto} steps)", f"{u.stepped_over} ({u.steps_over} steps)",
-                     u.walked_around, u.footholds_inside_tall, u.swings_through_tall])
-    r = reps[VERTEX_RUN]
+        rs = reps[key]
+        us = uses[label] = [None if r is None else pm.obstacle_use(world, r, robot.max_step_up_m,
+                                                                   robot.step_over_height_m) for r in rs]
+
+        def col(f: Any, us: list[pm.ObstacleUse | None] = us) -> str:
+            return spread_text([None if u is None else float(f(u)) for u in us], 0)
+
+        q = ratios(rs, fk.plan.path_length_m)
+        data[label] = {"ratio": q, "stepped_onto": [None if u is None else u.stepped_onto for u in us],
+                       "stepped_over": [None if u is None else u.stepped_over for u in us]}
+        rows.append([label, outcomes(rs), spread_text(per_seed(rs, lambda r: float(r["route_lengths_m"][0]))),
+                     spread_text(per_seed(rs, length_if_reached)), spread_text(q, 3),
+                     col(lambda u: u.on_route), col(lambda u: u.on_route_too_high), col(lambda u: u.stepped_onto),
+                     col(lambda u: u.stepped_over), col(lambda u: u.walked_around),
+                     col(lambda u: u.footholds_inside_tall), col(lambda u: u.swings_through_tall)])
+    r = next((x for x in reps[VERTEX_RUN] if x is not None), None)
     fk_use = _plan_use(fk, world, r, robot)
-    rows.append(["full knowledge", fk.plan.status.value, "-", fk.plan.path_length_m, 1.0, fk_use.on_route,
-                 fk_use.on_route_too_high, f"{fk_use.stepped_onto} ({fk_use.steps_onto} steps)",
+    rows.append(["optimal (yardstick)", fk.plan.status.value, "-", f"{fk.plan.path_length_m:.2f}", "1.000",
+                 fk_use.on_route, fk_use.on_route_too_high, f"{fk_use.stepped_onto} ({fk_use.steps_onto} steps)",
                  f"{fk_use.stepped_over} ({fk_use.steps_over} steps)", fk_use.walked_around,
                  fk_use.footholds_inside_tall, fk_use.swings_through_tall])
-    lines = [f"Paper: {PAPER_CLAIM}. `cluttered`, corner to corner; {len(world.obstacles)} obstacles, none known "
-             "to the route graph. An obstacle is on the graph route when its footprint lies within the body radius "
-             "(0.25 m) of it; too high = taller than both the step-up and the step-over limits.", ""]
-    lines += table(["run", "outcome", "graph route [m]", "walked [m]", "ratio to full knowledge",
+    lines = [f"Paper: {PAPER_CLAIM}. `cluttered`, corner to corner, {len(runs.seeds)} seeds; {len(world.obstacles)} "
+             "obstacles, none known to the route graph. An obstacle is on the graph route when its footprint lies "
+             "within the body radius (0.25 m) of it; too high = taller than both the step-up and the step-over "
+             f"limits. The optimal plan: {fk.plan.expansions} expansions, {fk.total_s:.1f} s.", ""]
+    lines += table(["run", "outcome", "graph route [m]", "walked [m]", "ratio to optimal",
                     "obstacles on graph route", "of which too high", "stepped onto", "stepped over", "walked around",
                     "footholds inside tall obstacles", "swings through tall obstacles"], rows)
     lines += ["![Fig. 9](fig9_cluttered.png)", ""]
@@ -79,31 +97,34 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     if r:
         route_xy = pm.route_polyline_xy(r, 0, tuple(pm.midpoints_xy(r)[0]))
         draw_path(ax, route_xy, "tab:green", "graph route", lw=2.5)
-        draw_path(ax, run_xy(r), "tab:red", "executed (vertex)")
+        draw_path(ax, run_xy(r), "tab:red", "executed (vertex, first seed)")
         onto = [f for f in r["footholds"] if f[2] > ON_OBSTACLE_Z_M]
         if onto:
             xy = np.array([f[:2] for f in onto])
             ax.plot(xy[:, 0], xy[:, 1], "s", color="black", ms=3, label="footholds on obstacles", zorder=5)
-    draw_path(ax, plan_xy(fk), "tab:blue", "full knowledge", ls=":")
+    draw_path(ax, plan_xy(fk), "tab:blue", "optimal (full knowledge)", ls=":")
     endpoints(ax, world)
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title("cluttered: graph route through obstacles vs executed path (paper Fig. 9); low obstacles yellow, "
                  "tall brown", fontsize=9)
     save(fig, out / "fig9_cluttered.png")
-    u0 = pm.obstacle_use(world, r, robot.max_step_up_m, robot.step_over_height_m) if r else None
-    safe = (r is not None and r["reached_goal"] and u0 is not None and u0.footholds_inside_tall == 0
-            and u0.swings_through_tall == 0)
-    if not safe:
-        verdict = "worse: see section 4"
-    elif u0 is not None and u0.stepped_onto + u0.stepped_over == 0:
-        verdict = "differs: walks around every obstacle, steps onto or over none"
-        lines += ["**Differs from the paper:** the executed run (and here the carrot run too) walks around every "
-                  "obstacle, low ones included; it never steps onto or over one, although the halls leave room "
-                  "to go around and the full-knowledge plan does step onto one. The paper's run stepped onto "
-                  "obstacles.", ""]
+    done = [u for u in uses["vertex"] if u is not None]
+    n_runs = len(reps[VERTEX_RUN])
+    n_reached = reached(reps[VERTEX_RUN])
+    n_safe = sum(1 for u in done if u.footholds_inside_tall == 0 and u.swings_through_tall == 0)
+    n_onto = sum(1 for u in done if u.stepped_onto + u.stepped_over > 0)
+    if n_reached < n_runs or n_safe < len(done):
+        verdict = f"worse: {n_runs - n_reached} of {n_runs} runs failed, {len(done) - n_safe} unsafe"
+    elif n_onto * 2 > n_runs:
+        verdict = f"same behaviour: {n_onto} of {n_runs} runs step onto or over an obstacle"
     else:
-        verdict = "same behaviour"
+        verdict = f"differs: {n_runs - n_onto} of {n_runs} runs step onto or over no obstacle"
+    lines += [f"Vertex runs: {n_reached} of {n_runs} reached the goal, {n_onto} stepped onto or over at least one "
+              f"obstacle, {n_safe} never put a foot in or swung through a tall obstacle; the optimal plan steps onto "
+              f"{fk_use.stepped_onto} and over {fk_use.stepped_over}.", ""]
+    data.update(reached=n_reached, runs=n_runs, onto_or_over=n_onto, safe=n_safe)
     head = ["Fig. 9 cluttered", "steps around and onto obstacles",
-            f"{outcome(r)}; stepped onto {u0.stepped_onto}, over {u0.stepped_over}, around {u0.walked_around} of "
-            f"{u0.on_route} route obstacles" if u0 else "error", verdict]
-    return Section("4. Obstacles on the route (Fig. 9)", lines, head), fk
+            f"{outcomes(reps[VERTEX_RUN])}; stepped onto {spread_text(data['vertex']['stepped_onto'], 0)}, over "
+            f"{spread_text(data['vertex']['stepped_over'], 0)}; ratio {spread_text(data['vertex']['ratio'], 3)}",
+            verdict]
+    return Section("4. Obstacles on the route (Fig. 9)", lines, head, [], data), fk

@@ -10,6 +10,8 @@ import time
 from pathlib import Path
 
 from bipedsim.experiments.paper import (
+    fig1_terrain,
+    fig4_heuristic,
     fig6_heuristic,
     fig7_office,
     fig8_linking,
@@ -21,7 +23,7 @@ from bipedsim.experiments.paper import (
     subgoal_methods,
 )
 from bipedsim.experiments.paper.readme import MachineInfo, write_readme
-from bipedsim.experiments.paper.runs import PaperRuns, run_executed
+from bipedsim.experiments.paper.runs import PaperRuns, run_executed, seeds
 from bipedsim.experiments.paper.truth import FullKnowledge
 
 log = logging.getLogger(__name__)
@@ -29,7 +31,7 @@ log = logging.getLogger(__name__)
 
 def plan_runs(quick: bool, work: Path) -> PaperRuns:
     """The worlds (written under ``work/worlds``) and executed runs of every experiment."""
-    runs = PaperRuns(quick, work)
+    runs = PaperRuns(quick, work, seeds(quick))
     fig7_office.add_runs(runs)
     fig8_linking.add_runs(runs)
     fig9_cluttered.add_runs(runs)
@@ -63,18 +65,21 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
     reps, sweep_s = run_executed(runs, jobs)
     log.info("full-knowledge plans and write-up ...")
     truth = FullKnowledge(quick)
-    s2, fk2 = fig7_office.section(out, runs, reps, truth)
-    s3, fk3 = fig8_linking.section(out, runs, reps, truth)
-    s4, fk4 = fig9_cluttered.section(out, runs, reps, truth)
+    s0 = fig1_terrain.section(out, truth)
+    s1b = fig4_heuristic.section(out, work, truth)
+    s2, opt2 = fig7_office.section(out, runs, reps, truth)
+    s3, _ = fig8_linking.section(out, runs, reps, truth)
+    s4, opt4 = fig9_cluttered.section(out, runs, reps, truth)
     s5 = fig10_blocked.section(out, runs, reps)
     s6 = fig11_backtracking.section(out, runs, reps)
-    s7 = subgoal_methods.section(runs, reps, fk2.weight1, fk3, fk4)
+    s7 = subgoal_methods.section(runs, reps, opt2, opt4)
     s8 = scale.section(out, runs, reps, truth)
-    s9 = sensing.section(out, runs, reps, {fig7_office.WORLD: fk2.weight1, fig9_cluttered.WORLD: fk4})
+    s9 = sensing.section(out, runs, reps, {fig7_office.WORLD: opt2, fig9_cluttered.WORLD: opt4})
     info = MachineInfo(quick=quick, platform=platform.platform(), cpus=os.cpu_count(),
                        date=datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
                        python=platform.python_version(), runs=n_runs, jobs=jobs, sweep_s=sweep_s,
-                       total_s=time.perf_counter() - t0, load_start=load_start, load_end=os.getloadavg()[0])
-    path = write_readme(out, [s1, s2, s3, s4, s5, s6, s7, s8, s9], info)
+                       total_s=time.perf_counter() - t0, load_start=load_start, load_end=os.getloadavg()[0],
+                       seeds=runs.seeds)
+    path = write_readme(out, [s0, s1, s1b, s2, s3, s4, s5, s6, s7, s8, s9], info)
     log.info("wrote %s and its figures in %.0f s", path, info.total_s)
     return path

@@ -4,15 +4,24 @@ Every experiment module adds its worlds and runs to one :class:`PaperRuns`; :fun
 all through the sweep engine on local workers, with the deterministic expansion budget, so that their paths do
 not depend on the machine (their timings do). The sweep records go under the work folder and are reused by a
 later call (a resumed reproduction).
+
+Seeds: every run is repeated over :func:`seeds` (10, or 3 in the quick version). A seed changes two things:
+the start yaw, jittered uniformly within :data:`YAW_JITTER_RAD` (each seed has its own copy of the world file),
+and the sensor's Gaussian range noise (:data:`NOISE_STD_M`, drawn from the run's seeded generator). The
+footstep planner breaks ties by its heap order, which is deterministic: it adds no randomness of its own.
 """
 
 from __future__ import annotations
 
+import copy
 import logging
+import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from bipedsim.experiments import world_variants as wv
 from bipedsim.experiments.sweep import load_records, run_sweep
@@ -23,8 +32,13 @@ from bipedsim.world import World, load_world
 
 log = logging.getLogger(__name__)
 
-#: Seed of every run.
-SEED = 1
+#: Seeds of the full reproduction and of the quick version.
+SEEDS = tuple(range(1, 11))
+QUICK_SEEDS = (1, 2, 3)
+#: Half-width of the uniform start-yaw jitter of a seed [rad] (3 degrees).
+YAW_JITTER_RAD = math.radians(3.0)
+#: Standard deviation of the sensor's range noise in every run unless an experiment sets it [m].
+NOISE_STD_M = 0.005
 #: Footstep expansions per cycle (deterministic planning; about 50 ms of search at 200k expansions/s).
 BUDGET_EXPANSIONS = 10_000
 #: Steps per run in ``quick`` mode.
@@ -32,8 +46,30 @@ QUICK_MAX_STEPS = 4
 
 #: A run's report in its JSON form (``RunReport.to_dict()``).
 Report = dict[str, Any]
-#: Run key -> its report, None where the run failed with an error.
-Reports = dict[str, Report | None]
+#: Run key -> its report per seed (in :attr:`PaperRuns.seeds` order), None where a run failed with an error.
+Reports = dict[str, list[Report | None]]
+
+
+def seeds(quick: bool) -> tuple[int, ...]:
+    """The seeds of every run: :data:`SEEDS`, or :data:`QUICK_SEEDS` in the quick version."""
+    return QUICK_SEEDS if quick else SEEDS
+
+
+def yaw_jitter_rad(seed: int) -> float:
+    """The start-yaw offset of ``seed`` [rad], uniform within :data:`YAW_JITTER_RAD` (0 for seed 0)."""
+    if seed == 0:
+        return 0.0
+    return float(np.random.default_rng([seed, 21]).uniform(-YAW_JITTER_RAD, YAW_JITTER_RAD))
+
+
+def with_yaw_jitter(doc: dict[str, Any], name: str, seed: int) -> dict[str, Any]:
+    """A copy of the world document ``doc`` named ``name`` whose start yaw is offset by :func:`yaw_jitter_rad`."""
+    out = copy.deepcopy(doc)
+    out["name"] = name
+    start = dict(out.get("start") or {})
+    start["yaw"] = round(float(start.get("yaw", 0.0)) + yaw_jitter_rad(seed), 5)
+    out["start"] = start
+    return out
 
 
 @dataclass
@@ -41,40 +77,57 @@ class PaperRuns:
     """The worlds (label -> world and file) and the executed runs (key -> spec) of a reproduction.
 
     Attributes:
-        quick: the small version (every run capped at :data:`QUICK_MAX_STEPS` steps).
+        quick: the small version (every run capped at :data:`QUICK_MAX_STEPS` steps, :data:`QUICK_SEEDS`).
         work: folder of the generated worlds (``worlds/``) and the sweep records (``sweep/``).
-        worlds: world label -> the loaded world.
+        seeds: the seeds every run is repeated over.
+        worlds: world label -> the loaded world (its nominal start yaw: the one the full-knowledge plans use).
         paths: world label -> its file.
-        runs: run key -> its spec; several keys may share one spec (one run).
+        seed_paths: world label -> its file per seed (start yaw jittered), in :attr:`seeds` order.
+        runs: run key -> its spec per seed; several keys may share specs (the same runs).
     """
 
     quick: bool
     work: Path
+    seeds: tuple[int, ...] = ()
     worlds: dict[str, World] = field(default_factory=dict)
     paths: dict[str, Path] = field(default_factory=dict)
-    runs: dict[str, RunSpec] = field(default_factory=dict)
+    seed_paths: dict[str, list[Path]] = field(default_factory=dict)
+    runs: dict[str, tuple[RunSpec, ...]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.seeds:
+            self.seeds = seeds(self.quick)
 
     def world(self, label: str, doc: dict[str, Any]) -> str:
-        """Write the world document ``doc`` as ``work/worlds/<label>.yaml``, load it, and return ``label``."""
+        """Write the world document ``doc`` as ``work/worlds/<label>.yaml`` (and one copy per seed with its start
+        yaw jittered, ``<label>@<seed>.yaml``), load it, and return ``label``."""
         path = self.work / "worlds" / f"{label}.yaml"
         self.worlds[label] = wv.write_world(doc, path)
         self.paths[label] = path
+        self.seed_paths[label] = []
+        for seed in self.seeds:
+            p = self.work / "worlds" / f"{label}@{seed}.yaml"
+            wv.write_world(with_yaw_jitter(doc, str(doc.get("name", label)), seed), p)
+            self.seed_paths[label].append(p)
         return label
 
     def bundled(self, name: str) -> str:
-        """Use the bundled world ``name`` as is; returns ``name`` as its label."""
+        """Use the bundled world ``name`` (a copy per seed with its start yaw jittered); returns ``name``."""
+        self.world(name, wv.world_document(name))
         self.worlds[name] = load_world(name)
         self.paths[name] = Path(resolve_world(name))
         return name
 
     def run(self, key: str, world: str, overrides: dict[str, Any] | None = None) -> None:
-        """Add the run ``key``: world label ``world`` with option ``overrides`` (dotted keys), seed :data:`SEED`."""
-        full: dict[str, Any] = {"footsteps.budget_expansions": BUDGET_EXPANSIONS, **(overrides or {})}
+        """Add the run ``key``: world label ``world`` with option ``overrides`` (dotted keys), once per seed."""
+        full: dict[str, Any] = {"footsteps.budget_expansions": BUDGET_EXPANSIONS, "sensor.noise_std_m": NOISE_STD_M,
+                                **(overrides or {})}
         if self.quick:
             full["max_steps"] = QUICK_MAX_STEPS
         full = dict(sorted(full.items()))
-        self.runs[key] = RunSpec(run_id(world, SEED, full), world, str(self.paths[world]), SEED,
-                                 tuple(full.items()), ())
+        self.runs[key] = tuple(
+            RunSpec(run_id(f"{world}@{seed}", seed, full), world, str(path), seed, tuple(full.items()), ())
+            for seed, path in zip(self.seeds, self.seed_paths[world], strict=True))
 
     def alias(self, key: str, existing: str) -> None:
         """Make ``key`` name the same run as ``existing``."""
@@ -83,8 +136,9 @@ class PaperRuns:
     def unique(self) -> tuple[RunSpec, ...]:
         """The distinct runs, in the order they were first added."""
         specs: dict[str, RunSpec] = {}
-        for spec in self.runs.values():
-            specs.setdefault(spec.run_id, spec)
+        for per_seed in self.runs.values():
+            for spec in per_seed:
+                specs.setdefault(spec.run_id, spec)
         return tuple(specs.values())
 
 
@@ -92,7 +146,7 @@ def run_executed(runs: PaperRuns, jobs: int) -> tuple[Reports, float]:
     """Run every distinct run through the sweep engine on ``jobs`` local workers.
 
     Returns:
-        Run key -> report (None where the run ended in an error), and the sweep's wall time [s].
+        Run key -> its report per seed (None where a run ended in an error), and the sweep's wall time [s].
     """
     sweep = SweepSpec("paper", "", (), runs.unique())
     t0 = time.perf_counter()
@@ -108,7 +162,9 @@ def run_executed(runs: PaperRuns, jobs: int) -> tuple[Reports, float]:
              wall_s)
     records = load_records(runs.work / "sweep", sweep)
     out: Reports = {}
-    for key, spec in runs.runs.items():
-        rec = records.get(spec.run_id)
-        out[key] = rec["report"] if rec is not None and rec["status"] == "done" else None
+    for key, specs in runs.runs.items():
+        out[key] = []
+        for spec in specs:
+            rec = records.get(spec.run_id)
+            out[key].append(rec["report"] if rec is not None and rec["status"] == "done" else None)
     return out, wall_s

@@ -14,13 +14,25 @@ import matplotlib.pyplot as plt  # noqa: E402
 from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import save  # noqa: E402
 from bipedsim.experiments.paper.runs import BUDGET_EXPANSIONS, PaperRuns, Reports  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, fmt, outcome, planning_ms, table  # noqa: E402
+from bipedsim.experiments.paper.stats import against, spread  # noqa: E402
+from bipedsim.experiments.paper.tables import (  # noqa: E402
+    Section,
+    fmt,
+    length_if_reached,
+    outcomes,
+    per_seed,
+    planning_ms,
+    spread_text,
+    table,
+)
 from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
 
 PAPER_CLAIM = "much larger distances with only step-cycle planning times; full plans take minutes"
 HALL_LENGTHS_M = [10.0, 20.0, 40.0, 80.0]
 #: The first steps of every hall cross the same terrain, so their timings compare map sizes alone.
 FIRST_STEPS = 40
+#: Per-cycle planning time ratios within this of 1 are "no growth".
+GROWTH_TOLERANCE = 0.25
 
 
 def hall_lengths(quick: bool) -> list[float]:
@@ -52,39 +64,37 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     """Section 8 of the write-up and ``fig_scale.png``."""
     rows: list[list[Any]] = []
     xs: list[float] = []
-    cyc: list[float] = []
-    first: list[float] = []
+    cyc: list[list[float | None]] = []
+    first: list[list[float | None]] = []
     fkt: list[float] = []
-    wall: list[float] = []
+    wall: list[list[float | None]] = []
     for length in hall_lengths(runs.quick):
         world = runs.worlds[_hall(length)]
         fk = truth.plan(world, _hall(length))
-        r, r0 = reps[_run(length)], reps[_first_run(length)]
-        rows.append([f"{length:g}", outcome(r), r["steps"] if r else None, r["path_length_m"] if r else None,
-                     r["timing_ms"]["costtogo"]["median"] if r else None,
-                     r["timing_ms"]["footstep"]["median"] if r else None,
-                     planning_ms(r) if r else None, planning_ms(r0) if r0 else None,
-                     r["timing_ms"]["cycle"]["median"] if r else None,
-                     r["wall_time_s"] if r else None, fk.plan.status.value, fk.plan.steps, fk.plan.expansions,
-                     fk.total_s])
+        rs, r0 = reps[_run(length)], reps[_first_run(length)]
+        c, f0, w = per_seed(rs, planning_ms), per_seed(r0, planning_ms), per_seed(rs, lambda r: r["wall_time_s"])
+        rows.append([f"{length:g}", outcomes(rs), spread_text(per_seed(rs, length_if_reached)),
+                     spread_text(c, 1), spread_text(f0, 1), spread_text(w, 1), fk.plan.status.value,
+                     fk.plan.expansions, f"{fk.total_s:.2f}"])
         xs.append(length)
-        cyc.append(planning_ms(r) / 1e3 if r else math.nan)
-        first.append(planning_ms(r0) / 1e3 if r0 else math.nan)
-        wall.append(r["wall_time_s"] if r else math.nan)
+        cyc.append(c)
+        first.append(f0)
+        wall.append(w)
         fkt.append(fk.total_s)
     lines = [f"Paper: {PAPER_CLAIM}. Generated straight halls ({wv.HALL_WIDTH_M:g} m wide, a door every "
-             f"{wv.HALL_BAY_M:g} m, a low box and a pillar per bay). Executed runs plan each cycle on the sensed map "
-             f"({BUDGET_EXPANSIONS} expansions at most); the full-knowledge planner (weight 1, cost-to-go "
-             "heuristic on the ground-truth map, its time included) plans the whole traverse at once.", ""]
-    lines += table(["traverse [m]", "executed", "steps", "walked [m]", "cost-to-go median [ms]",
-                    "footstep median [ms]", "planning median [ms/cycle]",
-                    f"first {FIRST_STEPS} steps: planning median [ms/cycle]",
-                    "cycle median [ms]", "run wall time [s]", "full knowledge", "steps", "expansions",
-                    "full-knowledge time [s]"], rows)
+             f"{wv.HALL_BAY_M:g} m, a low box and a pillar per bay), {len(runs.seeds)} seeds. Executed runs plan each "
+             f"cycle on the sensed map ({BUDGET_EXPANSIONS} expansions at most); the full-knowledge planner (weight "
+             "1, cost-to-go heuristic on the ground-truth map, its time included; a timing, not a yardstick) plans "
+             "the whole traverse at once.", ""]
+    lines += table(["traverse [m]", "executed", "walked [m]", "planning median [ms/cycle]",
+                    f"first {FIRST_STEPS} steps: planning median [ms/cycle]", "run wall time [s]",
+                    "full knowledge", "expansions", "full-knowledge time [s]"], rows)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.plot(xs, cyc, "o-", label="executed: planning per cycle (median)")
-    ax.plot(xs, first, "o--", label=f"executed: planning per cycle, first {FIRST_STEPS} steps")
-    ax.plot(xs, wall, "s-", label="executed: whole run (wall clock)")
+    for series, style, label in ((cyc, "o-", "executed: planning per cycle (median over seeds)"),
+                                 (first, "o--", f"executed: planning per cycle, first {FIRST_STEPS} steps"),
+                                 (wall, "s-", "executed: whole run (wall clock)")):
+        med = [spread(v).median / (1e3 if series is not wall else 1.0) for v in series]
+        ax.plot(xs, med, style, label=label)
     ax.plot(xs, fkt, "^-", label="full knowledge: one plan")
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -95,27 +105,18 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     ax.grid(True, which="both", alpha=0.3)
     ax.set_title("Scale: step-cycle planning vs planning the whole traverse", fontsize=10)
     save(fig, out / "fig_scale.png", dpi=100)
-    growth = cyc[-1] / cyc[0] if len(cyc) > 1 and cyc[0] else math.nan
-    growth_first = first[-1] / first[0] if len(first) > 1 and first[0] else math.nan
-    fk_growth = fkt[-1] / fkt[0] if len(fkt) > 1 and fkt[0] else math.nan
-    lines += [f"From {xs[0]:g} m to {xs[-1]:g} m the per-cycle planning time changes {fmt(growth)}x over the whole "
-              f"runs and {fmt(growth_first)}x over the first {FIRST_STEPS} steps (the same terrain in every "
-              f"hall, so only the map size differs); the full-knowledge planning time changes {fmt(fk_growth)}x. "
-              "Whole-run timings also differ by what else loaded the shared cores while each run went.", "",
+    growth = [None if a is None or b is None or not a else b / a for a, b in zip(first[0], first[-1], strict=True)]
+    cmp = against(f"Scale: per-cycle planning, first {FIRST_STEPS} steps, {xs[-1]:g} m / {xs[0]:g} m hall",
+                  "time ratio", growth, 1.0, GROWTH_TOLERANCE)
+    fk_growth = fkt[-1] / fkt[0] if fkt[0] else math.nan
+    lines += [f"From {xs[0]:g} m to {xs[-1]:g} m the per-cycle planning time over the first {FIRST_STEPS} steps (the "
+              f"same terrain in every hall, so only the map size differs) changes {spread_text(growth)}x per seed; "
+              f"the full-knowledge planning time changes {fmt(fk_growth)}x ({fkt[0]:.2f} s -> {fkt[-1]:.2f} s).", "",
               "![scale](fig_scale.png)", ""]
-    fk_long = fkt[-1]
-    if growth_first > 1.5:
-        note = f"worse: per-cycle planning grows {fmt(growth_first, 1)}x with the map on the same terrain"
-    elif fk_growth > 4.0 * max(growth, 1.0):
-        note = "same trend" + ("" if fk_long >= 60 else " (but our full plans take seconds, not minutes)")
-    else:
-        note = "differs: the full plan does not grow much faster than per-cycle planning"
-    if growth_first > 1.5 or fk_long < 60:
-        lines += [f"**Worse than or different from the paper:** {note}." if growth_first > 1.5 else
-                  f"**Differs from the paper:** the full-knowledge plan of the {xs[-1]:g} m hall takes "
-                  f"{fk_long:.1f} s, not minutes (these halls are easy for the cost-to-go heuristic, and the "
-                  "machine is faster).", ""]
+    note = f"per-cycle time {cmp.verdict} of 1x; full plan {fkt[-1]:.1f} s" + (" (not minutes)" if fkt[-1] < 60
+                                                                           else "")
     head = ["Scale (section 5)", "step-cycle times at any distance; full plans take minutes",
-            f"{fmt(cyc[0] * 1e3, 1)} -> {fmt(cyc[-1] * 1e3, 1)} ms/cycle ({fmt(first[0] * 1e3, 1)} -> "
-            f"{fmt(first[-1] * 1e3, 1)} on the same first steps); full plan {fkt[0]:.2f} -> {fk_long:.2f} s", note]
-    return Section("8. Scale", lines, head)
+            f"{spread_text(first[0], 1)} -> {spread_text(first[-1], 1)} ms/cycle on the same first steps; full plan "
+            f"{fkt[0]:.2f} -> {fkt[-1]:.2f} s", note]
+    data = {"lengths_m": xs, "first_steps_ms": first, "planning_ms": cyc, "full_knowledge_s": fkt, "growth": growth}
+    return Section("8. Scale", lines, head, [cmp], data)

@@ -6,7 +6,6 @@ Run on the setups of Figs. 7 and 9; every other setting stays at its default.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -17,24 +16,36 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from bipedsim.experiments.paper import fig7_office, fig9_cluttered  # noqa: E402
 from bipedsim.experiments.paper.drawing import save  # noqa: E402
-from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, outcome, planning_ms, ratio, table  # noqa: E402
+from bipedsim.experiments.paper.runs import NOISE_STD_M, PaperRuns, Reports  # noqa: E402
+from bipedsim.experiments.paper.stats import compare  # noqa: E402
+from bipedsim.experiments.paper.tables import (  # noqa: E402
+    Section,
+    outcomes,
+    per_seed,
+    planning_ms,
+    ratios,
+    reached,
+    spread_text,
+    table,
+)
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 
 #: The setups: world label -> the run key of its default settings.
 SETUPS = {fig7_office.WORLD: fig7_office.VERTEX_RUN, fig9_cluttered.WORLD: fig9_cluttered.VERTEX_RUN}
-#: Sensor variants: label, option, default value, the values tried (one setting changed from the defaults:
-#: range 4 m, 1 degree, no noise). Resolutions are in degrees here, radians in the option.
+#: Sensor variants: label, option, the paper runs' value, the degraded value tried (one setting changed at a
+#: time: range 4 m, 1 degree, the seeds' noise). Resolutions are in degrees here, radians in the option.
 SENSOR_VARIANTS: list[tuple[str, str, float, list[float]]] = [
-    ("range [m]", "sensor.range_m", 4.0, [2.0, 8.0]),
-    ("resolution [deg]", "sensor.resolution_rad", 1.0, [2.0, 4.0]),
-    ("noise std [m]", "sensor.noise_std_m", 0.0, [0.01, 0.03]),
+    ("range [m]", "sensor.range_m", 4.0, [2.0]),
+    ("resolution [deg]", "sensor.resolution_rad", 1.0, [4.0]),
+    ("noise std [m]", "sensor.noise_std_m", NOISE_STD_M, [0.03]),
 ]
+#: Length ratios within this of each other are "the same".
+RATIO_TOLERANCE = 0.05
 
 
 def sensor_variants(quick: bool) -> list[tuple[str, str, float, list[float]]]:
-    """The variants of the experiment: one value each beside the default in the quick version."""
-    return [(label, key, base, values[:1] if quick else values) for label, key, base, values in SENSOR_VARIANTS]
+    """The variants of the experiment (the same in the quick version)."""
+    return list(SENSOR_VARIANTS)
 
 
 def _base(world: str) -> str:
@@ -56,51 +67,55 @@ def add_runs(runs: PaperRuns) -> None:
 
 
 def section(out: Path, runs: PaperRuns, reps: Reports, fks: dict[str, FullKnowledgePlan]) -> Section:
-    """Section 9 of the write-up and ``fig_sensing.png``; ``fks``: world label -> its weight-1 plan."""
+    """Section 9 of the write-up and ``fig_sensing.png``; ``fks``: world label -> its yardstick (optimal plan)."""
     rows: list[list[Any]] = []
-    series: dict[tuple[str, str], list[tuple[float, Report | None]]] = {}
+    verdicts = []
     variants = sensor_variants(runs.quick)
+    data: dict[str, Any] = {}
+    n_runs = n_reached = 0
+    fig, axes = plt.subplots(1, len(variants), figsize=(3.6 * len(variants), 3.2), squeeze=False)
     for world in SETUPS:
-        fk = fks[world]
-        for label, key, base, values in variants:
-            pts = [(base, reps[_base(world)])] + [(v, reps[_variant(world, key, v)]) for v in values]
-            series[(world, label)] = pts
-            for v, r in pts:
-                q = ratio(r["path_length_m"] if r and r["reached_goal"] else None, fk.plan.path_length_m)
-                rows.append([world, label, f"{v:g}" + (" (default)" if v == base else ""), outcome(r), q,
-                             r["replans"] if r else None, planning_ms(r) if r else None,
-                             r["timing_ms"]["sense"]["median"] if r else None])
-    lines = ["Raycast sensing (no figure in the paper): one sensor setting changed at a time from the defaults "
-             "(4 m range, 1 degree between rays, exact ranges); setups of sections 2 and 4.", ""]
-    lines += table(["world", "setting", "value", "outcome", "length ratio", "replans", "planning [ms/cycle]",
-                    "sensing [ms/cycle]"], rows)
-    metrics: list[tuple[str, Callable[[Report | None], float] | None]] = [
-        ("success", lambda r: 1.0 if r and r["reached_goal"] else 0.0),
-        ("length ratio", None),
-        ("replans", lambda r: float(r["replans"]) if r else math.nan),
-        ("planning [ms/cycle]", lambda r: planning_ms(r) if r else math.nan)]
-    fig, axes = plt.subplots(len(metrics), len(variants), figsize=(3.6 * len(variants), 2.3 * len(metrics)),
-                             squeeze=False, sharex="col")
-    for j, (label, _, _, _) in enumerate(variants):
-        for world, marker in zip(SETUPS, ("o-", "s-"), strict=True):
-            pts = sorted(series[(world, label)], key=lambda p: p[0])
-            xv = [p[0] for p in pts]
-            for i, (mname, f) in enumerate(metrics):
-                if f is None:
-                    yv = [ratio(r["path_length_m"] if r and r["reached_goal"] else None,
-                                fks[world].plan.path_length_m) for _, r in pts]
-                else:
-                    yv = [f(r) for _, r in pts]
-                axes[i, j].plot(xv, yv, marker, label=world)
-                axes[i, j].set_ylabel(mname, fontsize=8)
-        axes[-1, j].set_xlabel(label)
-    axes[0, 0].legend(fontsize=7)
-    fig.suptitle("Sensing: one setting varied at a time", fontsize=10)
+        yard = fks[world].plan.path_length_m
+        base = reps[_base(world)]
+        q0 = ratios(base, yard)
+        for j, (label, key, v0, values) in enumerate(variants):
+            pts: list[tuple[float, list[float | None]]] = [(v0, q0)]
+            for v, rs in [(v0, base)] + [(v, reps[_variant(world, key, v)]) for v in values]:
+                q = ratios(rs, yard)
+                if v != v0:
+                    pts.append((v, q))
+                    n_runs += len(rs)
+                    n_reached += reached(rs)
+                    c = compare(f"Sensing {world}: {label} = {v:g} vs {v0:g}", "length ratio", q, q0, RATIO_TOLERANCE)
+                    verdicts.append(c)
+                    data[f"{world}/{key}={v:g}"] = {"ratio": q, "base_ratio": q0, "reached": reached(rs)}
+                rows.append([world, label, f"{v:g}" + (" (paper runs)" if v == v0 else ""), outcomes(rs),
+                             spread_text(q, 3), spread_text(per_seed(rs, lambda r: float(r["replans"])), 0),
+                             spread_text(per_seed(rs, planning_ms), 1),
+                             spread_text(per_seed(rs, lambda r: float(r["timing_ms"]["sense"]["median"])), 1),
+                             "-" if v == v0 else verdicts[-1].verdict])
+            ax = axes[0, j]
+            pos = [p[0] for p in pts]
+            ax.boxplot([[x for x in p[1] if x is not None] or [math.nan] for p in pts],
+                       positions=[k + (0.2 if world == fig9_cluttered.WORLD else -0.2) for k in range(len(pts))],
+                       widths=0.3)
+            ax.set_xticks(range(len(pts)), [f"{x:g}" for x in pos])
+            ax.set_xlabel(label)
+            ax.set_ylabel("length ratio (left office, right cluttered)", fontsize=7)
+    fig.suptitle("Sensing: one setting degraded at a time, length ratio to the optimal plan over seeds", fontsize=9)
     save(fig, out / "fig_sensing.png", dpi=85)
-    fails = [r for r in rows if r[3] != "reached"]
-    lines += [f"{len(fails)} of {len(rows)} runs did not reach the goal" + (
-        ": " + "; ".join(f"{r[0]} {r[1]} = {r[2]} ({r[3]})" for r in fails) if fails else "") + ".", "",
-        "![sensing](fig_sensing.png)", ""]
-    head = ["Sensing (range, resolution, noise)", "(no figure)", f"{len(rows) - len(fails)} of {len(rows)} runs "
-            "reached the goal", "robust" if not fails else "worse where settings degrade: see section 9"]
-    return Section("9. Sensing", lines, head)
+    lines = ["Raycast sensing (no figure in the paper): one sensor setting degraded at a time from the paper runs' "
+             f"(4 m range, 1 degree between rays, range noise std {NOISE_STD_M:g} m); setups of sections 2 and 4, "
+             f"{len(runs.seeds)} seeds; the verdict compares each degraded setting with the paper runs, seed by seed.",
+             ""]
+    lines += table(["world", "setting", "value", "outcome", "length ratio", "replans", "planning [ms/cycle]",
+                    "sensing [ms/cycle]", "verdict vs paper runs"], rows)
+    lines += [f"{n_reached} of {n_runs} runs with a degraded setting reached the goal.", "",
+              "![sensing](fig_sensing.png)", ""]
+    worst = max(verdicts, key=lambda c: abs(c.median_diff) if math.isfinite(c.median_diff) else -1.0)
+    head = ["Sensing (range, resolution, noise)", "(no figure)",
+            f"{n_reached} of {n_runs} degraded runs reached the goal; largest median ratio change "
+            f"{worst.median_diff:+.3f} ({worst.name.split(': ', 1)[1]})",
+            "; ".join(sorted({c.verdict for c in verdicts}))]
+    data.update(reached=n_reached, runs=n_runs)
+    return Section("9. Sensing", lines, head, verdicts, data)

@@ -1,0 +1,51 @@
+"""Paper Fig. 1: a complete footstep plan over a small but complex terrain (the bundled world ``terrain``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from bipedsim.experiments import path_metrics as pm  # noqa: E402
+from bipedsim.experiments.paper.drawing import save  # noqa: E402
+from bipedsim.experiments.paper.fig6_heuristic import draw_plan  # noqa: E402
+from bipedsim.experiments.paper.tables import Section, table  # noqa: E402
+from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
+from bipedsim.world import load_world  # noqa: E402
+
+PAPER_CLAIM = "a complete footstep plan over a small but complex terrain, seconds to minutes to plan"
+WORLD = "terrain"
+
+
+def section(out: Path, truth: FullKnowledge) -> Section:
+    """Section of Fig. 1 and ``fig1_terrain.png``: the optimal (admissible) plan over ``terrain``."""
+    world = load_world(WORLD)
+    fk = truth.yardstick(world, WORLD)
+    hm = truth.heightmap(world, WORLD)
+    robot = truth.robot
+    start = fk.plan.start
+    assert start is not None, "a footstep plan records the stance it was planned from"
+    use = pm.walk_obstacle_use(world, (start.left, start.right), fk.plan.footholds,
+                               np.array([start.midpoint_xy, world.goal.position_xy]), robot.max_step_up_m,
+                               robot.step_over_height_m)
+    fig, ax = plt.subplots(figsize=(12, 3.6), dpi=110)
+    draw_plan(ax, hm, fk.plan, world.goal.position_xy, f"terrain: optimal footstep plan, {fk.plan.steps} steps, "
+              f"{fk.plan.path_length_m:.2f} m, {fk.plan.expansions} expansions, {fk.total_s:.1f} s")
+    save(fig, out / "fig1_terrain.png")
+    lines = [f"Paper: {PAPER_CLAIM}. `terrain` ({len(world.obstacles)} terrain elements: "
+             + ", ".join(o.id or o.shape for o in world.obstacles) + "), full knowledge, admissible search.", ""]
+    lines += table(["status", "steps", "length [m]", "expansions", "time [s]", "stepped onto", "stepped over"],
+                   [[fk.plan.status.value, fk.plan.steps, fk.plan.path_length_m, fk.plan.expansions,
+                     f"{fk.total_s:.2f}", f"{use.stepped_onto} ({use.steps_onto} steps)",
+                     f"{use.stepped_over} ({use.steps_over} steps)"]])
+    lines += ["![Fig. 1](fig1_terrain.png)", ""]
+    head = ["Fig. 1 complex terrain", "complete plan", f"{fk.plan.status.value}, {fk.plan.steps} steps, "
+            f"{fk.total_s:.1f} s; onto {use.stepped_onto}, over {use.stepped_over} elements",
+            "same behaviour" if fk.plan.reached_goal else f"worse: the plan is {fk.plan.status.value}"]
+    data = {"status": fk.plan.status.value, "steps": fk.plan.steps, "length_m": fk.plan.path_length_m,
+            "expansions": fk.plan.expansions, "time_s": fk.total_s}
+    return Section("0. A complete plan over complex terrain (Fig. 1)", lines, head, [], data)
