@@ -12,8 +12,9 @@
 
 Shared: :mod:`.runs` (worlds, run specs, the sweep), :mod:`.truth` (ground truth and full-knowledge plans),
 :mod:`.tables` (sections, Markdown tables, measures), :mod:`.stats` (spread over seeds, verdicts),
-:mod:`.drawing` (figure pieces over :mod:`bipedsim.render`), :mod:`.blockage` (Figs. 10 and 11), :mod:`.readme` (the write-up) and
-:mod:`.reproduce` (all of it in order).
+:mod:`.drawing` (figure pieces over :mod:`bipedsim.render`), :mod:`.blockage` (Figs. 10 and 11), :mod:`.readme`
+(the write-up) and :mod:`.reproduce` (all of it in order). Figs. 1 and 4: :mod:`.fig1_terrain`,
+:mod:`.fig4_heuristic`.
 """
 
 from bipedsim.experiments.paper.fig6_heuristic import report_lines as fig6_report_lines
