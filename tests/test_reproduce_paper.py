@@ -71,7 +71,10 @@ def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> 
             continue
         with_data += 1
         assert lo <= float(row[3]) <= hi, row
-        assert row[9] == _verdict(lo, hi, tol, row[7] == "lower"), row
+        expected = _verdict(lo, hi, tol, row[7] == "lower")
+        if row[0].startswith("Fig. 11"):   # a count against the paper's: no direction is better
+            expected = "differs" if expected in ("better", "worse") else expected
+        assert row[9] == expected, row
     assert with_data >= 5
     # ... and the numbers beside it from the per-seed values.
     doc = json.loads((out / "measures.json").read_text())

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -69,5 +70,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports) -> Section:
             f"{outcomes(blind)}, backtracks {spread_text(n_back, 0)}, walked back {spread_text(walked_back, 1)} m",
             verdict]
     cmp = against("Fig. 11: backtracks per run vs the paper's 2", "backtracks", n_back, 2.0, 0.5)
+    if cmp.verdict in ("better", "worse"):  # neither more nor fewer backtracks is better: unlike the paper
+        cmp = dataclasses.replace(cmp, verdict="differs")
     data = {"backtracks": n_back, "walked_back_m": walked_back, "extra_m": extra}
     return Section("6. Backtracking (Fig. 11)", lines, head, [cmp], data)

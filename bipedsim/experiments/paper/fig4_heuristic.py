@@ -50,12 +50,12 @@ def low_bar_world() -> dict[str, Any]:
 
 
 def slot_world() -> dict[str, Any]:
-    """Example 2: a tall 0.6 m thick wall across a 9 x 7 m room with a 0.2 m slot (one foot wide) on the straight
-    line, and a 0.9 m doorway at its north end."""
+    """Example 2: a tall 0.6 m thick wall across a 9 x 7 m room with a 0.3 m slot (one foot wide, not two) on the
+    straight line, and a 0.9 m doorway at its north end."""
     return {"version": 1, "name": "fig4_slot", "size": [9.0, 7.0], "wall_height": 2.0, "wall_thickness": 0.2,
             "walls": _walls(9.0, 7.0),
-            "obstacles": [{"shape": "box", "center": [4.5, 1.45], "size": [0.6, 2.9, 1.0], "id": "wall_s"},
-                          {"shape": "box", "center": [4.5, 4.55], "size": [0.6, 2.9, 1.0], "id": "wall_n"}],
+            "obstacles": [{"shape": "box", "center": [4.5, 1.425], "size": [0.6, 2.85, 1.0], "id": "wall_s"},
+                          {"shape": "box", "center": [4.5, 4.575], "size": [0.6, 2.85, 1.0], "id": "wall_n"}],
             "graph": {"vertices": {"a": [2.0, 3.0], "b": [7.0, 3.0]}, "edges": [["a", "b"]]},
             "start": {"position": [3.5, 3.0], "yaw": 0.0}, "goal": {"position": [5.5, 3.0]}}
 
