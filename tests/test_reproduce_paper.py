@@ -29,6 +29,20 @@ def _tables(text: str) -> dict[str, list[list[str]]]:
     return out
 
 
+def _yardsticks(node: object, where: str = "") -> list[tuple[str, dict]]:
+    """Every yardstick record in ``measures.json`` (values under a ``yardstick`` or ``yardsticks`` key)."""
+    out: list[tuple[str, dict]] = []
+    if isinstance(node, dict):
+        for k, v in node.items():
+            if k == "yardstick":
+                out.append((where, v))
+            elif k == "yardsticks":
+                out += [(f"{where}/{name}", rec) for name, rec in v.items()]
+            else:
+                out += _yardsticks(v, f"{where}/{k}")
+    return out
+
+
 def _verdict(lo: float, hi: float, tol: float, lower_is_better: bool) -> str:
     """The verdict rule of the README, written out again."""
     if lo >= -tol and hi <= tol:
@@ -47,7 +61,7 @@ def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> 
 
     out, work = tmp_path / "results", tmp_path / "work"
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "reproduce_paper.py"), "--quick", "--out", str(out),
-                           "--work", str(work), "--jobs", "2"], capture_output=True, text=True, timeout=900, cwd=REPO)
+                           "--work", str(work), "--jobs", "2"], capture_output=True, text=True, timeout=300, cwd=REPO)
     assert proc.returncode == 0, proc.stderr[-3000:]
     readme = (out / "README.md").read_text()
     for name in FIGURES:
@@ -75,17 +89,28 @@ def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> 
         if row[0].startswith("Fig. 11"):   # a count against the paper's: no direction is better
             expected = "differs" if expected in ("better", "worse") else expected
         assert row[9] == expected, row
-    assert with_data >= 5
+    assert with_data >= 10
     # ... and the numbers beside it from the per-seed values.
     doc = json.loads((out / "measures.json").read_text())
+    # Every yardstick (Figs. 1, 4, 7, 8, 9, subgoals, sensing) is a complete admissible search: an optimum (the
+    # quick setups are short enough for the search to finish), and no other length is shorter.
+    yards = _yardsticks(doc["sections"])
+    assert len(yards) >= 9
+    for where, y in yards:
+        assert y["admissible"] is True and y["weight"] < 1.0 and y["complete"] is True, where
+        assert y["status"] == "complete" and y["optimum_m"] == y["length_m"] > 0, where
     fig7 = doc["sections"]["2. Dense graph: optimal vs executed (Fig. 7)"]
-    assert fig7["yardstick"]["admissible"] is True and fig7["yardstick"]["weight"] < 1.0
-    assert fig7["yardstick"]["length_m"] <= fig7["weight1_length_m"] + 1e-9   # the optimum is no longer
+    assert fig7["yardstick"]["optimum_m"] <= fig7["weight1_length_m"] + 1e-9   # the optimum is no longer
+    # The quick setups walk to their goal: the ratios are walked length / the optimum, seed by seed.
     ratios = [q for q in fig7["vertex_ratio"] if q is not None]
+    assert len(ratios) >= 2
+    for q, walked in zip(fig7["vertex_ratio"], fig7["vertex_length_m"], strict=True):
+        assert (q is None) == (walked is None)
+        if q is not None:
+            assert abs(q - walked / fig7["yardstick"]["optimum_m"]) < 1e-9 and q > 0.99
     row = next(r for r in verdicts if r[0] == "Fig. 7: executed (vertex) / optimal length")
     assert int(row[2]) == len(ratios)
-    if ratios:
-        assert abs(float(row[3]) - (statistics.median(ratios) - 1.0)) < 1e-4
+    assert abs(float(row[3]) - (statistics.median(ratios) - 1.0)) < 1e-4
     growth = [g for g in doc["sections"]["8. Scale"]["growth"] if g is not None]
     row = next(r for r in verdicts if r[0].startswith("Scale: per-cycle planning"))
     assert growth and int(row[2]) == len(growth)
@@ -96,13 +121,13 @@ def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> 
     assert len(tables["1. Local minimum: heuristic vs none (Fig. 6)"]) == 8   # 2 weights x 4 searches
     assert {r[0] for r in tables["1. Local minimum: heuristic vs none (Fig. 6)"]} == {"1", "1.2"}
     assert len(tables["1b. The cost-to-go grid as a heuristic (Fig. 4)"]) == 4
-    assert len(tables["3. Sparse graph: linking (Fig. 8)"]) == 2           # two room pairs in quick mode
+    assert len(tables["3. Sparse graph: linking (Fig. 8)"]) == 1           # one (cropped) room pair in quick mode
     assert len(tables["4. Obstacles on the route (Fig. 9)"]) == 3          # vertex, carrot, optimal
     assert len(tables["5. Blocked hallway (Fig. 10)"]) == 2
     assert len(tables["6. Backtracking (Fig. 11)"]) == 2
     assert len(tables["7. Subgoal methods: vertex vs carrot (section 3.2)"]) == 4   # 2 setups x 2 methods
     assert [r[0] for r in tables["8. Scale"]] == ["10", "20"]
-    assert len(tables["9. Sensing"]) == 12                                 # 2 worlds x 3 settings x 2 values
+    assert len(tables["9. Sensing"]) == 6                                  # 1 world x 3 settings x 2 values
     for r in headline:                                                     # no fixed narrative left
         assert "here the carrot run too" not in r[3] and r[3] != "robust"
 
@@ -113,18 +138,23 @@ def test_quick_runs_are_planned_once_per_seed_with_the_deterministic_budget(tmp_
     import yaml
 
     from bipedsim.experiments.paper import BUDGET_EXPANSIONS, fig7_office, plan_runs, sensing
-    from bipedsim.experiments.paper.runs import QUICK_SEEDS, YAW_JITTER_RAD
+    from bipedsim.experiments.paper.runs import QUICK_MAX_STEPS, QUICK_SEEDS, QUICK_SETUP_MAX_STEPS, YAW_JITTER_RAD
 
     runs = plan_runs(True, tmp_path)
     unique = runs.unique()
     assert runs.seeds == QUICK_SEEDS
-    assert len(unique) == 22 * len(QUICK_SEEDS)
+    assert len(unique) == 16 * len(QUICK_SEEDS)
     assert len({r.run_id for r in unique}) == len(unique)
     for spec in unique:
         overrides = dict(spec.overrides)
         assert spec.seed in QUICK_SEEDS
         assert overrides["footsteps.budget_expansions"] == BUDGET_EXPANSIONS
-        assert overrides["max_steps"] in (4, 40)
+        # Short (cropped) setups walk to their goal; the others stop after a few steps.
+        short = Path(spec.world_path).stem.split("@")[0] in runs.short
+        assert overrides["max_steps"] == (QUICK_SETUP_MAX_STEPS if short else QUICK_MAX_STEPS)
+    assert runs.short == {"office_dense", "office_sparse0", "cluttered"}
+    for label in runs.short:   # small worlds: their optimal plans and ground-truth maps are quick to make
+        assert runs.worlds[label].size_xy[0] * runs.worlds[label].size_xy[1] < 40.0
     # One run per seed, each on its own copy of the world with the start yaw jittered a few degrees.
     specs = runs.runs[fig7_office.VERTEX_RUN]
     assert [s.seed for s in specs] == list(QUICK_SEEDS)
@@ -135,7 +165,7 @@ def test_quick_runs_are_planned_once_per_seed_with_the_deterministic_budget(tmp_
     assert runs.runs["sensing/office_dense/base"] is runs.runs[fig7_office.VERTEX_RUN]
     assert {p.stem.split("@")[0] for p in (tmp_path / "worlds").iterdir()} == {
         "blocked_hallway", "blocked_hallway_known", "cluttered", "double_blocked", "double_blocked_known", "hall_10m",
-        "hall_20m", "office_dense", "office_sparse0", "office_sparse1"}
+        "hall_20m", "office_dense", "office_sparse0"}
     assert len(sensing.sensor_variants(True)) == 3
 
 
@@ -174,3 +204,51 @@ def test_readme_has_the_headline_of_every_section() -> None:
     assert text.startswith("# Reproducing the paper's results\n\nGenerated by `scripts/reproduce_paper.py` --quick")
     assert "| Fig. 1 | paper | ours | same |" in text
     assert "## 1. One\n\nbody\n## 2. Two\n\nx\n" in text
+
+
+def test_a_capped_admissible_search_is_no_optimum_and_only_complete_ones_are_cached(tmp_path: Path) -> None:
+    from bipedsim.experiments import world_variants as wv
+    from bipedsim.experiments.paper.fig4_heuristic import low_bar_world
+    from bipedsim.experiments.paper.tables import ratios
+    from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_record
+
+    world = wv.write_world(low_bar_world(), tmp_path / "bar.yaml")
+    walked = [{"reached_goal": True, "path_length_m": 2.0}, {"reached_goal": False, "path_length_m": 1.0}]
+    capped = FullKnowledge(True, tmp_path / "cache")
+    capped.budget_s = 1e-4                      # the search stops at once: a partial plan
+    fk = capped.yardstick(world, "bar")
+    assert not fk.plan.reached_goal and fk.admissible
+    assert optimum_m(fk) is None and yardstick_record(fk)["optimum_m"] is None
+    assert optimum_text(fk).startswith(f"no optimum: {fk.plan.status.value}, capped after {fk.plan.expansions} ")
+    assert ratios(walked, optimum_m(fk)) == [None, None]  # no ratio to a capped search
+    assert not (tmp_path / "cache").exists()    # and it is not cached
+    full = FullKnowledge(True, tmp_path / "cache")
+    opt = full.yardstick(world, "bar")
+    assert opt.plan.reached_goal and optimum_m(opt) == opt.plan.path_length_m and full.searched == 1
+    assert ratios(walked, optimum_m(opt)) == [2.0 / opt.plan.path_length_m, None]
+    # A second reproduction reuses the cached optimum; another goal is another key.
+    again = FullKnowledge(True, tmp_path / "cache")
+    reused = again.yardstick(wv.write_world(low_bar_world(), tmp_path / "bar_copy.yaml"), "bar")
+    assert (again.searched, again.reused) == (0, 1) and reused.plan == opt.plan
+    moved = wv.write_world(wv.with_start_goal(low_bar_world(), "bar2", (3.5, 3.0), (5.6, 3.0)), tmp_path / "b2.yaml")
+    assert again.cache_key(moved) != again.cache_key(world)
+
+
+def test_a_cropped_world_keeps_what_lies_inside_shifted_to_the_origin() -> None:
+    import pytest
+
+    from bipedsim.errors import OptionsError
+    from bipedsim.experiments import world_variants as wv
+
+    office = wv.world_document("office")
+    doc = wv.cropped(office, "crop", (4.75, 7.0), (11.0, 12.0), (7.1, 8.5), (8.8, 11.0))
+    assert doc["size"] == [6.25, 5.0]
+    assert doc["start"]["position"] == [2.35, 1.5] and doc["goal"]["position"] == [4.05, 4.0]
+    assert set(doc["graph"]["vertices"]) == {"hall_sw1", "door_sw1"}
+    assert doc["graph"]["vertices"]["door_sw1"] == [2.375, 2.4]
+    walls = [w if isinstance(w, list) else [w["from"], w["to"]] for w in doc["walls"]]
+    assert [[0.0, 3.0], [1.775, 3.0]] in walls          # (4.75..6.525, 10) clipped and shifted
+    assert all(0.0 <= c <= 6.25 for w in walls for p in w for c in p[:1])
+    assert [o["center"] for o in doc["obstacles"]] == [[3.25, 4.3]]   # the low box at (8.0, 11.3)
+    with pytest.raises(OptionsError, match="outside the crop"):
+        wv.cropped(office, "crop", (4.75, 7.0), (11.0, 12.0), (7.1, 8.5), (18.0, 11.0))

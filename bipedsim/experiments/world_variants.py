@@ -93,6 +93,89 @@ def with_known_blockage(doc: dict[str, Any], name: str, obstacle_ids: Iterable[s
     return out
 
 
+def _clip_segment(a: tuple[float, float], b: tuple[float, float], lo: tuple[float, float],
+                  hi: tuple[float, float]) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """The part of segment ``a``-``b`` inside the rectangle ``lo``-``hi`` (Liang-Barsky), None when none is."""
+    t0, t1 = 0.0, 1.0
+    d = (b[0] - a[0], b[1] - a[1])
+    for k in (0, 1):
+        for p, q in ((-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])):
+            if p == 0.0:
+                if q < 0.0:
+                    return None
+                continue
+            t = q / p
+            if p < 0.0:
+                t0 = max(t0, t)
+            else:
+                t1 = min(t1, t)
+    if t1 - t0 <= 1e-9:
+        return None
+    return ((a[0] + t0 * d[0], a[1] + t0 * d[1]), (a[0] + t1 * d[0], a[1] + t1 * d[1]))
+
+
+def cropped(doc: dict[str, Any], name: str, lo_xy: tuple[float, float], hi_xy: tuple[float, float],
+            start_xy: tuple[float, float], goal_xy: tuple[float, float],
+            start_yaw_rad: float | None = None) -> dict[str, Any]:
+    """The part of ``doc`` inside the rectangle ``lo_xy``-``hi_xy`` [m] as a world of its own, walled round.
+
+    Everything is shifted by ``-lo_xy`` (the floor of a world starts at ``(0, 0)``): walls are clipped to the
+    rectangle, obstacles and stairs whose centre or start lies inside it are kept (whole), graph vertices inside
+    it are kept with the edges between them (with none inside, the graph is one edge from start to goal; an
+    ``auto`` graph stays ``auto``), events are dropped. Start and
+    goal are given in the coordinates of ``doc`` (the start faces the goal unless a yaw is given).
+
+    Raises:
+        OptionsError: the world has a ``floorplan`` map, the rectangle is empty, or the start or the goal lies
+            outside it.
+    """
+    (x0, y0), (x1, y1) = (float(lo_xy[0]), float(lo_xy[1])), (float(hi_xy[0]), float(hi_xy[1]))
+    if "floorplan" in doc:
+        raise OptionsError(f"world {doc.get('name')!r}: a world with a floorplan map cannot be cropped")
+    if not (x1 > x0 and y1 > y0):
+        raise OptionsError(f"world {doc.get('name')!r}: empty crop {lo_xy} - {hi_xy}")
+    for label, (px, py) in (("start", start_xy), ("goal", goal_xy)):
+        if not (x0 < px < x1 and y0 < py < y1):
+            raise OptionsError(f"world {doc.get('name')!r}: the {label} {(px, py)} lies outside the crop "
+                               f"{lo_xy} - {hi_xy}")
+
+    def shift(p: Any) -> list[float]:
+        return [round(float(p[0]) - x0, 4), round(float(p[1]) - y0, 4)]
+
+    def inside(p: Any) -> bool:
+        return x0 <= float(p[0]) <= x1 and y0 <= float(p[1]) <= y1
+
+    out = with_start_goal(doc, name, start_xy, goal_xy, start_yaw_rad)
+    sx, sy = round(x1 - x0, 4), round(y1 - y0, 4)
+    walls: list[Any] = [[[0.0, 0.0], [sx, 0.0]], [[sx, 0.0], [sx, sy]], [[sx, sy], [0.0, sy]], [[0.0, sy], [0.0, 0.0]]]
+    for w in doc.get("walls", []) or []:
+        a, b = (w[0], w[1]) if isinstance(w, list) else (w["from"], w["to"])
+        seg = _clip_segment((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), (x0, y0), (x1, y1))
+        if seg is None or math.dist(shift(seg[0]), shift(seg[1])) <= 1e-3:
+            continue
+        if isinstance(w, list):
+            walls.append([shift(seg[0]), shift(seg[1])])
+        else:
+            walls.append({**w, "from": shift(seg[0]), "to": shift(seg[1])})
+    out["walls"] = walls
+    out["size"] = [sx, sy]
+    out["obstacles"] = [{**o, "center": shift(o["center"])} for o in doc.get("obstacles", []) or []
+                        if inside(o["center"])]
+    out["stairs"] = [{**s, "start": shift(s["start"])} for s in doc.get("stairs", []) or [] if inside(s["start"])]
+    graph = doc.get("graph", "auto")
+    if isinstance(graph, dict):
+        verts = {k: shift(v) for k, v in graph["vertices"].items() if inside(v)}
+        edges = [list(e) for e in graph["edges"] if e[0] in verts and e[1] in verts]
+        if not verts:
+            verts, edges = {"crop_start": shift(start_xy), "crop_goal": shift(goal_xy)}, [["crop_start", "crop_goal"]]
+        out["graph"] = {"vertices": verts, "edges": edges}
+    out["start"]["position"] = shift(start_xy)
+    out["goal"]["position"] = shift(goal_xy)
+    out["description"] = (f"{doc.get('name')} from ({x0:g}, {y0:g}) to ({x1:g}, {y1:g}), shifted to the origin. "
+                          + str(doc.get("description", "")))
+    return out
+
+
 def long_hall(length_m: float) -> dict[str, Any]:
     """A straight hall building for a traverse of ``length_m`` metres from start to goal.
 

@@ -11,21 +11,32 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from bipedsim.experiments import path_metrics as pm  # noqa: E402
+from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import save  # noqa: E402
 from bipedsim.experiments.paper.fig6_heuristic import draw_plan  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, table  # noqa: E402
-from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
+from bipedsim.experiments.paper.tables import Section, table, xy_text  # noqa: E402
+from bipedsim.experiments.paper.truth import FullKnowledge, yardstick_label, yardstick_record  # noqa: E402
 from bipedsim.world import load_world  # noqa: E402
 
 PAPER_CLAIM = "a complete footstep plan over a small but complex terrain, seconds to minutes to plan"
 WORLD = "terrain"
+#: The quick version's setup: ``terrain`` cropped to the stairs up and their landing, whose optimal plan is quick to
+#: find: crop (lower and upper corner), start and goal [m] in the ``terrain`` coordinates.
+QUICK_SETUP = ((4.5, 0.0), (10.2, 4.0), (5.0, 2.0), (8.0, 2.0))
 
 
-def section(out: Path, truth: FullKnowledge) -> Section:
-    """Section of Fig. 1 and ``fig1_terrain.png``: the optimal (admissible) plan over ``terrain``."""
-    world = load_world(WORLD)
-    fk = truth.yardstick(world, WORLD)
-    hm = truth.heightmap(world, WORLD)
+def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
+    """Section of Fig. 1 and ``fig1_terrain.png``: the optimal (admissible) plan over ``terrain`` (cropped in the
+    quick version, the world written under ``work/worlds``)."""
+    if truth.quick:
+        lo, hi, a, b = QUICK_SETUP
+        name = f"{WORLD}_cropped"
+        world = wv.write_world(wv.cropped(wv.world_document(WORLD), name, lo, hi, a, b),
+                               work / "worlds" / f"{name}.yaml")
+    else:
+        world = load_world(WORLD)
+    fk = truth.yardstick(world, world.name)
+    hm = truth.heightmap(world, world.name)
     robot = truth.robot
     start = fk.plan.start
     assert start is not None, "a footstep plan records the stance it was planned from"
@@ -33,11 +44,13 @@ def section(out: Path, truth: FullKnowledge) -> Section:
                                np.array([start.midpoint_xy, world.goal.position_xy]), robot.max_step_up_m,
                                robot.step_over_height_m)
     fig, ax = plt.subplots(figsize=(12, 3.6), dpi=110)
-    draw_plan(ax, hm, fk.plan, world.goal.position_xy, f"terrain: optimal footstep plan, {fk.plan.steps} steps, "
+    draw_plan(ax, hm, fk.plan, world.goal.position_xy, f"terrain: {yardstick_label(fk)}, {fk.plan.steps} steps, "
               f"{fk.plan.path_length_m:.2f} m, {fk.plan.expansions} expansions, {fk.total_s:.1f} s")
     save(fig, out / "fig1_terrain.png")
-    lines = [f"Paper: {PAPER_CLAIM}. `terrain` ({len(world.obstacles)} terrain elements: "
-             + ", ".join(o.id or o.shape for o in world.obstacles) + "), full knowledge, admissible search.", ""]
+    elements = [o.id or o.shape for o in world.obstacles] + [f"stairs of {s.steps} steps" for s in world.stairs]
+    where = f", cropped at {xy_text(QUICK_SETUP[0])} to {xy_text(QUICK_SETUP[1])}" if truth.quick else ""
+    lines = [f"Paper: {PAPER_CLAIM}. `terrain`{where} ({len(elements)} terrain elements: " + ", ".join(elements)
+             + "), full knowledge, admissible search.", ""]
     lines += table(["status", "steps", "length [m]", "expansions", "time [s]", "stepped onto", "stepped over"],
                    [[fk.plan.status.value, fk.plan.steps, fk.plan.path_length_m, fk.plan.expansions,
                      f"{fk.total_s:.2f}", f"{use.stepped_onto} ({use.steps_onto} steps)",
@@ -46,6 +59,5 @@ def section(out: Path, truth: FullKnowledge) -> Section:
     head = ["Fig. 1 complex terrain", "complete plan", f"{fk.plan.status.value}, {fk.plan.steps} steps, "
             f"{fk.total_s:.1f} s; onto {use.stepped_onto}, over {use.stepped_over} elements",
             "same behaviour" if fk.plan.reached_goal else f"worse: the plan is {fk.plan.status.value}"]
-    data = {"status": fk.plan.status.value, "steps": fk.plan.steps, "length_m": fk.plan.path_length_m,
-            "expansions": fk.plan.expansions, "time_s": fk.total_s}
+    data = {"yardstick": yardstick_record(fk), "steps": fk.plan.steps}
     return Section("0. A complete plan over complex terrain (Fig. 1)", lines, head, [], data)

@@ -26,7 +26,7 @@ from bipedsim.experiments.paper.drawing import save  # noqa: E402
 from bipedsim.experiments.paper.fig6_heuristic import draw_plan  # noqa: E402
 from bipedsim.experiments.paper.stats import against  # noqa: E402
 from bipedsim.experiments.paper.tables import Section, table  # noqa: E402
-from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
+from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_record  # noqa: E402
 from bipedsim.planning.costtogo import CostToGoConfig, CostToGoPlanner  # noqa: E402
 from bipedsim.planning.footsteps import FootstepPlanner  # noqa: E402
 from bipedsim.planning.full_knowledge import full_knowledge_config  # noqa: E402
@@ -50,14 +50,15 @@ def low_bar_world() -> dict[str, Any]:
 
 
 def slot_world() -> dict[str, Any]:
-    """Example 2: a tall 0.6 m thick wall across a 9 x 7 m room with a 0.3 m slot (one foot wide, not two) on the
-    straight line, and a 0.9 m doorway at its north end."""
-    return {"version": 1, "name": "fig4_slot", "size": [9.0, 7.0], "wall_height": 2.0, "wall_thickness": 0.2,
-            "walls": _walls(9.0, 7.0),
-            "obstacles": [{"shape": "box", "center": [4.5, 1.425], "size": [0.6, 2.85, 1.0], "id": "wall_s"},
-                          {"shape": "box", "center": [4.5, 4.575], "size": [0.6, 2.85, 1.0], "id": "wall_n"}],
-            "graph": {"vertices": {"a": [2.0, 3.0], "b": [7.0, 3.0]}, "edges": [["a", "b"]]},
-            "start": {"position": [3.5, 3.0], "yaw": 0.0}, "goal": {"position": [5.5, 3.0]}}
+    """Example 2: a tall 0.6 m thick wall across a 7 x 4 m room with a 0.3 m slot (one foot wide, not two) on the
+    straight line from start to goal, and a 0.9 m doorway 0.9 m north of the slot (a short way round, so the optimal
+    plan is quick to find)."""
+    return {"version": 1, "name": "fig4_slot", "size": [7.0, 4.0], "wall_height": 2.0, "wall_thickness": 0.2,
+            "walls": _walls(7.0, 4.0),
+            "obstacles": [{"shape": "box", "center": [3.5, 1.125], "size": [0.6, 2.25, 1.0], "id": "wall_s"},
+                          {"shape": "box", "center": [3.5, 2.775], "size": [0.6, 0.45, 1.0], "id": "wall_n"}],
+            "graph": {"vertices": {"a": [1.0, 2.4], "b": [6.0, 2.4]}, "edges": [["a", "b"]]},
+            "start": {"position": [2.5, 2.4], "yaw": 0.0}, "goal": {"position": [4.5, 2.4]}}
 
 
 def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
@@ -73,7 +74,7 @@ def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
         world = wv.write_world(doc, work / "worlds" / f"{doc['name']}.yaml")
         hm = truth.heightmap(world, doc["name"])
         fk = truth.yardstick(world, doc["name"])
-        true_m = fk.plan.cost / cost_per_m if fk.plan.reached_goal else math.inf
+        true_m = fk.plan.cost / cost_per_m if optimum_m(fk) is not None else math.nan
         sx, sy = fk.start.midpoint_xy
         goal = world.goal.position_xy
         est = {}
@@ -85,11 +86,13 @@ def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
             c = against(f"Fig. 4 {label}: {name} estimate / true footstep cost-to-go", "ratio",
                         [e / true_m if math.isfinite(e) and math.isfinite(true_m) else None], 1.0, TOLERANCE)
             verdicts.append(c)
-            kind = ("overestimate" if e > true_m * (1 + TOLERANCE) else "underestimate"
-                    if e < true_m * (1 - TOLERANCE) else f"same within {TOLERANCE:.0%}")
+            kind = ("no data: " + optimum_text(fk) if not math.isfinite(true_m) else "overestimate"
+                    if e > true_m * (1 + TOLERANCE) else "underestimate" if e < true_m * (1 - TOLERANCE)
+                    else f"same within {TOLERANCE:.0%}")
             rows.append([label, name, f"{straight:.2f}", f"{e:.2f}", f"{true_m:.2f}",
                          f"{e - true_m:+.2f}", kind, f"{fk.plan.expansions}", f"{fk.total_s:.2f}"])
-            data[f"{label}/{name}"] = {"estimate_m": e, "true_m": true_m, "kind": kind, "paper": expect}
+            data[f"{label}/{name}"] = {"estimate_m": e, "true_m": true_m, "kind": kind, "paper": expect,
+                                       "yardstick": yardstick_record(fk)}
         draw_plan(ax, hm, fk.plan, goal, f"{label}: optimal plan, true cost-to-go {true_m:.2f} m; grid "
                   f"{est['default grid']:.2f} / {est['no inflation']:.2f} m")
         ax.plot([sx], [sy], "o", color="white", mec="black", ms=7)

@@ -26,7 +26,7 @@ from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints,
 from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
 from bipedsim.experiments.paper.stats import against, compare  # noqa: E402
 from bipedsim.experiments.paper.tables import Section, edges_text, outcomes, ratios, spread_text, table  # noqa: E402
-from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
+from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_label, yardstick_record  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 from bipedsim.planning.route import WallVisibility  # noqa: E402
 
@@ -40,9 +40,12 @@ SPARSE_PAIRS = [
     ("SE2 -> NE1", (32.9, 5.0), (28.1, 18.0)),
     ("SE3 -> NE0", (37.6, 4.0), (23.4, 20.0)),
 ]
-#: The pairs of the full reproduction and of the quick version (indices into :data:`SPARSE_PAIRS`).
+#: The pairs of the full reproduction (indices into :data:`SPARSE_PAIRS`).
 FULL_PAIRS = (0, 1, 2, 5)
-QUICK_PAIRS = (0, 1)
+#: The quick version's one pair: the same corner cropped to a short walk out of room NE1 (no vertex inside) into
+#: the hall, whose optimal plan is quick to find: label, crop (lower and upper corner), start and goal [m], all in
+#: the coordinates of ``office``.
+QUICK_PAIR = ("NE1 -> hall, cropped", (25.75, 9.0), (31.0, 16.0), (28.1, 14.0), (29.8, 11.0))
 #: Linking rule (run key) -> its name in the write-up.
 METHODS = {"nearest": "nearest-vertex (paper)", "los": "line-of-sight", "geodesic": "floor-path"}
 #: Option overrides of every rule.
@@ -57,8 +60,8 @@ RATIO_TOLERANCE = 0.05
 
 
 def sparse_pairs(quick: bool) -> list[tuple[str, tuple[float, float], tuple[float, float]]]:
-    """The room pairs of the experiment (:data:`FULL_PAIRS` or :data:`QUICK_PAIRS`)."""
-    return [SPARSE_PAIRS[i] for i in (QUICK_PAIRS if quick else FULL_PAIRS)]
+    """The room pairs of the experiment (:data:`FULL_PAIRS`, or :data:`QUICK_PAIR`), ``office`` coordinates."""
+    return [(QUICK_PAIR[0], QUICK_PAIR[3], QUICK_PAIR[4])] if quick else [SPARSE_PAIRS[i] for i in FULL_PAIRS]
 
 
 def world_label(i: int) -> str:
@@ -75,7 +78,11 @@ def add_runs(runs: PaperRuns) -> None:
     """One world per room pair; a run per linking rule."""
     office = wv.world_document("office")
     for i, (_, a, b) in enumerate(sparse_pairs(runs.quick)):
-        w = runs.world(world_label(i), wv.with_start_goal(office, world_label(i), a, b))
+        if runs.quick:
+            w = runs.world(world_label(i), wv.cropped(office, world_label(i), QUICK_PAIR[1], QUICK_PAIR[2], a, b),
+                           short=True)
+        else:
+            w = runs.world(world_label(i), wv.with_start_goal(office, world_label(i), a, b), "office")
         for method, overrides in OVERRIDES.items():
             runs.run(run_key(i, method), w, overrides)
 
@@ -121,16 +128,16 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
     data: dict[str, Any] = {"pairs": {}}
     for i, (label, _, _) in enumerate(pairs):
         world = runs.worlds[world_label(i)]
-        fk = fks[i] = truth.yardstick(world, "office")
+        fk = fks[i] = truth.yardstick(world, runs.geometries[world_label(i)])
         vis = WallVisibility.from_world(world)
         sees = ["yes" if vis.visible_from(p, np.array(list(world.graph.vertices.values()))).any() else "no"
                 for p in (world.start.position_xy, world.goal.position_xy)]
-        row: list[Any] = [label, " / ".join(sees), f"{fk.plan.path_length_m:.2f} ({fk.plan.expansions} exp., "
+        row: list[Any] = [label, " / ".join(sees), f"{optimum_text(fk)} ({fk.plan.expansions} exp., "
                           f"{fk.total_s:.1f} s)"]
-        data["pairs"][label] = {"yardstick_m": fk.plan.path_length_m, "admissible": fk.admissible}
+        data["pairs"][label] = {"yardstick": yardstick_record(fk)}
         for method in METHODS:
             rs = reps[run_key(i, method)]
-            q = ratios(rs, fk.plan.path_length_m)
+            q = ratios(rs, optimum_m(fk))
             all_ratios[method] += q
             data["pairs"][label][method] = q
             row += [outcomes(rs), spread_text(q, 3)]
@@ -141,14 +148,15 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
         ax = axes[i // ncol, i % ncol]
         r0 = next((r for r in reps[run_key(i, "nearest")] if r is not None), None)
         draw_world(ax, world, r0["graph"] if r0 else None)
-        draw_path(ax, plan_xy(fk), "tab:blue", "optimal")
+        draw_path(ax, plan_xy(fk), "tab:blue", yardstick_label(fk))
         for method, name in METHODS.items():
             colour, ls = COLOURS[method]
             for k, r in enumerate(reps[run_key(i, method)]):
                 draw_path(ax, run_xy(r), colour, f"{name} linking" if k == 0 else "_", ls=ls, lw=0.8)
         endpoints(ax, world)
-        ax.set_xlim(20, 40)
-        ax.set_ylim(0, 24)
+        if not runs.quick:
+            ax.set_xlim(20, 40)
+            ax.set_ylim(0, 24)
         ax.set_title(label, fontsize=9)
     for j in range(len(pairs), axes.size):
         axes.flat[j].axis("off")

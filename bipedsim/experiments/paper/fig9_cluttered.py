@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from bipedsim.experiments import path_metrics as pm  # noqa: E402
+from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
 from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
 from bipedsim.experiments.paper.tables import (  # noqa: E402
@@ -23,8 +24,9 @@ from bipedsim.experiments.paper.tables import (  # noqa: E402
     reached,
     spread_text,
     table,
+    xy_text,
 )
-from bipedsim.experiments.paper.truth import FullKnowledge  # noqa: E402
+from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_label, yardstick_record  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 
 PAPER_CLAIM = "the high-level path ignores the obstacles; the robot steps around and onto them"
@@ -33,13 +35,20 @@ WORLD = "cluttered"
 #: Run keys: vertex subgoals (the default) and carrot subgoals.
 VERTEX_RUN = "fig9/vertex"
 CARROT_RUN = "fig9/carrot"
+#: The quick version's setup: ``cluttered`` cropped to a short walk along its south hall over a low box, whose
+#: optimal plan is quick to find: crop (lower and upper corner), start and goal [m] in the ``cluttered`` coordinates.
+QUICK_SETUP = ((2.0, 0.0), (7.2, 3.0), (3.0, 1.5), (6.3, 1.2))
 #: Footholds higher than this are on an obstacle [m].
 ON_OBSTACLE_Z_M = 0.02
 
 
 def add_runs(runs: PaperRuns) -> None:
-    """The bundled world and its two runs."""
-    world = runs.bundled(WORLD)
+    """The bundled world (cropped in the quick version) and its two runs."""
+    if runs.quick:
+        lo, hi, a, b = QUICK_SETUP
+        world = runs.world(WORLD, wv.cropped(wv.world_document(WORLD), WORLD, lo, hi, a, b), short=True)
+    else:
+        world = runs.bundled(WORLD)
     runs.run(VERTEX_RUN, world)
     runs.run(CARROT_RUN, world, {"subgoal.method": "carrot"})
 
@@ -57,11 +66,11 @@ def _plan_use(fk: FullKnowledgePlan, world: Any, run: Report | None, robot: Any)
 def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, FullKnowledgePlan]:
     """Section 4 of the write-up and ``fig9_cluttered.png``; returns the yardstick (the optimal plan) too."""
     world = runs.worlds[WORLD]
-    fk = truth.yardstick(world, WORLD)
+    fk = truth.yardstick(world, runs.geometries[WORLD])
     robot = truth.robot
     rows: list[list[Any]] = []
     uses: dict[str, list[pm.ObstacleUse | None]] = {}
-    data: dict[str, Any] = {"yardstick_m": fk.plan.path_length_m, "admissible": fk.admissible}
+    data: dict[str, Any] = {"yardstick": yardstick_record(fk)}
     for label, key in (("vertex", VERTEX_RUN), ("carrot", CARROT_RUN)):
         rs = reps[key]
         us = uses[label] = [None if r is None else pm.obstacle_use(world, r, robot.max_step_up_m,
@@ -70,7 +79,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
         def col(f: Any, us: list[pm.ObstacleUse | None] = us) -> str:
             return spread_text([None if u is None else float(f(u)) for u in us], 0)
 
-        q = ratios(rs, fk.plan.path_length_m)
+        q = ratios(rs, optimum_m(fk))
         data[label] = {"ratio": q, "stepped_onto": [None if u is None else u.stepped_onto for u in us],
                        "stepped_over": [None if u is None else u.stepped_over for u in us]}
         rows.append([label, outcomes(rs), spread_text(per_seed(rs, lambda r: float(r["route_lengths_m"][0]))),
@@ -80,14 +89,17 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
                      col(lambda u: u.footholds_inside_tall), col(lambda u: u.swings_through_tall)])
     r = next((x for x in reps[VERTEX_RUN] if x is not None), None)
     fk_use = _plan_use(fk, world, r, robot)
-    rows.append(["optimal (yardstick)", fk.plan.status.value, "-", f"{fk.plan.path_length_m:.2f}", "1.000",
+    rows.append(["optimal (yardstick)", fk.plan.status.value, "-", optimum_text(fk),
+                 "1.000" if optimum_m(fk) is not None else "-",
                  fk_use.on_route, fk_use.on_route_too_high, f"{fk_use.stepped_onto} ({fk_use.steps_onto} steps)",
                  f"{fk_use.stepped_over} ({fk_use.steps_over} steps)", fk_use.walked_around,
                  fk_use.footholds_inside_tall, fk_use.swings_through_tall])
-    lines = [f"Paper: {PAPER_CLAIM}. `cluttered`, corner to corner, {len(runs.seeds)} seeds; {len(world.obstacles)} "
+    where = f"cropped at {xy_text(QUICK_SETUP[0])}, a short walk" if runs.quick else "corner to corner"
+    lines = [f"Paper: {PAPER_CLAIM}. `cluttered`, {where}, {len(runs.seeds)} seeds; {len(world.obstacles)} "
              "obstacles, none known to the route graph. An obstacle is on the graph route when its footprint lies "
              "within the body radius (0.25 m) of it; too high = taller than both the step-up and the step-over "
-             f"limits. The optimal plan: {fk.plan.expansions} expansions, {fk.total_s:.1f} s.", ""]
+             f"limits. The optimal plan: {fk.plan.status.value}, {fk.plan.expansions} expansions, "
+             f"{fk.total_s:.1f} s.", ""]
     lines += table(["run", "outcome", "graph route [m]", "walked [m]", "ratio to optimal",
                     "obstacles on graph route", "of which too high", "stepped onto", "stepped over", "walked around",
                     "footholds inside tall obstacles", "swings through tall obstacles"], rows)
@@ -102,7 +114,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
         if onto:
             xy = np.array([f[:2] for f in onto])
             ax.plot(xy[:, 0], xy[:, 1], "s", color="black", ms=3, label="footholds on obstacles", zorder=5)
-    draw_path(ax, plan_xy(fk), "tab:blue", "optimal (full knowledge)", ls=":")
+    draw_path(ax, plan_xy(fk), "tab:blue", yardstick_label(fk), ls=":")
     endpoints(ax, world)
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title("cluttered: graph route through obstacles vs executed path (paper Fig. 9); low obstacles yellow, "

@@ -10,7 +10,13 @@ from pathlib import Path
 from typing import Any
 
 from bipedsim.atomic import write_text_atomic
-from bipedsim.experiments.paper.runs import BUDGET_EXPANSIONS, NOISE_STD_M, QUICK_MAX_STEPS, YAW_JITTER_RAD
+from bipedsim.experiments.paper.runs import (
+    BUDGET_EXPANSIONS,
+    NOISE_STD_M,
+    QUICK_MAX_STEPS,
+    QUICK_SETUP_MAX_STEPS,
+    YAW_JITTER_RAD,
+)
 from bipedsim.experiments.paper.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, VERDICT_HEADER
 from bipedsim.experiments.paper.tables import Section, table
 
@@ -35,6 +41,8 @@ class MachineInfo:
         load_start: one-minute load average at the start.
         load_end: one-minute load average at the end.
         seeds: the seeds of every executed run.
+        yardsticks_searched: optimal plans searched in this reproduction.
+        yardsticks_reused: optimal plans read from the yardstick cache.
     """
 
     quick: bool
@@ -49,6 +57,8 @@ class MachineInfo:
     load_start: float
     load_end: float
     seeds: tuple[int, ...] = ()
+    yardsticks_searched: int = 0
+    yardsticks_reused: int = 0
 
 
 def readme_text(sections: list[Section], info: MachineInfo) -> str:
@@ -67,12 +77,18 @@ def readme_text(sections: list[Section], info: MachineInfo) -> str:
              "unless a section varies it); the footstep planner breaks ties in its deterministic heap order",
              f"- footstep planning deterministic: `footsteps.budget_expansions = {BUDGET_EXPANSIONS}` per cycle "
              "(paths do not depend on the machine; times do)"
-             + (f"; quick version: every run capped at {QUICK_MAX_STEPS} steps" if info.quick else ""),
+             + (f"; quick version: the setups of Figs. 1, 7, 8 and 9 are short walks cropped from their worlds, "
+                f"walked to the goal (at most {QUICK_SETUP_MAX_STEPS} steps); every other run stops after "
+                f"{QUICK_MAX_STEPS} steps" if info.quick else ""),
              f"- executed runs: {info.runs} through the sweep engine on {info.jobs} local worker(s), "
              f"{info.sweep_s:.0f} s; whole script {info.total_s:.0f} s",
              "- yardstick of every length ratio: the optimal plan of an admissible search (ground-truth height map "
              "at 0.02 m, the footstep A* at the planner's admissible weight over the cost-to-go grid without body "
-             "inflation, the whole map as window); its expansions and time are stated where it is used",
+             "inflation, the whole map as window); its expansions and time are stated where it is used; a search "
+             "that hit its cap is no optimum: its cell says so and every ratio to it reads `no data`; "
+             f"{info.yardsticks_searched} searched in this run, {info.yardsticks_reused} reused from the cache in "
+             "the work folder (keyed by the world and the search settings; their expansions and times are those of "
+             "the search that made them)",
              "- cells over seeds read `median [first-third quartile] (min-max, n=runs with a value)`",
              f"- verdicts: paired differences over seeds (or differences from a target), a {CONFIDENCE:.0%} "
              f"bootstrap interval of their median ({BOOTSTRAP_RESAMPLES} resamples, seed 0) and a two-sided sign "

@@ -64,8 +64,8 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
     log.info("%d executed runs on %d worker(s) ...", n_runs, jobs)
     reps, sweep_s = run_executed(runs, jobs)
     log.info("full-knowledge plans and write-up ...")
-    truth = FullKnowledge(quick)
-    s0 = fig1_terrain.section(out, truth)
+    truth = FullKnowledge(quick, work / "yardsticks")
+    s0 = fig1_terrain.section(out, work, truth)
     s1b = fig4_heuristic.section(out, work, truth)
     s2, opt2 = fig7_office.section(out, runs, reps, truth)
     s3, _ = fig8_linking.section(out, runs, reps, truth)
@@ -79,7 +79,7 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
                        date=datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
                        python=platform.python_version(), runs=n_runs, jobs=jobs, sweep_s=sweep_s,
                        total_s=time.perf_counter() - t0, load_start=load_start, load_end=os.getloadavg()[0],
-                       seeds=runs.seeds)
+                       seeds=runs.seeds, yardsticks_searched=truth.searched, yardsticks_reused=truth.reused)
     path = write_readme(out, [s0, s1, s1b, s2, s3, s4, s5, s6, s7, s8, s9], info)
     log.info("wrote %s and its figures in %.0f s", path, info.total_s)
     return path

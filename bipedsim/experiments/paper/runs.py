@@ -41,8 +41,10 @@ YAW_JITTER_RAD = math.radians(3.0)
 NOISE_STD_M = 0.005
 #: Footstep expansions per cycle (deterministic planning; about 50 ms of search at 200k expansions/s).
 BUDGET_EXPANSIONS = 10_000
-#: Steps per run in ``quick`` mode.
+#: Steps per run in ``quick`` mode: runs of the full setups stop after a few steps; the short (cropped) setups of
+#: the quick version walk to their goal, within a cap.
 QUICK_MAX_STEPS = 4
+QUICK_SETUP_MAX_STEPS = 60
 
 #: A run's report in its JSON form (``RunReport.to_dict()``).
 Report = dict[str, Any]
@@ -77,12 +79,15 @@ class PaperRuns:
     """The worlds (label -> world and file) and the executed runs (key -> spec) of a reproduction.
 
     Attributes:
-        quick: the small version (every run capped at :data:`QUICK_MAX_STEPS` steps, :data:`QUICK_SEEDS`).
+        quick: the small version (:data:`QUICK_SEEDS`; short setups, every run capped, see :meth:`run`).
         work: folder of the generated worlds (``worlds/``) and the sweep records (``sweep/``).
         seeds: the seeds every run is repeated over.
         worlds: world label -> the loaded world (its nominal start yaw: the one the full-knowledge plans use).
         paths: world label -> its file.
         seed_paths: world label -> its file per seed (start yaw jittered), in :attr:`seeds` order.
+        geometries: world label -> the label of its building geometry (worlds of one geometry share a
+            ground-truth map).
+        short: the world labels of short setups (walked to the goal in the quick version too).
         runs: run key -> its spec per seed; several keys may share specs (the same runs).
     """
 
@@ -92,16 +97,22 @@ class PaperRuns:
     worlds: dict[str, World] = field(default_factory=dict)
     paths: dict[str, Path] = field(default_factory=dict)
     seed_paths: dict[str, list[Path]] = field(default_factory=dict)
+    geometries: dict[str, str] = field(default_factory=dict)
+    short: set[str] = field(default_factory=set)
     runs: dict[str, tuple[RunSpec, ...]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not self.seeds:
             self.seeds = seeds(self.quick)
 
-    def world(self, label: str, doc: dict[str, Any]) -> str:
+    def world(self, label: str, doc: dict[str, Any], geometry: str | None = None, short: bool = False) -> str:
         """Write the world document ``doc`` as ``work/worlds/<label>.yaml`` (and one copy per seed with its start
-        yaw jittered, ``<label>@<seed>.yaml``), load it, and return ``label``."""
+        yaw jittered, ``<label>@<seed>.yaml``), load it, and return ``label``; ``geometry`` labels its building
+        (default: ``label``), ``short`` marks a short setup (see :meth:`run`)."""
         path = self.work / "worlds" / f"{label}.yaml"
+        self.geometries[label] = geometry or label
+        if short:
+            self.short.add(label)
         self.worlds[label] = wv.write_world(doc, path)
         self.paths[label] = path
         self.seed_paths[label] = []
@@ -119,11 +130,13 @@ class PaperRuns:
         return name
 
     def run(self, key: str, world: str, overrides: dict[str, Any] | None = None) -> None:
-        """Add the run ``key``: world label ``world`` with option ``overrides`` (dotted keys), once per seed."""
+        """Add the run ``key``: world label ``world`` with option ``overrides`` (dotted keys), once per seed; in the
+        quick version capped at :data:`QUICK_MAX_STEPS`, or :data:`QUICK_SETUP_MAX_STEPS` on a short setup (one
+        that walks to its goal, :attr:`short`)."""
         full: dict[str, Any] = {"footsteps.budget_expansions": BUDGET_EXPANSIONS, "sensor.noise_std_m": NOISE_STD_M,
                                 **(overrides or {})}
         if self.quick:
-            full["max_steps"] = QUICK_MAX_STEPS
+            full["max_steps"] = QUICK_SETUP_MAX_STEPS if world in self.short else QUICK_MAX_STEPS
         full = dict(sorted(full.items()))
         self.runs[key] = tuple(
             RunSpec(run_id(f"{world}@{seed}", seed, full), world, str(path), seed, tuple(full.items()), ())

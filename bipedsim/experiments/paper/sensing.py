@@ -28,6 +28,7 @@ from bipedsim.experiments.paper.tables import (  # noqa: E402
     spread_text,
     table,
 )
+from bipedsim.experiments.paper.truth import optimum_m, yardstick_record  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 
 #: The setups: world label -> the run key of its default settings.
@@ -56,9 +57,14 @@ def _variant(world: str, key: str, value: float) -> str:
     return f"sensing/{world}/{key}={value:g}"
 
 
+def setups(quick: bool) -> dict[str, str]:
+    """The setups of the experiment: :data:`SETUPS`, or its first (the dense corner) in the quick version."""
+    return dict(list(SETUPS.items())[:1]) if quick else dict(SETUPS)
+
+
 def add_runs(runs: PaperRuns) -> None:
     """A run per setup and changed setting; the defaults are the runs of Figs. 7 and 9 (added before)."""
-    for world, base_key in SETUPS.items():
+    for world, base_key in setups(runs.quick).items():
         for _, key, _, values in sensor_variants(runs.quick):
             for v in values:
                 value = math.radians(v) if key == "sensor.resolution_rad" else v
@@ -74,8 +80,8 @@ def section(out: Path, runs: PaperRuns, reps: Reports, fks: dict[str, FullKnowle
     data: dict[str, Any] = {}
     n_runs = n_reached = 0
     fig, axes = plt.subplots(1, len(variants), figsize=(3.6 * len(variants), 3.2), squeeze=False)
-    for world in SETUPS:
-        yard = fks[world].plan.path_length_m
+    for world in setups(runs.quick):
+        yard = optimum_m(fks[world])
         base = reps[_base(world)]
         q0 = ratios(base, yard)
         for j, (label, key, v0, values) in enumerate(variants):
@@ -105,7 +111,8 @@ def section(out: Path, runs: PaperRuns, reps: Reports, fks: dict[str, FullKnowle
     fig.suptitle("Sensing: one setting degraded at a time, length ratio to the optimal plan over seeds", fontsize=9)
     save(fig, out / "fig_sensing.png", dpi=85)
     lines = ["Raycast sensing (no figure in the paper): one sensor setting degraded at a time from the paper runs' "
-             f"(4 m range, 1 degree between rays, range noise std {NOISE_STD_M:g} m); setups of sections 2 and 4, "
+             f"(4 m range, 1 degree between rays, range noise std {NOISE_STD_M:g} m); setups of "
+             f"{'section 2' if runs.quick else 'sections 2 and 4'}, "
              f"{len(runs.seeds)} seeds; the verdict compares each degraded setting with the paper runs, seed by seed.",
              ""]
     lines += table(["world", "setting", "value", "outcome", "length ratio", "replans", "planning [ms/cycle]",
@@ -117,5 +124,5 @@ def section(out: Path, runs: PaperRuns, reps: Reports, fks: dict[str, FullKnowle
             f"{n_reached} of {n_runs} degraded runs reached the goal; largest median ratio change "
             f"{worst.median_diff:+.3f} ({worst.name.split(': ', 1)[1]})",
             "; ".join(sorted({c.verdict for c in verdicts}))]
-    data.update(reached=n_reached, runs=n_runs)
+    data.update(reached=n_reached, runs=n_runs, yardsticks={w: yardstick_record(fks[w]) for w in setups(runs.quick)})
     return Section("9. Sensing", lines, head, verdicts, data)

@@ -8,6 +8,7 @@ from bipedsim.experiments.paper import fig7_office, fig9_cluttered
 from bipedsim.experiments.paper.runs import PaperRuns, Reports
 from bipedsim.experiments.paper.stats import compare
 from bipedsim.experiments.paper.tables import Section, outcomes, per_seed, planning_ms, ratios, spread_text, table
+from bipedsim.experiments.paper.truth import optimum_m, yardstick_record
 from bipedsim.planning.full_knowledge import FullKnowledgePlan
 
 METHODS = ("vertex", "carrot")
@@ -26,7 +27,7 @@ def section(runs: PaperRuns, reps: Reports, fk_dense: FullKnowledgePlan, fk_clut
     for label, kv, kc, fk in setups:
         for method, key in (("vertex", kv), ("carrot", kc)):
             rs = reps[key]
-            q = ratios(rs, fk.plan.path_length_m)
+            q = ratios(rs, optimum_m(fk))
             ms = per_seed(rs, planning_ms)
             pooled[method]["ratio"] += q
             pooled[method]["ms"] += ms
@@ -49,5 +50,6 @@ def section(runs: PaperRuns, reps: Reports, fk_dense: FullKnowledgePlan, fk_clut
             f"ratio vertex {spread_text(pooled['vertex']['ratio'], 3)}, carrot "
             f"{spread_text(pooled['carrot']['ratio'], 3)}",
             f"carrot vs vertex length: {v_ratio.verdict}"]
-    data = {m: pooled[m] for m in METHODS}
+    data: dict[str, Any] = {m: pooled[m] for m in METHODS}
+    data["yardsticks"] = {label: yardstick_record(fk) for label, _, _, fk in setups}
     return Section("7. Subgoal methods: vertex vs carrot (section 3.2)", lines, head, [v_ratio, v_ms], data)

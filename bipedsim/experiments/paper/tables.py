@@ -40,8 +40,11 @@ def per_seed(reps: Sequence[Report | None], f: Callable[[Report], float | None])
     return [None if r is None else f(r) for r in reps]
 
 
-def ratios(reps: Sequence[Report | None], yardstick_m: float) -> list[float | None]:
-    """Walked length / ``yardstick_m`` per seed, None where the run did not reach its goal."""
+def ratios(reps: Sequence[Report | None], yardstick_m: float | None) -> list[float | None]:
+    """Walked length / ``yardstick_m`` per seed, None where the run did not reach its goal or there is no
+    yardstick (``yardstick_m`` None: an admissible search that hit its cap gives no optimum)."""
+    if yardstick_m is None:
+        return [None] * len(reps)
     return [None if (q := length_if_reached(r)) is None else q / yardstick_m for r in reps]
 
 
@@ -85,6 +88,11 @@ def fmt(v: Any, digits: int = 2) -> str:
     if isinstance(v, float):
         return "-" if math.isnan(v) else f"{v:.{digits}f}"
     return str(v)
+
+
+def xy_text(xy: Sequence[float]) -> str:
+    """A position as ``(x, y)`` with one decimal [m]."""
+    return f"({float(xy[0]):.1f}, {float(xy[1]):.1f})"
 
 
 def table(header: list[str], rows: list[list[Any]]) -> list[str]:
