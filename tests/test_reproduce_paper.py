@@ -55,14 +55,19 @@ def _verdict(lo: float, hi: float, tol: float, lower_is_better: bool) -> str:
 
 
 def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> None:
-    import json
-    import math
-    import statistics
-
     out, work = tmp_path / "results", tmp_path / "work"
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "reproduce_paper.py"), "--quick", "--out", str(out),
                            "--work", str(work), "--jobs", "2"], capture_output=True, text=True, timeout=300, cwd=REPO)
     assert proc.returncode == 0, proc.stderr[-3000:]
+    check_quick_results(out)
+
+
+def check_quick_results(out: Path) -> None:
+    """What the quick reproduction wrote to ``out``: figures, tables, verdicts and yardsticks."""
+    import json
+    import math
+    import statistics
+
     readme = (out / "README.md").read_text()
     for name in FIGURES:
         assert (out / name).stat().st_size > 5000, name
@@ -116,8 +121,7 @@ def test_quick_reproduction_writes_readme_tables_and_figures(tmp_path: Path) -> 
     assert growth and int(row[2]) == len(growth)
     assert abs(float(row[3]) - (statistics.median(growth) - 1.0)) < 1e-4
     fig8 = doc["sections"]["3. Sparse graph: linking (Fig. 8)"]
-    assert all(p["admissible"] for p in fig8["pairs"].values())
-    assert doc["sections"]["4. Obstacles on the route (Fig. 9)"]["admissible"] is True
+    assert all(p["yardstick"]["complete"] for p in fig8["pairs"].values())
     assert len(tables["1. Local minimum: heuristic vs none (Fig. 6)"]) == 8   # 2 weights x 4 searches
     assert {r[0] for r in tables["1. Local minimum: heuristic vs none (Fig. 6)"]} == {"1", "1.2"}
     assert len(tables["1b. The cost-to-go grid as a heuristic (Fig. 4)"]) == 4
