@@ -49,10 +49,17 @@ def low_bar_world() -> dict[str, Any]:
             "start": {"position": [3.5, 3.0], "yaw": 0.0}, "goal": {"position": [5.5, 3.0]}}
 
 
-def slot_world() -> dict[str, Any]:
-    """Example 2: a tall 0.6 m thick wall across a 7 x 4 m room with a 0.3 m slot (one foot wide, not two) on the
-    straight line from start to goal, and a 0.9 m doorway 0.9 m north of the slot (a short way round, so the optimal
-    plan is quick to find)."""
+def slot_world(compact: bool = False) -> dict[str, Any]:
+    """Example 2: a tall 0.6 m thick wall across a 9 x 7 m room with a 0.3 m slot (one foot wide, not two) on the
+    straight line, and a 0.9 m doorway at its north end; ``compact`` (the quick version): a 7 x 4 m room, the
+    doorway 0.9 m north of the slot (a short way round, so the optimal plan is quick to find)."""
+    if not compact:
+        return {"version": 1, "name": "fig4_slot", "size": [9.0, 7.0], "wall_height": 2.0, "wall_thickness": 0.2,
+                "walls": _walls(9.0, 7.0),
+                "obstacles": [{"shape": "box", "center": [4.5, 1.425], "size": [0.6, 2.85, 1.0], "id": "wall_s"},
+                              {"shape": "box", "center": [4.5, 4.575], "size": [0.6, 2.85, 1.0], "id": "wall_n"}],
+                "graph": {"vertices": {"a": [2.0, 3.0], "b": [7.0, 3.0]}, "edges": [["a", "b"]]},
+                "start": {"position": [3.5, 3.0], "yaw": 0.0}, "goal": {"position": [5.5, 3.0]}}
     return {"version": 1, "name": "fig4_slot", "size": [7.0, 4.0], "wall_height": 2.0, "wall_thickness": 0.2,
             "walls": _walls(7.0, 4.0),
             "obstacles": [{"shape": "box", "center": [3.5, 1.125], "size": [0.6, 2.25, 1.0], "id": "wall_s"},
@@ -70,7 +77,7 @@ def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
     data: dict[str, Any] = {}
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), dpi=100)
     for ax, (label, doc, expect) in zip(axes, (("long low thin bar", low_bar_world(), "over"),
-                                               ("one-foot slot", slot_world(), "under")), strict=True):
+                                               ("one-foot slot", slot_world(truth.quick), "under")), strict=True):
         world = wv.write_world(doc, work / "worlds" / f"{doc['name']}.yaml")
         hm = truth.heightmap(world, doc["name"])
         fk = truth.yardstick(world, doc["name"])
