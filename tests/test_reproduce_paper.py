@@ -254,5 +254,9 @@ def test_a_cropped_world_keeps_what_lies_inside_shifted_to_the_origin() -> None:
     assert [[0.0, 3.0], [1.775, 3.0]] in walls          # (4.75..6.525, 10) clipped and shifted
     assert all(0.0 <= c <= 6.25 for w in walls for p in w for c in p[:1])
     assert [o["center"] for o in doc["obstacles"]] == [[3.25, 4.3]]   # the low box at (8.0, 11.3)
+    # No vertex inside: the graph is the one edge from start to goal.
+    bare = wv.cropped(wv.world_document("cluttered"), "c", (2.0, 0.0), (7.2, 3.0), (3.0, 1.5), (6.3, 1.2))
+    assert bare["graph"] == {"vertices": {"crop_start": [1.0, 1.5], "crop_goal": [4.3, 1.2]},
+                             "edges": [["crop_start", "crop_goal"]]}
     with pytest.raises(OptionsError, match="outside the crop"):
         wv.cropped(office, "crop", (4.75, 7.0), (11.0, 12.0), (7.1, 8.5), (18.0, 11.0))
