@@ -23,7 +23,7 @@ class GridFrame:
     """The placement of an ``(ny, nx)`` raster in the world frame.
 
     Attributes:
-        origin_xy: (2,) world position of the outer corner of cell [0, 0] [m].
+        origin_xy: (2,) world position of the outer corner of cell (0, 0) [m].
         cell_size_m: edge length of a cell [m].
         shape: (ny, nx) cells.
     """
@@ -144,7 +144,7 @@ class FramedRaster:
 
     @property
     def origin_xy(self) -> tuple[float, float]:
-        """(2,) world position of the outer corner of cell [0, 0] [m]."""
+        """(2,) world position of the outer corner of cell (0, 0) [m]."""
         return self.frame.origin_xy
 
     @property

@@ -1,6 +1,7 @@
 """Benchmark of the footstep planner: expansions per second, full-knowledge plans, per-cycle local plans.
 
-Usage: ``python scripts/bench_footsteps.py [--worlds terrain office] [--budget 60] [--repeat 3] [--json FILE]``
+Usage: ``python scripts/bench_footsteps.py [--worlds terrain office] [--budget 60] [--repeat 3] [--json FILE] [--page]``
+(``--page``: also write the results as the ``footsteps`` section of ``docs/benchmarks.md``, see ``benchpage.py``)
 
 Prints medians over ``--repeat`` runs (the machine is shared and noisy), the peak resident memory of the
 process, and a per-cycle-like replanning loop: a local window around the robot, a subgoal a few metres
@@ -16,8 +17,11 @@ import logging
 import math
 import resource
 import statistics
+import sys
 import time
 from typing import Any
+
+import benchpage
 
 from bipedsim.planning.footsteps import FootstepConfig, FootstepPlanner, SearchBudget, Stance, TerrainConfig
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
@@ -101,7 +105,9 @@ def main() -> None:
     ap.add_argument("--cycle-budget", type=float, default=0.05)
     ap.add_argument("--window", type=float, default=8.0)
     ap.add_argument("--json", default=None)
+    ap.add_argument("--page", action="store_true", help="write the footsteps section of docs/benchmarks.md")
     args = ap.parse_args()
+    load_before = benchpage.load_average()
     logging.basicConfig(level=logging.WARNING)
     robot = load_robot()
     try:
@@ -136,6 +142,37 @@ def main() -> None:
         from bipedsim.atomic import write_json_atomic
 
         write_json_atomic(args.json, results)
+    if args.page:
+        page = benchpage.write_section("footsteps", "Footstep planner (`scripts/bench_footsteps.py`)",
+                                       "python scripts/bench_footsteps.py " + " ".join(sys.argv[1:]),
+                                       page_body(results, args), load_before)
+        print(f"wrote the footsteps section of {page}")
+
+
+def page_body(results: dict[str, Any], args: argparse.Namespace) -> str:
+    """The benchmark's results as Markdown tables: full-knowledge plans and the per-cycle loop."""
+    lines = [f"Full-knowledge plans on the ground-truth map (medians of {args.repeat}; budget {args.budget} s; "
+             f"weight {BENCH_WEIGHT} unless named):", "",
+             "| world | heuristic | status | steps | expansions | expansions/s | plan [s] | of which heuristic [s] |",
+             "|---|---|---|---|---|---|---|---|"]
+    cycle_rows = []
+    for world, res in results.items():
+        if not isinstance(res, dict):
+            continue
+        for r in res.values():
+            if isinstance(r, dict) and "heuristic" in r:
+                name = r["heuristic"] + ("" if r["weight"] == BENCH_WEIGHT else f", weight {r['weight']}")
+                lines.append(f"| {world} | {name} | {r['status']} | {r['steps']} | {r['expansions']:,} | "
+                             f"{r['median_expansions_per_s']:,} | {r['median_total_s']} | {r['median_heuristic_s']} |")
+        c = res.get("cycle")
+        if c:
+            cycle_rows.append(f"| {world} | {c['cycles']} | {c['window_m']} | {c['budget_s']} | {c['median_ms']} | "
+                              f"{c['p95_ms']} | {c['max_ms']} | {c['median_expansions']} |")
+    lines += ["", "Per-cycle replanning (a local window, a carrot 3 m ahead, the previous plan as seed):", "",
+              "| world | cycles | window [m] | budget [s] | median [ms] | p95 [ms] | max [ms] | median expansions |",
+              "|---|---|---|---|---|---|---|---|", *cycle_rows, "",
+              f"Peak resident memory of the process: {results['peak_rss_mb']} MB."]
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

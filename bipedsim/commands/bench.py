@@ -13,6 +13,7 @@ import json
 import os
 import platform
 import time
+from datetime import UTC, datetime
 from typing import Any
 
 from bipedsim.commands.run import add_run_options, options_from_args
@@ -51,20 +52,32 @@ def _row(world: Any, options: Any) -> dict[str, Any]:
             "cpu_real_time_factor": round(r.sim_time_s / max(cpu_s, 1e-9), 2)}
 
 
+def _load_average() -> float | None:
+    """The 1-minute load average, or ``None`` where the platform has none."""
+    try:
+        return round(os.getloadavg()[0], 2)
+    except (AttributeError, OSError):
+        return None
+
+
 def main(args: argparse.Namespace) -> int:
     from bipedsim.world import load_world
     from bipedsim.world.tiling import repeat_along_x
 
     options = options_from_args(args)
+    load_before = _load_average()
     worlds = [load_world(name) for name in args.worlds]
     if worlds and not args.no_long:
         worlds.append(repeat_along_x(worlds[0], 2))
     rows = [_row(world, options) for world in worlds]
-    out = {"platform": platform.platform(), "cpus": os.cpu_count(), "runs": rows}
+    out = {"platform": platform.platform(), "cpus": os.cpu_count(),
+           "date_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M"), "load_average": [load_before, _load_average()],
+           "runs": rows}
     if args.json:
         print(json.dumps(out, indent=1))
         return 0
-    print(f"machine: {out['platform']}, {out['cpus']} CPUs (medians per cycle, ms)")
+    print(f"machine: {out['platform']}, {out['cpus']} CPUs, load average {load_before} -> {out['load_average'][1]} "
+          "(medians per cycle, ms)")
     print(f"{'world':<18}{'ok':<5}{'route':>7}{'steps':>6}{'sense':>8}{'ctg':>8}{'foot':>8}{'foot95':>8}"
           f"{'cycle':>8}{'x real':>8}{'x cpu':>8}")
     for row in rows:

@@ -75,7 +75,7 @@ class OccupancyGrid:
 
     @property
     def origin_xy(self) -> tuple[float, float]:
-        """World position of the outer corner of cell [0, 0] [m]."""
+        """World position of the outer corner of cell (0, 0) [m]."""
         return self.frame.origin_xy
 
     @property

@@ -25,7 +25,7 @@ def clearance_blocked(blocked: np.ndarray, fine_x0_m: float, fine_y0_m: float, f
     Args:
         blocked: (fy, fx) bool fine cells; cell [j, i] has its centre at
             ``(fine_x0_m + (i + 0.5) * fine_m, fine_y0_m + (j + 0.5) * fine_m)``.
-        fine_x0_m, fine_y0_m: world corner of fine cell [0, 0] [m].
+        fine_x0_m, fine_y0_m: world corner of fine cell (0, 0) [m].
         fine_m: fine cell edge [m].
         xs_m: (nx,) float64 world x of the sample columns; ys_m: (ny,) float64 world y of the sample rows.
         radius_m: clearance radius [m].
