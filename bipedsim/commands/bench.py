@@ -70,13 +70,14 @@ def main(args: argparse.Namespace) -> int:
     if worlds and not args.no_long:
         worlds.append(repeat_along_x(worlds[0], 2))
     rows = [_row(world, options) for world in worlds]
+    load_after = _load_average()
     out = {"platform": platform.platform(), "cpus": os.cpu_count(),
-           "date_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M"), "load_average": [load_before, _load_average()],
+           "date_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M"), "load_average": [load_before, load_after],
            "runs": rows}
     if args.json:
         print(json.dumps(out, indent=1))
         return 0
-    print(f"machine: {out['platform']}, {out['cpus']} CPUs, load average {load_before} -> {out['load_average'][1]} "
+    print(f"machine: {out['platform']}, {out['cpus']} CPUs, load average {load_before} -> {load_after} "
           "(medians per cycle, ms)")
     print(f"{'world':<18}{'ok':<5}{'route':>7}{'steps':>6}{'sense':>8}{'ctg':>8}{'foot':>8}{'foot95':>8}"
           f"{'cycle':>8}{'x real':>8}{'x cpu':>8}")
