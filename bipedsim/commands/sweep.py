@@ -18,7 +18,7 @@ log = logging.getLogger(__name__)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("sweep", metavar="SWEEP.yaml", help="the sweep file (see README, Sweeps)")
+    p.add_argument("sweep", metavar="SWEEP.yaml", help="the sweep file (see docs/manual/sweeps.md)")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="sweep folder; running again into it skips finished runs (default runs/sweep-<name>)")
     p.add_argument("--jobs", type=positive_int, default=None, metavar="N",

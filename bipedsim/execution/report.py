@@ -263,7 +263,7 @@ class CycleRecord:
 
 @dataclass
 class RunReport:
-    """What a run did (see the README for every field)."""
+    """What a run did (docs/manual/step_cycle.md describes the fields)."""
 
     world: str
     seed: int

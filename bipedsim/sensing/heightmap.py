@@ -8,7 +8,7 @@ States:
     SIDE: only a near-vertical face was hit (a wall or tall box seen from the side); ``heights_m`` is a lower
         bound of the true height.
 
-Fusion rule (documented in the README): a scan touches the cells its hits fall in. Each hit carries a height
+Fusion rule (also in docs/manual/sensing.md): a scan touches the cells its hits fall in. Each hit carries a height
 variance (zero for an exact sensor). In each touched cell the scan's estimate is the mean of its *upper cluster*:
 the hits within ``CLUSTER_SIGMAS`` standard deviations of the highest hit (with exact ranges, the highest hit
 itself, so a cell straddling an edge takes the upper surface); its variance is the cluster's mean variance over

@@ -1,7 +1,7 @@
 """The world file format (YAML, version 1), read into the validated world model (:mod:`bipedsim.world.model`).
 
 Units are metres and radians; yaw is about +z from +x. The floor spans ``(0, 0)..size`` at height 0.
-See ``README.md`` ("World format") for every key. The parts of a document are read by
+See ``docs/manual/world_format.md`` for every key. The parts of a document are read by
 :mod:`bipedsim.world.element_parse`, its ``events`` by :mod:`bipedsim.world.event_parse`; walls of a
 ``floorplan`` map come from :mod:`bipedsim.maps`.
 """
