@@ -145,7 +145,7 @@ def _run(args: argparse.Namespace) -> int:
         return proc.returncode
     script = next((c for c in cmd if c.endswith(".py")), cmd[0])
     key = args.key or Path(script).stem
-    title = args.title or f"{Path(script).name}"
+    title = args.title or f"`{Path(script).name}`"
     doc = _script_summary(Path(script))
     body = (f"{doc}\n\n" if doc else "") + "```\n" + proc.stdout.rstrip() + "\n```"
     page = write_section(key, title, shlex.join(cmd), body, load0, Path(args.page))

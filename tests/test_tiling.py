@@ -42,8 +42,10 @@ def test_bench_times_the_long_building_too() -> None:
     proc = subprocess.run([sys.executable, "-m", "bipedsim", "bench", "trap", "--budget-expansions", "2000",
                            "--max-steps", "3", "--json"], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    runs = json.loads(proc.stdout)["runs"]
+    out = json.loads(proc.stdout)
+    runs = out["runs"]
     assert [r["world"] for r in runs] == ["trap", "trap_x2"]
+    assert len(out["date_utc"]) == 16 and len(out["load_average"]) == 2  # what docs/benchmarks.md states
     for r in runs:
         assert r["steps"] <= 3 and r["cycle_ms"] > 0 and r["cpu_s"] > 0
     assert runs[1]["route_length_m"] > runs[0]["route_length_m"]
