@@ -42,7 +42,7 @@ typecheck: $(STAMP_TEST)
 
 # The manual (docs/, mkdocs.yml) into site/; --strict fails on a broken link, a missing page or API object.
 docs: $(STAMP_TEST)
-	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet --site-dir site
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
 
 unit: $(STAMP_TEST)
 	$(BIN)/python -m pytest

@@ -49,6 +49,9 @@ validation:
   unrecognized_links: warn
   anchors: warn
 
+# Every page under docs/ must be listed here (mkdocs --strict fails on a page left out). New topic pages go into
+# "Using bipedsim" (what a user runs and reads: commands, outputs, robots, reproducing the paper) or
+# "How it works" (a tier or a mechanism).
 nav:
   - Home: index.md
   - Using bipedsim:
