@@ -73,6 +73,7 @@ nav:
       - Dependencies: manual/dependencies.md
   - Benchmarks: benchmarks.md
   - API reference:
+      - bipedsim: api/bipedsim.md
       - world: api/world.md
       - maps: api/maps.md
       - sensing: api/sensing.md
