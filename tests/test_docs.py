@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shlex
 import subprocess
 import sys
@@ -48,3 +49,12 @@ def test_a_clean_manual_builds(tmp_path: Path) -> None:
 def test_breakage_fails_the_build(tmp_path: Path, index: str, orphan: bool, message: str) -> None:
     proc = _build(tmp_path, index, orphan)
     assert proc.returncode != 0 and message in proc.stderr, proc.stderr
+
+
+def test_readme_links_and_pictures_exist() -> None:
+    """README.md is outside the manual's build: its relative links and pictures are checked here."""
+    text = (ROOT / "README.md").read_text()
+    targets = [t.split("#", 1)[0] for t in re.findall(r"\]\(([^)\s]+)\)", text) if "://" not in t]
+    assert targets, "the README links to nothing"
+    missing = [t for t in targets if t and not (ROOT / t).exists()]
+    assert not missing, f"README.md links to missing files: {missing}"
