@@ -236,7 +236,7 @@ def test_cost_equals_exhaustive_search(robot: RobotSpec, case: int) -> None:
 def test_anytime_plans_hold_their_bound(robot: RobotSpec, case: int) -> None:
     """The anytime search's plans cost at most epsilon x the optimum (a uniform-cost search), per first weight."""
     rng = np.random.default_rng(10 + case)
-    hm = flat_map((1.6, 0.9))
+    hm = flat_map((1.6, 1.3 if case == 1 else 0.9))  # case 1: room for the body beside the tall box
     hm.heights_m[:] = rng.uniform(0.0, 0.006, hm.shape).astype(np.float32)
     add_box(hm, 0.6 + 0.05 * case, 0.0, 0.66 + 0.05 * case, 0.55 + 0.1 * case, [0.08, 0.3, 0.11][case])
     start = Stance.initial(0.2, 0.45, 0.0, robot.stance_width_m, hm)
@@ -252,7 +252,9 @@ def test_anytime_plans_hold_their_bound(robot: RobotSpec, case: int) -> None:
                               anytime_weight=first * aw, budget=SearchBudget.of_expansions(10_000_000))
         assert greedy.reached_goal and greedy.epsilon is not None and greedy.epsilon >= 1.0
         assert greedy.cost <= greedy.epsilon * optimal.cost + 1e-9
-        assert greedy.cost == pytest.approx(optimal.cost, rel=1e-6)  # the last round is at epsilon 1
+        # the last round is at epsilon 1; feasibility that depends on the parent (swing, body) makes the lattice
+        # search inexact, so reopening states may even end a little below the uniform-cost plan
+        assert greedy.cost <= optimal.cost * (1 + 1e-6)
         assert greedy.epsilon == pytest.approx(1.0)
         check_plan(greedy, hm, robot, planner)
     # a weighted first plan alone: the bound is the weight, and it holds
@@ -266,7 +268,7 @@ def test_anytime_plans_hold_their_bound(robot: RobotSpec, case: int) -> None:
 def test_anytime_search_improves_within_the_budget(robot: RobotSpec) -> None:
     """Capped after its first round, the anytime search returns a plan no worse than weighted A*'s, with its
     bound; given room it reaches epsilon 1 with fewer expansions than the rounds would take from scratch."""
-    hm = flat_map((2.0, 1.0))
+    hm = flat_map((2.0, 1.4))  # room for the body beside the tall box
     add_box(hm, 0.9, 0.0, 0.96, 0.65, 0.3)
     start = Stance.initial(0.2, 0.5, 0.0, robot.stance_width_m, hm)
     goal = (1.7, 0.5)
