@@ -2,7 +2,10 @@
 
 Walls are boxes along their segment, extended by half their thickness at both ends so that corners close
 (a door gap therefore narrows by one wall thickness), unless a wall has ``extend_ends=False``. Stairs are
-solid blocks, one per step.
+solid blocks, one per step. Ramps are solid wedges down to the floor, heightfields a triangulated surface
+with skirts down to the floor. Pits carve the floor: with pits, the floor is the floor rectangle minus the pits,
+extruded from z = 0 down past the deepest pit (its inner faces are the pits' sides), and each pit has a bottom
+slab at its depth.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from bipedsim.world.model import Obstacle, Stairs, Wall, World
+from bipedsim.world.model import Heightfield, Obstacle, Pit, Ramp, Stairs, Wall, World
 
 FLOOR_THICKNESS_M = 0.1
 
@@ -24,6 +27,9 @@ COLORS: dict[str, tuple[float, float, float, float]] = {
     "walls": (0.93, 0.86, 0.70, 1.0),
     "obstacles": (0.90, 0.40, 0.20, 1.0),
     "stairs": (0.35, 0.55, 0.85, 1.0),
+    "ramps": (0.45, 0.70, 0.55, 1.0),
+    "terrain": (0.60, 0.52, 0.42, 1.0),
+    "pits": (0.30, 0.28, 0.26, 1.0),
 }
 
 
@@ -35,9 +41,82 @@ def _box(extents: tuple[float, float, float], center: tuple[float, float, float]
 
 
 def floor_mesh(world: World) -> trimesh.Trimesh:
-    """The floor slab: top face at z = 0 spanning ``(0, 0)..size``."""
+    """The floor slab: top face at z = 0 spanning ``(0, 0)..size``, with the pits cut out of it (then it reaches
+    :data:`FLOOR_THICKNESS_M` below the deepest pit)."""
     sx, sy = world.size_xy
-    return _box((sx, sy, FLOOR_THICKNESS_M), (sx / 2, sy / 2, -FLOOR_THICKNESS_M / 2))
+    if not world.pits:
+        return _box((sx, sy, FLOOR_THICKNESS_M), (sx / 2, sy / 2, -FLOOR_THICKNESS_M / 2))
+    from shapely.geometry import Polygon, box
+    from shapely.ops import unary_union
+
+    holes = unary_union([Polygon(p.corners_xy()) for p in world.pits])
+    floor = box(0.0, 0.0, sx, sy).difference(holes)
+    thickness = world.max_pit_depth_m + FLOOR_THICKNESS_M
+    polygons = list(getattr(floor, "geoms", [floor]))
+    parts = [trimesh.creation.extrude_polygon(poly, thickness) for poly in polygons if poly.area > 0]
+    out = _concatenate(parts)
+    out.apply_translation((0.0, 0.0, -thickness))
+    return out
+
+
+def pit_bottom_mesh(pit: Pit, world: World) -> trimesh.Trimesh | None:
+    """The bottom of a pit: a slab of :data:`FLOOR_THICKNESS_M` whose top is at ``-depth`` (None when the pit
+    lies outside the floor)."""
+    from shapely.geometry import Polygon, box
+
+    shape = Polygon(pit.corners_xy()).intersection(box(0.0, 0.0, *world.size_xy))
+    polygons = [g for g in getattr(shape, "geoms", [shape]) if isinstance(g, Polygon) and g.area > 0]
+    if not polygons:
+        return None
+    out = _concatenate([trimesh.creation.extrude_polygon(g, FLOOR_THICKNESS_M) for g in polygons])
+    out.apply_translation((0.0, 0.0, -pit.depth_m - FLOOR_THICKNESS_M))
+    return out
+
+
+def ramp_mesh(ramp: Ramp) -> trimesh.Trimesh:
+    """A ramp as a solid wedge: its top plane from ``base`` at ``from`` to ``base + rise`` at ``to``, sides
+    down to the floor."""
+    (ax, ay), (bx, by) = ramp.start_xy, ramp.end_xy
+    ux, uy = (bx - ax) / ramp.length_m, (by - ay) / ramp.length_m
+    nx, ny = -uy * ramp.width_m / 2, ux * ramp.width_m / 2
+    z0, z1 = ramp.base_z_m, ramp.base_z_m + ramp.rise_m
+    pts = []
+    for (px, py), z in (((ax, ay), z0), ((bx, by), z1)):
+        for sgn in (-1.0, 1.0):
+            x, y = px + sgn * nx, py + sgn * ny
+            pts += [(x, y, z), (x, y, 0.0)]
+    out = trimesh.convex.convex_hull(np.array(pts, dtype=np.float64))
+    assert isinstance(out, trimesh.Trimesh)
+    return out
+
+
+def heightfield_points(field: Heightfield) -> np.ndarray:
+    """World positions of a heightfield's grid points: (ny, nx, 2) float64 [m]."""
+    ny, nx = field.heights_m.shape
+    u = np.linspace(-field.size_xy[0] / 2, field.size_xy[0] / 2, nx)
+    v = np.linspace(-field.size_xy[1] / 2, field.size_xy[1] / 2, ny)
+    gu, gv = np.meshgrid(u, v)
+    c, s = math.cos(field.yaw_rad), math.sin(field.yaw_rad)
+    return np.stack([field.center_xy[0] + c * gu - s * gv, field.center_xy[1] + s * gu + c * gv], axis=-1)
+
+
+def heightfield_mesh(field: Heightfield) -> trimesh.Trimesh:
+    """A heightfield as its triangulated top surface (two triangles per grid square) and skirts down to the
+    floor along its border."""
+    h = np.asarray(field.heights_m, dtype=np.float64)
+    ny, nx = h.shape
+    xy = heightfield_points(field)
+    top = np.concatenate([xy.reshape(-1, 2), h.reshape(-1, 1)], axis=1)
+    idx = np.arange(ny * nx).reshape(ny, nx)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
+    faces = [np.stack([a, b, c], 1), np.stack([a, c, d], 1)]
+    ring = np.concatenate([idx[0, :], idx[1:, -1], idx[-1, -2::-1], idx[-2:0:-1, 0]])  # counter-clockwise
+    base = top[ring].copy()
+    base[:, 2] = 0.0
+    lower = len(top) + np.arange(len(ring))
+    nxt = np.roll(np.arange(len(ring)), -1)
+    faces += [np.stack([ring, lower, lower[nxt]], 1), np.stack([ring, lower[nxt], ring[nxt]], 1)]
+    return trimesh.Trimesh(np.concatenate([top, base]), np.concatenate(faces), process=False)
 
 
 def wall_mesh(wall: Wall) -> trimesh.Trimesh:
@@ -142,14 +221,28 @@ class BuildingMeshes:
     walls: trimesh.Trimesh | None
     stairs: trimesh.Trimesh | None
     obstacles: tuple[trimesh.Trimesh, ...]
+    ramps: trimesh.Trimesh | None = None
+    terrain: trimesh.Trimesh | None = None
+    pits: trimesh.Trimesh | None = None
+
+    def parts(self) -> dict[str, trimesh.Trimesh | None]:
+        """The static parts by name (the keys of :data:`COLORS`)."""
+        return {"floor": self.floor, "walls": self.walls, "stairs": self.stairs, "ramps": self.ramps,
+                "terrain": self.terrain, "pits": self.pits}
 
 
 def build_meshes(world: World) -> BuildingMeshes:
     walls = walls_mesh(world.walls) if world.walls else None
     stairs = _concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
+    ramps = _concatenate([ramp_mesh(r) for r in world.ramps]) if world.ramps else None
+    terrain = _concatenate([heightfield_mesh(f) for f in world.heightfields]) if world.heightfields else None
+    bottoms = [m for m in (pit_bottom_mesh(p, world) for p in world.pits) if m is not None]
     return BuildingMeshes(
         floor=floor_mesh(world),
         walls=walls,
         stairs=stairs,
         obstacles=tuple(obstacle_mesh_local(o) for o in world.obstacles),
+        ramps=ramps,
+        terrain=terrain,
+        pits=_concatenate(bottoms) if bottoms else None,
     )

@@ -12,12 +12,29 @@ import math
 from typing import Any
 
 from bipedsim.specio import SpecReader, join
-from bipedsim.world.model import FloorplanSpec, GraphSpec, MapFrame, Obstacle, Pose2D, Stairs, Wall
+from bipedsim.world.heightfield_grid import GridFileError, read_grid, rubble_grid
+from bipedsim.world.model import (
+    FloorplanSpec,
+    GraphSpec,
+    Heightfield,
+    MapFrame,
+    Obstacle,
+    Pit,
+    Pose2D,
+    Ramp,
+    RubbleSpec,
+    Stairs,
+    Wall,
+)
 
 OBSTACLE_KEYS = ("shape", "center", "size", "radius", "height", "yaw", "base", "id")
 WALL_KEYS = ("from", "to", "thickness", "height", "extend_ends")
 STAIRS_KEYS = ("start", "yaw", "width", "steps", "rise", "run", "landing", "down")
 FLOORPLAN_KEYS = ("ros_map", "movingai", "unknown", "cell_size")
+RAMP_KEYS = ("id", "from", "to", "width", "rise", "base")
+PIT_KEYS = ("id", "center", "size", "yaw", "depth")
+HEIGHTFIELD_KEYS = ("id", "center", "size", "yaw", "file", "scale", "rubble")
+RUBBLE_KEYS = ("seed", "max_height", "bump_size")
 
 
 def as_xy(v: tuple[float, ...]) -> tuple[float, float]:
@@ -96,7 +113,7 @@ def parse_obstacle(r: SpecReader, o: Any, key: str) -> Obstacle:
     m = r.mapping(o, key, OBSTACLE_KEYS)
     shape = r.string(r.require(m, "shape", key), join(key, "shape"), ("box", "cylinder"))
     center = r.vector(r.require(m, "center", key), join(key, "center"), 2)
-    base = r.number(m.get("base", 0.0), join(key, "base"), nonneg=True)
+    base = r.number(m.get("base", 0.0), join(key, "base"))
     yaw = r.number(m.get("yaw", 0.0), join(key, "yaw"))
     oid = r.string(m["id"], join(key, "id")) if "id" in m else None
     if shape == "box":
@@ -110,6 +127,66 @@ def parse_obstacle(r: SpecReader, o: Any, key: str) -> Obstacle:
     radius = r.number(r.require(m, "radius", key), join(key, "radius"), positive=True)
     height = r.number(r.require(m, "height", key), join(key, "height"), positive=True)
     return Obstacle("cylinder", as_xy(center), (2 * radius, 2 * radius, height), 0.0, base, oid)
+
+
+def _optional_id(r: SpecReader, m: Any, key: str) -> str | None:
+    return r.string(m["id"], join(key, "id")) if "id" in m else None
+
+
+def parse_ramp(r: SpecReader, v: Any, key: str) -> Ramp:
+    """A ramp: ``from``, ``to`` (centre line [m]), ``width``, ``rise`` and optional ``base`` (height at ``from``)."""
+    m = r.mapping(v, key, RAMP_KEYS)
+    a = as_xy(r.vector(r.require(m, "from", key), join(key, "from"), 2))
+    b = as_xy(r.vector(r.require(m, "to", key), join(key, "to"), 2))
+    if math.dist(a, b) <= 0:
+        r.fail(key, "ramp has zero length (from == to)")
+    width = r.number(r.require(m, "width", key), join(key, "width"), positive=True)
+    rise = r.number(r.require(m, "rise", key), join(key, "rise"))
+    base = r.number(m.get("base", 0.0), join(key, "base"), nonneg=True)
+    if base + rise < 0:
+        r.fail(join(key, "rise"), f"the ramp would end {-(base + rise):g} m below the floor (base + rise < 0)")
+    if base == 0 and rise == 0:
+        r.fail(join(key, "rise"), "a ramp with base 0 and rise 0 is the floor itself")
+    return Ramp(a, b, width, rise, base, _optional_id(r, m, key))
+
+
+def parse_pit(r: SpecReader, v: Any, key: str) -> Pit:
+    """A pit: ``center``, ``size: [x, y]``, ``depth`` and optional ``yaw``."""
+    m = r.mapping(v, key, PIT_KEYS)
+    center = as_xy(r.vector(r.require(m, "center", key), join(key, "center"), 2))
+    size = as_xy(r.vector(r.require(m, "size", key), join(key, "size"), 2, positive=True))
+    depth = r.number(r.require(m, "depth", key), join(key, "depth"), positive=True)
+    return Pit(center, size, depth, r.number(m.get("yaw", 0.0), join(key, "yaw")), _optional_id(r, m, key))
+
+
+def parse_heightfield(r: SpecReader, v: Any, key: str) -> Heightfield:
+    """Uneven ground: ``center``, ``size: [x, y]``, optional ``yaw``, and either ``file`` (``.npy`` metres or
+    ``.png``, with ``scale``) or ``rubble: {seed, max_height, bump_size}``."""
+    m = r.mapping(v, key, HEIGHTFIELD_KEYS)
+    center = as_xy(r.vector(r.require(m, "center", key), join(key, "center"), 2))
+    size = as_xy(r.vector(r.require(m, "size", key), join(key, "size"), 2, positive=True))
+    yaw = r.number(m.get("yaw", 0.0), join(key, "yaw"))
+    oid = _optional_id(r, m, key)
+    if ("file" in m) == ("rubble" in m):
+        r.fail(key, "needs exactly one of file: PATH or rubble: {seed, max_height, bump_size}")
+    if "rubble" in m:
+        if "scale" in m:
+            r.fail(join(key, "scale"), "scale applies to a grid file, not to rubble")
+        rk = join(key, "rubble")
+        rm = r.mapping(m["rubble"], rk, RUBBLE_KEYS)
+        spec = RubbleSpec(
+            seed=r.integer(r.require(rm, "seed", rk), join(rk, "seed"), minimum=0),
+            max_height_m=r.number(r.require(rm, "max_height", rk), join(rk, "max_height"), positive=True),
+            bump_size_m=r.number(r.require(rm, "bump_size", rk), join(rk, "bump_size"), positive=True))
+        grid = rubble_grid(size, spec.seed, spec.max_height_m, spec.bump_size_m)
+        return Heightfield(center, size, grid, yaw, None, spec, oid)
+    path = r.resolve_path(m["file"], join(key, "file"))
+    scale = r.number(m.get("scale", 1.0), join(key, "scale"), positive=True)
+    try:
+        grid = read_grid(path, scale)
+    except GridFileError as exc:
+        r.fail(join(key, "file"), str(exc))
+    return Heightfield(center, size, grid, yaw, path, None, oid)
 
 
 def parse_stairs(r: SpecReader, s: Any, key: str) -> Stairs:

@@ -48,7 +48,8 @@ class Obstacle:
         center_xy: (2,) centre of the footprint [m].
         size_xyz: box extent along its own x, y and its height [m]; for a cylinder (2r, 2r, height).
         yaw_rad: rotation of a box about +z.
-        base_z_m: height of its bottom above the floor [m].
+        base_z_m: height of its bottom above the floor [m]; negative in a pit (a stepping stone standing on the
+            pit's bottom).
         id: optional name, so world events can refer to it.
     """
 
@@ -100,6 +101,103 @@ class Stairs:
     @property
     def length_m(self) -> float:
         return self.steps * self.run_m * (2 if self.down else 1) + self.landing_m
+
+
+@dataclass(frozen=True)
+class Ramp:
+    """A planar slope: the surface rises linearly from ``base_z_m`` at ``start_xy`` to ``base_z_m + rise_m`` at
+    ``end_xy``, ``width_m`` wide across the line; a solid wedge down to the floor.
+
+    Attributes:
+        start_xy, end_xy: (2,) ends of the ramp's centre line [m].
+        width_m: full width across the centre line [m].
+        rise_m: height gained from start to end [m] (negative: the ramp descends).
+        base_z_m: surface height at ``start_xy`` [m].
+        id: optional name.
+    """
+
+    start_xy: tuple[float, float]
+    end_xy: tuple[float, float]
+    width_m: float
+    rise_m: float
+    base_z_m: float = 0.0
+    id: str | None = None
+
+    @property
+    def length_m(self) -> float:
+        return math.dist(self.start_xy, self.end_xy)
+
+    @property
+    def slope_rad(self) -> float:
+        """Inclination of the surface [rad] (positive)."""
+        return math.atan2(abs(self.rise_m), self.length_m)
+
+    @property
+    def top_z_m(self) -> float:
+        return max(self.base_z_m, self.base_z_m + self.rise_m)
+
+
+@dataclass(frozen=True)
+class Pit:
+    """A hole in the floor: over a rectangle the surface drops by ``depth_m`` (a trench, a hole).
+
+    Attributes:
+        center_xy: (2,) centre of the rectangle [m].
+        size_xy: extent along its own x and y [m].
+        yaw_rad: rotation about +z.
+        depth_m: depth of its bottom below the floor [m].
+        id: optional name.
+    """
+
+    center_xy: tuple[float, float]
+    size_xy: tuple[float, float]
+    depth_m: float
+    yaw_rad: float = 0.0
+    id: str | None = None
+
+    def corners_xy(self) -> list[tuple[float, float]]:
+        """The rectangle's four corners, counter-clockwise [m]."""
+        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+        hx, hy = self.size_xy[0] / 2, self.size_xy[1] / 2
+        return [(self.center_xy[0] + c * u - s * v, self.center_xy[1] + s * u + c * v)
+                for u, v in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+
+
+@dataclass(frozen=True)
+class RubbleSpec:
+    """Procedural rubble: random bumps of about ``bump_size_m`` across, up to ``max_height_m`` high, from ``seed``."""
+
+    seed: int
+    max_height_m: float
+    bump_size_m: float
+
+
+@dataclass(frozen=True)
+class Heightfield:
+    """Uneven ground over a rectangle, added to the floor.
+
+    Attributes:
+        center_xy: (2,) centre of the rectangle [m].
+        size_xy: extent along its own x and y [m].
+        yaw_rad: rotation about +z.
+        heights_m: (ny, nx) float64 heights above the floor [m], >= 0, row ``j`` at local
+            ``y = -size_y/2 + j * size_y/(ny-1)``, column ``i`` at local ``x = -size_x/2 + i * size_x/(nx-1)``.
+        source: the grid file (None for procedural rubble).
+        rubble: the procedural recipe (None for a grid file).
+        id: optional name.
+    """
+
+    center_xy: tuple[float, float]
+    size_xy: tuple[float, float]
+    heights_m: Any = field(compare=False, repr=False)
+    yaw_rad: float = 0.0
+    source: Path | None = None
+    rubble: RubbleSpec | None = None
+    id: str | None = None
+
+    @property
+    def top_z_m(self) -> float:
+        return float(self.heights_m.max())
 
 
 @dataclass(frozen=True)
@@ -263,6 +361,14 @@ class World:
     map_frame: MapFrame | None = None
     floorplan: FloorplanSpec | None = None
     events: tuple[WorldEvent, ...] = ()
+    ramps: tuple[Ramp, ...] = ()
+    pits: tuple[Pit, ...] = ()
+    heightfields: tuple[Heightfield, ...] = ()
+
+    @property
+    def max_pit_depth_m(self) -> float:
+        """Depth of the deepest pit [m] (0 without pits)."""
+        return max((p.depth_m for p in self.pits), default=0.0)
 
     @property
     def max_height_m(self) -> float:
@@ -270,4 +376,5 @@ class World:
         h = [self.wall_height_m] + [w.height_m for w in self.walls] + [o.top_z_m for o in self.obstacles]
         h += [s.steps * s.rise_m for s in self.stairs]
         h += [e.obstacle.top_z_m for e in self.events if isinstance(e, AddObstacle)]
+        h += [r.top_z_m for r in self.ramps] + [f.top_z_m for f in self.heightfields]
         return max(h)

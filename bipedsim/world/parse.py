@@ -15,18 +15,21 @@ from bipedsim.specio import SpecReader, join
 from bipedsim.world.element_parse import (
     parse_floorplan,
     parse_graph,
+    parse_heightfield,
     parse_map_frame,
     parse_obstacle,
+    parse_pit,
     parse_pose,
+    parse_ramp,
     parse_stairs,
     parse_wall,
 )
 from bipedsim.world.event_parse import parse_events
-from bipedsim.world.model import Wall, World
+from bipedsim.world.model import Obstacle, Pit, Wall, World, footprint_contains
 
 TOP_KEYS = (
     "name", "version", "description", "size", "wall_height", "wall_thickness", "walls", "obstacles",
-    "stairs", "graph", "start", "goal", "floorplan", "map_frame", "events",
+    "stairs", "graph", "start", "goal", "floorplan", "map_frame", "events", "ramps", "pits", "heightfields",
 )
 
 
@@ -89,6 +92,14 @@ def parse_world(r: SpecReader) -> World:
             r.fail(join(join("obstacles", i), "id"), f"duplicate obstacle id {o.id!r}")
     stairs = tuple(parse_stairs(r, s, join("stairs", i))
                    for i, s in enumerate(r.sequence(d.get("stairs", []) or [], "stairs")))
+    ramps = tuple(parse_ramp(r, v, join("ramps", i))
+                  for i, v in enumerate(r.sequence(d.get("ramps", []) or [], "ramps")))
+    pits = tuple(parse_pit(r, v, join("pits", i))
+                 for i, v in enumerate(r.sequence(d.get("pits", []) or [], "pits")))
+    heightfields = tuple(parse_heightfield(r, v, join("heightfields", i))
+                         for i, v in enumerate(r.sequence(d.get("heightfields", []) or [], "heightfields")))
+    for i, o in enumerate(obstacles):
+        _check_base(r, o, pits, join(join("obstacles", i), "base"))
     graph = parse_graph(r, d.get("graph", "auto"), size)
     start = parse_pose(r, r.require(d, "start"), "start", size)
     goal = parse_pose(r, r.require(d, "goal"), "goal", size)
@@ -97,5 +108,17 @@ def parse_world(r: SpecReader) -> World:
         name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
         obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
         description=str(d.get("description", "")), source=r.path, map_frame=map_frame, floorplan=floorplan,
-        events=events,
+        events=events, ramps=ramps, pits=pits, heightfields=heightfields,
     )
+
+
+def _check_base(r: SpecReader, o: Obstacle, pits: tuple[Pit, ...], key: str) -> None:
+    """An obstacle below the floor (negative base) must stand in a pit at least that deep."""
+    if o.base_z_m >= 0:
+        return
+    for pit in pits:
+        box = Obstacle("box", pit.center_xy, (pit.size_xy[0], pit.size_xy[1], 1.0), pit.yaw_rad)
+        if footprint_contains(box, *o.center_xy) and pit.depth_m >= -o.base_z_m - 1e-9:
+            return
+    r.fail(key, f"{o.base_z_m:g} puts the obstacle below the floor; a negative base stands in a pit at least "
+           f"{-o.base_z_m:g} m deep under its centre")

@@ -75,7 +75,8 @@ class BuildingScene:
     Attributes:
         world: the world it was built from.
         client: the PyBullet physics client id; pass it to every PyBullet call.
-        static_bodies: body ids of floor, walls and stairs, by part name (a part may have several bodies).
+        static_bodies: body ids of floor, walls, stairs, ramps, terrain (heightfields) and pit bottoms, by part
+            name (a part may have several bodies).
         obstacle_bodies: body id of each obstacle, in world order; obstacles with an ``id`` are also in
             ``obstacle_ids``.
     """
@@ -98,8 +99,7 @@ class BuildingScene:
         return scene
 
     def _load(self) -> None:
-        parts = {"floor": self.meshes.floor, "walls": self.meshes.walls, "stairs": self.meshes.stairs}
-        for name, mesh in parts.items():
+        for name, mesh in self.meshes.parts().items():
             if mesh is None:
                 continue
             self.static_bodies[name] = [self._add_body(piece, COLORS[name]) for piece in split_mesh(mesh)]

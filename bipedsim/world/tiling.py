@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from bipedsim.errors import OptionsError
-from bipedsim.world.model import GraphSpec, Obstacle, Pose2D, Stairs, Wall, World
+from bipedsim.world.model import GraphSpec, Heightfield, Obstacle, Pit, Pose2D, Ramp, Stairs, Wall, World
 
 _ON_BOUNDARY_M = 1e-6
 
@@ -47,6 +47,9 @@ def repeat_along_x(world: World, copies: int = 2, name: str | None = None) -> Wo
     walls: list[Wall] = []
     obstacles: list[Obstacle] = []
     stairs: list[Stairs] = []
+    ramps: list[Ramp] = []
+    pits: list[Pit] = []
+    fields: list[Heightfield] = []
     vertices: dict[str, tuple[float, float]] = {}
     edges: list[tuple[str, str]] = []
     previous_east: str | None = None
@@ -60,6 +63,9 @@ def repeat_along_x(world: World, copies: int = 2, name: str | None = None) -> Wo
         obstacles += [replace(o, center_xy=_shift_xy(o.center_xy, dx),
                               id=None if o.id is None else f"{o.id}{suffix}") for o in world.obstacles]
         stairs += [replace(s, start_xy=_shift_xy(s.start_xy, dx)) for s in world.stairs]
+        ramps += [replace(r, start_xy=_shift_xy(r.start_xy, dx), end_xy=_shift_xy(r.end_xy, dx)) for r in world.ramps]
+        pits += [replace(p, center_xy=_shift_xy(p.center_xy, dx)) for p in world.pits]
+        fields += [replace(f, center_xy=_shift_xy(f.center_xy, dx)) for f in world.heightfields]
         copy = {f"{n}{suffix}": _shift_xy(xy, dx) for n, xy in world.graph.vertices.items()}
         edges += [(f"{u}{suffix}", f"{v}{suffix}") for u, v in world.graph.edges]
         if previous_east is not None:
@@ -69,7 +75,8 @@ def repeat_along_x(world: World, copies: int = 2, name: str | None = None) -> Wo
     goal_dx = (copies - 1) * sx
     return replace(
         world, name=name or f"{world.name}_x{copies}", size_xy=(copies * sx, sy), walls=tuple(walls),
-        obstacles=tuple(obstacles), stairs=tuple(stairs), graph=GraphSpec(vertices, tuple(edges)),
+        obstacles=tuple(obstacles), stairs=tuple(stairs), ramps=tuple(ramps), pits=tuple(pits),
+        heightfields=tuple(fields), graph=GraphSpec(vertices, tuple(edges)),
         goal=Pose2D(_shift_xy(world.goal.position_xy, goal_dx), world.goal.yaw_rad),
         description=f"{world.name} repeated {copies} times along x", source=None, events=())
 

@@ -1,0 +1,132 @@
+"""Ramps, pits, heightfields and stepping stones: parsing errors, meshes and the ground-truth height map."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bipedsim.errors import WorldSpecError
+from bipedsim.sensing.ground_truth import ground_truth_heightmap
+from bipedsim.world import load_world
+from bipedsim.world.building import build_meshes
+from bipedsim.world.scene import BuildingScene
+
+WORLD = textwrap.dedent("""\
+    name: rough
+    size: [12.0, 4.0]
+    ramps:
+      - {id: r1, from: [1.0, 2.0], to: [4.0, 2.0], width: 1.5, rise: 0.25}
+    pits:
+      - {id: p1, center: [6.0, 2.0], size: [1.2, 3.0], depth: 0.8}
+    obstacles:
+      - {shape: box, center: [6.0, 2.0], size: [0.3, 0.3, 0.85], base: -0.8}
+    heightfields:
+      - {id: h1, center: [9.5, 1.0], size: [2.0, 1.0], rubble: {seed: 3, max_height: 0.08, bump_size: 0.15}}
+      - {id: h2, center: [9.5, 3.0], size: [2.0, 1.0], file: bumps.npy, scale: 0.5}
+    start: {position: [0.5, 0.5]}
+    goal: {position: [11.0, 3.0]}
+    """)
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    np.save(tmp_path / "bumps.npy", np.array([[0.0, 0.1, 0.2], [0.0, 0.1, 0.2]]))
+    p = tmp_path / "w.yaml"
+    p.write_text(text)
+    return p
+
+
+def test_terrain_world_parses(tmp_path: Path) -> None:
+    w = load_world(write(tmp_path, WORLD))
+    assert w.ramps[0].rise_m == 0.25 and w.ramps[0].length_m == 3.0
+    assert w.pits[0].depth_m == 0.8 and w.max_pit_depth_m == 0.8
+    assert w.obstacles[0].base_z_m == -0.8
+    assert w.heightfields[0].rubble is not None and w.heightfields[1].source == tmp_path / "bumps.npy"
+    assert np.allclose(w.heightfields[1].heights_m[0], [0.0, 0.05, 0.1])
+    again = load_world(write(tmp_path, WORLD))
+    assert np.array_equal(w.heightfields[0].heights_m, again.heightfields[0].heights_m)  # seeded
+    assert w.heightfields[0].heights_m.min() >= 0.0 and w.heightfields[0].heights_m.max() <= 0.08
+    assert w.max_height_m >= 0.25
+
+
+@pytest.mark.parametrize(("old", "new", "key", "line"), [
+    ("width: 1.5, rise: 0.25}", "width: 1.5, rise: -0.25}", "ramps[0].rise", 4),
+    ("to: [4.0, 2.0]", "to: [1.0, 2.0]", "ramps[0]", 4),
+    ("width: 1.5,", "width: -1.5,", "ramps[0].width", 4),
+    ("depth: 0.8}", "depth: 0}", "pits[0].depth", 6),
+    ("depth: 0.8}", "depth: 0.8, tilt: 1}", "pits[0].tilt", 6),
+    ("size: [1.2, 3.0]", "size: [1.2]", "pits[0].size", 6),
+    ("base: -0.8}", "base: -0.9}", "obstacles[0].base", 8),
+    ("center: [6.0, 2.0], size: [0.3", "center: [3.0, 2.0], size: [0.3", "obstacles[0].base", 8),
+    ("file: bumps.npy", "file: missing.npy", "heightfields[1].file", 11),
+    ("file: bumps.npy", "file: bumps.txt", "heightfields[1].file", 11),
+    ("rubble: {seed: 3,", "rubble: {seed: -3,", "heightfields[0].rubble.seed", 10),
+    ("max_height: 0.08", "max_height: 0.08, spikes: 2", "heightfields[0].rubble.spikes", 10),
+    ("file: bumps.npy, scale: 0.5", "scale: 0.5", "heightfields[1]", 11),
+    ("  - {id: p1, center: [6.0, 2.0], size: [1.2, 3.0], depth: 0.8}\n", "  3\n", "pits", 5),
+])
+def test_bad_terrain_values_name_key_and_line(tmp_path: Path, old: str, new: str, key: str, line: int) -> None:
+    assert old in WORLD
+    text = WORLD.replace(old, new, 1)
+    with pytest.raises(WorldSpecError) as err:
+        load_world(write(tmp_path, text))
+    assert err.value.key == key, str(err.value)
+    assert err.value.line == line, str(err.value)
+
+
+def test_bad_grid_file_contents(tmp_path: Path) -> None:
+    p = write(tmp_path, WORLD)
+    np.save(tmp_path / "bumps.npy", np.array([1.0, 2.0, 3.0]))
+    with pytest.raises(WorldSpecError, match="2-D grid") as err:
+        load_world(p)
+    assert err.value.key == "heightfields[1].file"
+    np.save(tmp_path / "bumps.npy", -np.ones((3, 3)))
+    with pytest.raises(WorldSpecError, match="negative"):
+        load_world(p)
+
+
+def test_png_grid_reads_grey_levels_as_heights(tmp_path: Path) -> None:
+    from PIL import Image
+
+    img = np.zeros((2, 3), np.uint8)
+    img[0, :] = 255  # the image's top row is the rectangle's high-y edge
+    Image.fromarray(img).save(tmp_path / "g.png")
+    w = load_world(write(tmp_path, WORLD.replace("bumps.npy", "g.png")))
+    h = w.heightfields[1].heights_m
+    assert np.allclose(h[-1], 0.5) and np.allclose(h[0], 0.0)
+
+
+def test_pits_carve_the_floor_mesh(tmp_path: Path) -> None:
+    w = load_world(write(tmp_path, WORLD))
+    m = build_meshes(w)
+    # the floor is a mesh with a hole: its top face lacks the pit's area
+    top = m.floor.area_faces[np.abs(m.floor.triangles_center[:, 2]) < 1e-9].sum()
+    assert top == pytest.approx(12.0 * 4.0 - 1.2 * 3.0, rel=1e-6)
+    assert m.floor.bounds[0][2] == pytest.approx(-0.9)
+    assert m.pits is not None and m.pits.bounds[1][2] == pytest.approx(-0.8)
+    assert m.ramps is not None and m.terrain is not None
+
+
+def test_ground_truth_over_ramp_pit_stone_and_heightfield(tmp_path: Path) -> None:
+    w = load_world(write(tmp_path, WORLD))
+    with BuildingScene.create(w) as scene:
+        hm = ground_truth_heightmap(scene)
+
+    def at(x: float, y: float) -> float:
+        return float(hm.height_at(np.array([[x, y]]))[0])
+
+    for x in (1.5, 2.5, 3.5):  # the ramp rises linearly: 0.25 m over 3 m
+        assert at(x, 2.0) == pytest.approx(0.25 * (x - 1.0) / 3.0, abs=0.005)
+    assert at(2.5, 2.9) == pytest.approx(0.0, abs=1e-6)  # beside the ramp
+    assert at(5.6, 2.0) == pytest.approx(-0.8, abs=1e-4)  # the pit's bottom
+    assert at(6.0, 2.0) == pytest.approx(0.05, abs=1e-4)  # the stepping stone in it
+    assert at(7.0, 2.0) == pytest.approx(0.0, abs=1e-6)
+    h2 = w.heightfields[1]  # linear in x from 0 to 0.1 m across its 2 m
+    for x in (8.9, 9.5, 10.1):
+        assert at(x, 3.0) == pytest.approx(0.1 * (x - 8.5) / 2.0, abs=0.002)
+    assert h2.top_z_m == pytest.approx(0.1)
+    rubble = hm.heights_m[(hm.frame.cell_centers()[1][:, None] > 0.6) & (hm.frame.cell_centers()[1][:, None] < 1.4)
+                          & (np.abs(hm.frame.cell_centers()[0][None, :] - 9.5) < 0.9)]
+    assert rubble.max() > 0.02 and rubble.max() <= 0.08 + 1e-6 and rubble.std() > 0.005
