@@ -141,7 +141,8 @@ def reference_cost(planner: FootstepPlanner, hm: HeightMap, start: Stance, goal:
             else:
                 ok, z, cost = eval_foothold(heights, state, k * i, k * j, b, model.fp_off, model.fp_n,
                                             tcfg.support_tol_m, tcfg.min_support_fraction,
-                                            tcfg.max_unknown_fraction, tcfg.support_weight, tcfg.roughness_weight)
+                                            tcfg.max_unknown_fraction, tcfg.support_weight, tcfg.roughness_weight,
+                                            c, tcfg.max_slope_rad, tcfg.slope_weight, tcfg.bump_weight)
                 foot_cache[key] = (ok, float(np.float32(z)), float(np.float32(cost)))
         return foot_cache[key]
 

@@ -130,3 +130,77 @@ def test_ground_truth_over_ramp_pit_stone_and_heightfield(tmp_path: Path) -> Non
     rubble = hm.heights_m[(hm.frame.cell_centers()[1][:, None] > 0.6) & (hm.frame.cell_centers()[1][:, None] < 1.4)
                           & (np.abs(hm.frame.cell_centers()[0][None, :] - 9.5) < 0.9)]
     assert rubble.max() > 0.02 and rubble.max() <= 0.08 + 1e-6 and rubble.std() > 0.005
+
+
+RAMP = textwrap.dedent("""\
+    name: ramp
+    size: [8.0, 2.0]
+    ramps:
+      - {from: [1.5, 1.0], to: [4.0, 1.0], width: 2.0, rise: 0.4}
+      - {from: [4.0, 1.0], to: [6.5, 1.0], width: 2.0, rise: -0.4, base: 0.4}
+    start: {position: [0.7, 1.0]}
+    goal: {position: [7.3, 1.0]}
+    """)
+
+
+def test_footholds_on_a_ramp_follow_its_plane_and_the_ankles_follow_them(tmp_path: Path) -> None:
+    import math
+
+    from bipedsim.planning.world_plan import plan
+    from bipedsim.robot.biped import KinematicBiped
+    from bipedsim.robot.spec import load_robot
+
+    w = load_world(write(tmp_path, RAMP))
+    slope = w.ramps[0].slope_rad
+    wp = plan(w, heuristic="costtogo")
+    assert wp.reached_goal
+    report = wp.to_dict()
+    on_ramp = [f for f in wp.plan.footholds if 1.7 < f.x_m < 3.8]
+    assert on_ramp
+    for f in on_ramp:  # heading +x up the ramp: toe up (negative pitch) by the slope, no roll, z on the plane
+        assert f.pitch_rad == pytest.approx(-slope, abs=0.01) and abs(f.roll_rad) < 0.01
+        assert f.z_m == pytest.approx(0.4 * (f.x_m - 1.5) / 2.5, abs=0.003)
+    down = [f for f in wp.plan.footholds if 4.2 < f.x_m < 6.3]
+    assert down and all(f.pitch_rad == pytest.approx(slope, abs=0.01) for f in down)
+    rows = report["footholds"]
+    assert all(len(r) == 7 for r, f in zip(rows, wp.plan.footholds, strict=True) if f.tilted)
+    assert all(len(r) == 5 for r, f in zip(rows, wp.plan.footholds, strict=True) if not f.tilted)
+    terms = report["foothold_terms"]
+    i = wp.plan.footholds.index(on_ramp[0])
+    assert terms[i]["slope_rad"] == pytest.approx(slope, abs=0.01)
+    assert set(terms[i]) == {"support", "slope_rad", "roughness_m", "bump_m", "cost"}
+
+    robot = load_robot("biped")
+    with BuildingScene.create(w) as scene:
+        biped = KinematicBiped(scene.client, robot)
+        f = on_ramp[0]
+        other = wp.plan.footholds[i - 1]
+        left, right = (f, other) if f.side == "left" else (other, f)
+        biped.set_stance(left, right)
+        _, orn = biped.link_pose_in_world(f"{f.side}_sole")
+        import pybullet as p
+
+        sole_x = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 0]
+        assert math.atan2(sole_x[2], math.hypot(sole_x[0], sole_x[1])) == pytest.approx(slope, abs=0.02)
+
+
+def test_per_footstep_limits_default_to_the_robot_and_may_only_lower_it(tmp_path: Path) -> None:
+    from bipedsim.errors import RobotSpecError
+    from bipedsim.resources import resolve_robot
+    from bipedsim.robot.spec import load_robot
+
+    src = resolve_robot("biped")
+    text = src.read_text().replace("urdf: biped.urdf", f"urdf: {src.parent / 'biped.urdf'}")
+    long_step = "  - {dx: 0.40, dy: 0.20, dyaw: 0.0, cost: 0.47}"
+    assert long_step in text
+    p = tmp_path / "r.yaml"
+    p.write_text(text.replace(long_step, long_step[:-1] + ", max_step_up: 0.05, clearance: 0.06}"))
+    robot = load_robot(p)
+    limits = robot.step_limits()
+    i = next(k for k, f in enumerate(robot.footsteps) if f.dx_m == 0.40)
+    assert limits[i].tolist() == [0.05, 0.15, 0.06]
+    assert limits[0].tolist() == [robot.max_step_up_m, robot.max_step_down_m, robot.step_over_height_m]
+    p.write_text(text.replace(long_step, long_step[:-1] + ", clearance: 0.3}"))
+    with pytest.raises(RobotSpecError, match="exceeds the robot's step_over_height") as err:
+        load_robot(p)
+    assert err.value.key.endswith(".clearance") and err.value.line is not None

@@ -32,7 +32,8 @@ from bipedsim.planning.footsteps import Foothold
 #: Keys every report of ``bipedsim run`` holds, in the order they are checked.
 REQUIRED_KEYS = ("world", "start_footholds", "footholds", "routes", "graph", "options", "cycles", "seed")
 
-#: A foothold as the report stores it: ``[x, y, z, yaw, side]`` [m, rad].
+#: A foothold as the report stores it: ``[x, y, z, yaw, side]`` [m, rad], with ``pitch, roll`` [rad] appended
+#: for a sole tilted on a slope.
 FootholdRow = list[Any]
 
 
@@ -47,20 +48,23 @@ def timing_summary(values_s: list[float]) -> dict[str, float]:
 
 # -- footholds, midpoints, lengths ---------------------------------------------------------------------------
 def foothold_of(value: Foothold | Sequence[Any]) -> Foothold:
-    """A foothold record from a report row ``[x, y, z, yaw, side]`` (a record is returned as it is).
+    """A foothold record from a report row ``[x, y, z, yaw, side]`` or ``[x, y, z, yaw, side, pitch, roll]``
+    (a record is returned as it is).
 
     Raises:
-        ValueError: not five values, a value that is not a finite number, or a side other than left/right.
+        ValueError: not five or seven values, a value that is not a finite number, or a side other than
+            left/right.
     """
     if isinstance(value, Foothold):
         return value
-    if isinstance(value, str | bytes) or not isinstance(value, Sequence) or len(value) != 5:
-        raise ValueError(f"expected [x, y, z, yaw, side], got {value!r}")
-    *numbers, side = value
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence) or len(value) not in (5, 7):
+        raise ValueError(f"expected [x, y, z, yaw, side] or [x, y, z, yaw, side, pitch, roll], got {value!r}")
+    side = value[4]
     if side not in ("left", "right"):
         raise ValueError(f"side must be 'left' or 'right', got {side!r}")
-    x, y, z, yaw = (_finite(v) for v in numbers)
-    return Foothold(x, y, z, yaw, side)
+    x, y, z, yaw = (_finite(v) for v in value[:4])
+    pitch, roll = (_finite(v) for v in value[5:]) if len(value) == 7 else (0.0, 0.0)
+    return Foothold(x, y, z, yaw, side, pitch_rad=pitch, roll_rad=roll)
 
 
 def _finite(value: Any) -> float:

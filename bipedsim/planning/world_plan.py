@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight
+from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight, footing
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
@@ -33,6 +33,7 @@ class WorldPlan:
         goal_xy: the goal position [m].
         heightmap: the ground-truth map planned on.
         heuristic_s: time to build the heuristic [s].
+        robot: the robot planned for.
     """
 
     world: World
@@ -42,6 +43,7 @@ class WorldPlan:
     goal_xy: tuple[float, float]
     heightmap: HeightMap
     heuristic_s: float
+    robot: RobotSpec | None = None
 
     @property
     def reached_goal(self) -> bool:
@@ -65,7 +67,23 @@ class WorldPlan:
             "start": [self.start.left.as_list(), self.start.right.as_list()],
             "goal": [self.goal_xy[0], self.goal_xy[1]],
             "footholds": [f.as_list() for f in p.footholds],
+            "foothold_terms": self.foothold_terms(),
         }
+
+    def foothold_terms(self) -> list[dict[str, float] | None]:
+        """The location cost terms of each foothold (support, slope, roughness, largest bump and their weighted
+        cost, :class:`~bipedsim.planning.footsteps.terrain.Footing`) on the map planned on; None where a foothold
+        is not feasible there."""
+        from bipedsim.planning.full_knowledge import full_knowledge_config
+        from bipedsim.robot.spec import load_robot
+
+        robot = self.robot or load_robot("biped")
+        terrain = full_knowledge_config().terrain
+        out: list[dict[str, float] | None] = []
+        for f in self.plan.footholds:
+            terms = footing(self.heightmap, f.x_m, f.y_m, f.yaw_rad, robot, terrain)
+            out.append(None if terms is None else terms.as_dict())
+        return out
 
 
 def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: float = 30.0,
@@ -109,4 +127,4 @@ def plan(world: World, *, heuristic: PlanHeuristic = "euclidean", budget_s: floa
     fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
                                   budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s)
+    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, robot)

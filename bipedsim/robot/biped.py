@@ -152,7 +152,7 @@ class KinematicBiped:
         for side in SIDES:
             foot = feet[side]
             res = leg_inverse_kinematics(self.robot.legs, side, position_pelvis_in_world, r_pelvis,
-                                         foot.position_in_world, rot_z(foot.yaw_rad))
+                                         foot.position_in_world, foot.rotation_in_world())
             reachable &= res.reachable
             for name, q in zip(LEG_JOINTS, res.angles_rad, strict=True):
                 angles[f"{side}_{name}"] = float(q)
@@ -169,7 +169,8 @@ class KinematicBiped:
                          angles, dict(feet), float(phase), bool(reachable))
 
     def stance_pose(self, left: Any, right: Any) -> BipedPose:
-        """Standing pose on two footholds (``(x, y, z, yaw)`` or objects with ``x_m, y_m, z_m, yaw_rad``)."""
+        """Standing pose on two footholds (``(x, y, z, yaw)`` or objects with ``x_m, y_m, z_m, yaw_rad``; a
+        tilted foothold's ankle follows its ``pitch_rad``/``roll_rad``)."""
         feet = {"left": as_foot_pose(left), "right": as_foot_pose(right)}
         position, yaw = standing_pelvis(feet["left"], feet["right"], self.robot.legs, self.pelvis_config)
         return self.solve(position, yaw, feet)
@@ -242,7 +243,11 @@ class KinematicBiped:
                 swing_pose = to
             else:
                 x, y, z = traj.position_sole_in_world[i]
-                swing_pose = FootPose(float(x), float(y), float(z), float(wrap_angle(traj.yaw_rad[i])))
+                # a tilted sole levels off as it lifts and takes the landing's tilt as it comes down
+                w = float(phase[i])
+                swing_pose = FootPose(float(x), float(y), float(z), float(wrap_angle(traj.yaw_rad[i])),
+                                      pitch_rad=(1 - w) * start.pitch_rad + w * to.pitch_rad,
+                                      roll_rad=(1 - w) * start.roll_rad + w * to.roll_rad)
             feet = {stance_side: stance, swing_side: swing_pose}
             poses.append(self.solve(pelvis_xyz[i], float(pelvis_yaw[i]), feet, float(phase[i])))
         self.footholds = {stance_side: stance, swing_side: to}

@@ -16,11 +16,13 @@ from bipedsim.planning.footsteps.config import FootstepConfig, HeuristicName, Se
 from bipedsim.planning.footsteps.lattice import lattice_transitions
 from bipedsim.planning.footsteps.planner import FootstepPlanner
 from bipedsim.planning.footsteps.terrain import (
+    Footing,
     TerrainConfig,
     TerrainModel,
     build_terrain_model,
     foothold_cost,
     foothold_is_feasible,
+    footing,
     swing_is_clear,
 )
 from bipedsim.planning.footsteps.types import Foothold, FootstepPlan, GroundHeight, PlanStatus, Side, Stance
@@ -28,5 +30,5 @@ from bipedsim.planning.footsteps.types import Foothold, FootstepPlan, GroundHeig
 __all__ = [
     "Foothold", "FootstepConfig", "FootstepPlan", "FootstepPlanner", "GroundHeight", "HeuristicName", "PlanStatus",
     "SearchBudget", "Side", "Stance", "TerrainConfig", "TerrainModel", "build_terrain_model", "foothold_cost",
-    "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear",
+    "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear", "Footing", "footing",
 ]

@@ -62,6 +62,7 @@ from bipedsim.planning.footsteps.terrain import (
     TerrainModel,
     build_terrain_model,
     foothold_is_feasible,
+    lattice_tilt_rad,
     map_frame,
 )
 from bipedsim.planning.footsteps.types import SIDES, Foothold, FootstepPlan, PlanStatus, Stance
@@ -99,6 +100,7 @@ class FootstepPlanner:
 
     def __post_init__(self) -> None:
         self._trans_cost = transition_costs(self.robot)
+        self._step_limits = np.ascontiguousarray(self.robot.step_limits(), dtype=np.float64)
 
     @property
     def terrain(self) -> TerrainConfig:
@@ -224,15 +226,15 @@ class FootstepPlanner:
             max_step_up_m=self.robot.max_step_up_m, max_step_down_m=self.robot.max_step_down_m,
             step_over_height_m=self.robot.step_over_height_m, goal_x=gx, goal_y=gy, goal_tol=tolerance / c,
             h_scale=weight * self.cost_per_m * c, h_unreachable=cfg.unreachable_penalty, budget_s=budget_s,
-            grid_off_x=off_x, grid_off_y=off_y, grid_ratio=ratio, grid_inv_cell=inv_c)
+            grid_off_x=off_x, grid_off_y=off_y, grid_ratio=ratio, grid_inv_cell=inv_c, cell_size_m=c,
+            max_slope_rad=tcfg.max_slope_rad, slope_weight=tcfg.slope_weight, bump_weight=tcfg.bump_weight,
+            step_limits=self._step_limits)
 
         (status, expansions, _elapsed, cost, path_i, path_z, generated, n_seeds,
          exhausted) = fs.footstep_astar(model.arrays, params, trans, self._trans_cost, root_f, root_i, root_succ,
                                         seeds, hvals, grid is not None, self._index, int(cap),
                                         int(cfg.check_every))
-        footholds = tuple(
-            Foothold(*model.lattice_xy(int(r[0]), int(r[1])), float(z), tcfg.bin_yaw_rad(int(r[2])), SIDES[int(r[3])])
-            for r, z in zip(path_i, path_z, strict=True))
+        footholds = tuple(self._foothold(model, r, float(z)) for r, z in zip(path_i, path_z, strict=True))
         st = _STATUS[int(status)]
         if st is PlanStatus.PARTIAL and not footholds:
             st = PlanStatus.NO_PLAN
@@ -241,6 +243,13 @@ class FootstepPlanner:
                   elapsed * 1000)
         return FootstepPlan(st, footholds, float(cost), int(expansions), elapsed, start, int(generated),
                             int(n_seeds), bool(exhausted), start_estimate_m)
+
+    def _foothold(self, model: TerrainModel, row: np.ndarray, z_m: float) -> Foothold:
+        """The foothold of a path row ``[i, j, bin, side]``, tilted as its resting plane is."""
+        i, j, b = int(row[0]), int(row[1]), int(row[2])
+        yaw = self.terrain.bin_yaw_rad(b)
+        pitch, roll = lattice_tilt_rad(model, i, j, b, self.terrain)
+        return Foothold(*model.lattice_xy(i, j), z_m, yaw, SIDES[int(row[3])], pitch_rad=pitch, roll_rad=roll)
 
     def _root(self, model: TerrainModel, start: Stance) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The start stance for the compiled search: ``root_f`` (6,) float64, ``root_i`` (3,) int32 and the

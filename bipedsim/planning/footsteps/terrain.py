@@ -14,7 +14,12 @@ Location cost (paper section 3.4, "location cost"), from the map cells whose cen
       ``NOISE_SUPPORT_SIGMAS`` times the window's height standard deviation (a high quantile of the cells'
       fused variances, :meth:`HeightMap.height_std_m`), so noisy flat floor is still flat; exact maps and the
       ground truth have zero variance and keep ``support_tol_m``;
-    * cost = ``support_weight * (1 - support) + roughness_weight * (z - mean height under the sole)``.
+    * footing (:func:`~bipedsim.planning.kernels.foothold.foothold_terms`): the sole rests flat on its highest
+      cell, or tilted on the best-fit plane of the cells under it lifted to its highest cell above that plane,
+      whichever supports more of the sole (tilted only up to ``max_slope_rad``); a tilted foot's pitch and roll
+      follow that plane (:attr:`Foothold.pitch_rad`, :attr:`Foothold.roll_rad`);
+    * cost = ``support_weight * (1 - support) + roughness_weight * (mean gap between the resting plane and the
+      terrain) + slope_weight * slope [rad] + bump_weight * (largest bump above the best-fit plane) [m]``.
 
 Swing clearance: the swing foot's centre moves on the straight segment from its old to its new foothold; at
 samples one map cell apart, the highest terrain within ``swing_radius_m`` (a disc) must stay at most
@@ -44,7 +49,7 @@ from scipy import ndimage
 from bipedsim.errors import OptionsError
 from bipedsim.grid import GridFrame
 from bipedsim.planning.footsteps.types import Foothold
-from bipedsim.planning.kernels.foothold import eval_foothold, swing_clear
+from bipedsim.planning.kernels.foothold import eval_foothold, foothold_terms, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SIDE, UNKNOWN, HeightMap
@@ -79,7 +84,12 @@ class TerrainConfig:
         min_support_fraction: least supported fraction of the sole for a feasible foothold.
         max_unknown_fraction: largest fraction of unknown cells allowed under the sole (0: none).
         support_weight: cost per unsupported fraction of the sole.
-        roughness_weight: cost per metre of mean gap between the sole and the terrain.
+        roughness_weight: cost per metre of mean gap between the sole and the terrain (deviation from the
+            resting plane).
+        max_slope_rad: steepest plane a sole may rest on, tilted [rad] (the hard slope limit).
+        slope_weight: cost per radian of slope of the resting plane.
+        bump_weight: cost per metre of the largest bump under the sole (the cell highest above the best-fit
+            plane).
         height_change_weight: step cost per metre of height change between stance and new foot.
         swing_radius_m: half-width of the swept swing corridor [m]; None = half the foot width + one cell.
         unknown_swing_fraction: unknown cells count as this fraction of the step-over height in the swing
@@ -95,6 +105,9 @@ class TerrainConfig:
     max_unknown_fraction: float = 0.0
     support_weight: float = 0.3
     roughness_weight: float = 5.0
+    max_slope_rad: float = 0.2
+    slope_weight: float = 0.5
+    bump_weight: float = 2.0
     height_change_weight: float = 1.0
     swing_radius_m: float | None = None
     unknown_swing_fraction: float | None = 0.8
@@ -107,9 +120,12 @@ class TerrainConfig:
         for name in ("min_support_fraction", "max_unknown_fraction"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise OptionsError(f"footsteps.terrain.{name} must lie in [0, 1], got {getattr(self, name)}")
-        for name in ("support_tol_m", "support_weight", "roughness_weight", "height_change_weight"):
+        for name in ("support_tol_m", "support_weight", "roughness_weight", "height_change_weight", "slope_weight",
+                     "bump_weight"):
             if not getattr(self, name) >= 0.0:
                 raise OptionsError(f"footsteps.terrain.{name} must be >= 0, got {getattr(self, name)}")
+        if not 0.0 <= self.max_slope_rad < math.pi / 2:
+            raise OptionsError(f"footsteps.terrain.max_slope_rad must lie in [0, pi/2), got {self.max_slope_rad}")
         for name in ("swing_radius_m", "unknown_swing_fraction", "low_side_fraction"):
             value = getattr(self, name)
             if value is not None and not value >= 0.0:
@@ -340,14 +356,84 @@ def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: 
     Returns:
         (feasible, z_m, location cost) as the search computes them, with the whole map as the window.
     """
+    terms = footing(hm, x_m, y_m, yaw_rad, robot, config)
+    return (False, 0.0, 0.0) if terms is None else (True, terms.z_m, terms.cost)
+
+
+@dataclass(frozen=True)
+class Footing:
+    """How a sole rests on the terrain and its location cost terms (the search's own numbers).
+
+    Attributes:
+        z_m: height of the resting plane at the sole centre [m].
+        support: supported fraction of the sole.
+        slope_rad: slope of the resting plane (0 for a flat footing).
+        roughness_m: mean gap between the resting plane and the terrain [m].
+        bump_m: the largest bump under the sole: the cell highest above the best-fit plane [m].
+        pitch_rad, roll_rad: the sole's tilt about its own y (toe down positive) and x (left edge up positive)
+            axes that puts it on the resting plane.
+        cost: the location cost (weighted sum of the terms).
+    """
+
+    z_m: float
+    support: float
+    slope_rad: float
+    roughness_m: float
+    bump_m: float
+    pitch_rad: float
+    roll_rad: float
+    cost: float
+
+    def as_dict(self) -> dict[str, float]:
+        """The terms for reports, rounded."""
+        return {"support": round(self.support, 4), "slope_rad": round(self.slope_rad, 4),
+                "roughness_m": round(max(0.0, self.roughness_m), 5), "bump_m": round(max(0.0, self.bump_m), 5),
+                "cost": round(self.cost, 5)}
+
+
+def plane_tilt_rad(gx: float, gy: float, yaw_rad: float) -> tuple[float, float]:
+    """``(pitch, roll)`` [rad] of a sole at ``yaw_rad`` resting on a plane of gradient ``(dz/dx, dz/dy)``.
+
+    The sole frame is ``Rz(yaw) @ Ry(pitch) @ Rx(roll)``; its x axis then runs up the plane's slope along the
+    foot and its y axis along the plane across it.
+    """
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    gu, gv = c * gx + s * gy, -s * gx + c * gy
+    pitch = -math.atan(gu)
+    roll = math.atan(gv * math.cos(pitch))
+    return pitch, roll
+
+
+def lattice_tilt_rad(model: TerrainModel, i: int, j: int, b: int, config: TerrainConfig) -> tuple[float, float]:
+    """``(pitch, roll)`` [rad] of the sole at lattice point ``(i, j)``, yaw bin ``b`` of a window (0, 0: flat)."""
+    ok, _, _, _, _, _, gx, gy = foothold_terms(model.heights, model.state, model.k * i, model.k * j, b, model.fp_off,
+                                               model.fp_n, model.support_tol_m, config.min_support_fraction,
+                                               config.max_unknown_fraction, model.cell_size_m, config.max_slope_rad)
+    if not ok or (gx == 0.0 and gy == 0.0):
+        return 0.0, 0.0
+    return plane_tilt_rad(gx, gy, config.bin_yaw_rad(b))
+
+
+def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
+            config: TerrainConfig) -> Footing | None:
+    """The footing of a sole centred in the map cell holding ``(x_m, y_m)`` at the yaw bin nearest ``yaw_rad``
+    (None: infeasible), with the whole map as the window."""
     cx, cy = map_frame(hm).cell_of(x_m, y_m)
     fp_off, fp_n = footprint_offsets(robot, config, hm.cell_size_m)
-    ok, z, cost = eval_foothold(np.ascontiguousarray(hm.heights_m, dtype=np.float32),
-                                np.ascontiguousarray(hm.state, dtype=np.uint8), cx, cy,
-                                config.yaw_bin(yaw_rad), fp_off, fp_n, noise_support_tol_m(hm, config),
-                                config.min_support_fraction, config.max_unknown_fraction,
-                                config.support_weight, config.roughness_weight)
-    return bool(ok), float(z), float(cost)
+    b = config.yaw_bin(yaw_rad)
+    heights = np.ascontiguousarray(hm.heights_m, dtype=np.float32)
+    state = np.ascontiguousarray(hm.state, dtype=np.uint8)
+    tol = noise_support_tol_m(hm, config)
+    ok, z, cost = eval_foothold(heights, state, cx, cy, b, fp_off, fp_n, tol, config.min_support_fraction,
+                                config.max_unknown_fraction, config.support_weight, config.roughness_weight,
+                                hm.cell_size_m, config.max_slope_rad, config.slope_weight, config.bump_weight)
+    if not ok:
+        return None
+    _, _, frac, slope, rough, bump, gx, gy = foothold_terms(
+        heights, state, cx, cy, b, fp_off, fp_n, tol, config.min_support_fraction, config.max_unknown_fraction,
+        hm.cell_size_m, config.max_slope_rad)
+    pitch, roll = plane_tilt_rad(gx, gy, config.bin_yaw_rad(b))
+    return Footing(float(z), float(frac), float(slope), float(rough), float(bump), pitch, roll, float(cost))
 
 
 def foothold_is_feasible(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,

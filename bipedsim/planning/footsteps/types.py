@@ -28,8 +28,12 @@ class Foothold(FootPose):
     side: Side
 
     def as_list(self) -> list[float | str]:
-        """``[x, y, z, yaw, side]`` for reports."""
-        return [round(self.x_m, 4), round(self.y_m, 4), round(self.z_m, 4), round(self.yaw_rad, 4), self.side]
+        """``[x, y, z, yaw, side]`` for reports, with ``pitch, roll`` appended for a tilted sole."""
+        row: list[float | str] = [round(self.x_m, 4), round(self.y_m, 4), round(self.z_m, 4), round(self.yaw_rad, 4),
+                                  self.side]
+        if self.tilted:
+            row += [round(self.pitch_rad, 4), round(self.roll_rad, 4)]
+        return row
 
 
 @dataclass(frozen=True)

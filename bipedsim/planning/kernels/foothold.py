@@ -1,4 +1,5 @@
-"""Compiled (numba) foothold evaluation and swing check of the footstep planner.
+"""Compiled (numba) foothold evaluation (the footing and its location cost terms) and swing check of the
+footstep planner.
 
 The rules are those of :mod:`bipedsim.planning.footsteps.terrain` (location cost, support, swing clearance);
 these kernels apply them to plain window arrays: heights (float32), cell states (uint8: 0 UNKNOWN, 1 SURFACE,
@@ -19,10 +20,17 @@ FH_BAD = np.int8(2)
 
 
 @numba.njit(cache=True)
-def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: int,
-                  fp_off: np.ndarray, fp_n: np.ndarray, support_tol: float, min_support: float,
-                  max_unknown: float, w_support: float, w_rough: float) -> tuple[bool, float, float]:
-    """Evaluate the sole centred on cell ``(cx, cy)`` of the given arrays at yaw bin ``b``.
+def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: int, fp_off: np.ndarray,
+                   fp_n: np.ndarray, support_tol: float, min_support: float, max_unknown: float,
+                   cell_size: float, max_slope: float) -> tuple[bool, float, float, float, float, float, float, float]:
+    """The footing of the sole centred on cell ``(cx, cy)`` at yaw bin ``b`` and its location cost terms.
+
+    Two footings are tried: flat on the highest known cell (slope 0), and tilted on the best-fit
+    (least-squares) plane of the known cells, lifted to touch the cell highest above it. A cell supports the
+    sole within ``support_tol`` [m] of the resting plane. The sole takes the tilted footing when it supports
+    more cells than the flat one, at least ``min_support`` of the sole, and slopes at most ``max_slope``;
+    otherwise the flat footing, when that supports ``min_support``. On flat ground both are the same plane;
+    on a platform's edge the flat one wins, on a ramp the tilted one.
 
     Args:
         heights: (ny, nx) float32 heights [m].
@@ -30,49 +38,124 @@ def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: i
         cx, cy: the cell holding the sole's centre.
         b: yaw bin.
         fp_off: (yaw_bins, m, 2) int32 sole cell offsets ``(dix, diy)``; fp_n: (yaw_bins,) int32 counts.
-        support_tol: a cell supports the sole within this of the foothold height [m].
+        support_tol: support tolerance [m].
         min_support: least supported fraction of the sole.
         max_unknown: largest unknown fraction of the sole.
-        w_support, w_rough: cost weights (unsupported fraction, mean gap under the sole [m]).
+        cell_size: map cell size [m].
+        max_slope: steepest resting plane [rad].
 
     Returns:
-        (feasible, z_m, location cost).
+        (feasible, z_m of the resting plane at the sole centre, support fraction, slope [rad], roughness [m]
+        (mean gap between the resting plane and the terrain), largest bump [m] (highest cell above the
+        best-fit plane), resting plane gradient dz/dx, dz/dy in the world frame [m/m]).
     """
     ny, nx = heights.shape
     n = fp_n[b]
     zmax = -1.0e30
-    total = 0.0
     known = 0
     unknown = 0
+    s1 = 0.0
+    sx = 0.0
+    sy = 0.0
+    sxx = 0.0
+    sxy = 0.0
+    syy = 0.0
+    sz = 0.0
+    sxz = 0.0
+    syz = 0.0
     for m in range(n):
-        x = cx + fp_off[b, m, 0]
-        y = cy + fp_off[b, m, 1]
+        ox = fp_off[b, m, 0]
+        oy = fp_off[b, m, 1]
+        x = cx + ox
+        y = cy + oy
         if x < 0 or y < 0 or x >= nx or y >= ny:
-            return False, 0.0, 0.0
+            return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         s = state[y, x]
         if s == 1:
-            h = heights[y, x]
+            h = float(heights[y, x])
             known += 1
-            total += h
             if h > zmax:
                 zmax = h
+            s1 += 1.0
+            sx += ox
+            sy += oy
+            sxx += ox * ox
+            sxy += ox * oy
+            syy += oy * oy
+            sz += h
+            sxz += ox * h
+            syz += oy * h
         elif s == 2:
-            return False, 0.0, 0.0
+            return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         else:
             unknown += 1
     if known == 0 or unknown > max_unknown * n:
-        return False, 0.0, 0.0
-    sup = 0
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    # best-fit plane z = a + gx * ox + gy * oy (Cramer's rule on the normal equations)
+    a = sz / s1
+    gx = 0.0
+    gy = 0.0
+    det = s1 * (sxx * syy - sxy * sxy) - sx * (sx * syy - sxy * sy) + sy * (sx * sxy - sxx * sy)
+    if abs(det) > 1e-9:
+        a = (sz * (sxx * syy - sxy * sxy) - sx * (sxz * syy - sxy * syz) + sy * (sxz * sxy - sxx * syz)) / det
+        gx = (s1 * (sxz * syy - syz * sxy) - sz * (sx * syy - sxy * sy) + sy * (sx * syz - sxz * sy)) / det
+        gy = (s1 * (sxx * syz - sxy * sxz) - sx * (sx * syz - sxz * sy) + sz * (sx * sxy - sxx * sy)) / det
+    rmax = -1.0e30
+    sup_flat = 0
     for m in range(n):
         x = cx + fp_off[b, m, 0]
         y = cy + fp_off[b, m, 1]
-        if state[y, x] == 1 and heights[y, x] >= zmax - support_tol:
-            sup += 1
-    frac = sup / n
-    if frac < min_support:
+        if state[y, x] == 1:
+            h = float(heights[y, x])
+            if h >= zmax - support_tol:
+                sup_flat += 1
+            r = h - (a + gx * fp_off[b, m, 0] + gy * fp_off[b, m, 1])
+            if r > rmax:
+                rmax = r
+    bump = rmax if rmax > 0.0 else 0.0
+    sup = 0
+    gap = 0.0
+    for m in range(n):
+        x = cx + fp_off[b, m, 0]
+        y = cy + fp_off[b, m, 1]
+        if state[y, x] == 1:
+            d = a + gx * fp_off[b, m, 0] + gy * fp_off[b, m, 1] + rmax - float(heights[y, x])
+            gap += d
+            if d <= support_tol:
+                sup += 1
+    slope = math.atan(math.sqrt(gx * gx + gy * gy) / cell_size)
+    if sup > sup_flat and sup >= min_support * n and slope <= max_slope:
+        return True, a + rmax, sup / n, slope, gap / known, bump, gx / cell_size, gy / cell_size
+    if sup_flat >= min_support * n:
+        return True, zmax, sup_flat / n, 0.0, zmax - sz / known, bump, 0.0, 0.0
+    return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+
+
+@numba.njit(cache=True)
+def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: int,
+                  fp_off: np.ndarray, fp_n: np.ndarray, support_tol: float, min_support: float,
+                  max_unknown: float, w_support: float, w_rough: float, cell_size: float = 1.0,
+                  max_slope: float = math.pi / 2, w_slope: float = 0.0, w_bump: float = 0.0
+                  ) -> tuple[bool, float, float]:
+    """Evaluate the sole centred on cell ``(cx, cy)`` of the given arrays at yaw bin ``b``.
+
+    Args:
+        heights, state, cx, cy, b, fp_off, fp_n, support_tol, min_support, max_unknown: as for
+            :func:`foothold_terms`.
+        w_support, w_rough: cost weights (unsupported fraction, mean gap under the sole [m]).
+        cell_size: map cell size [m] (slopes are computed from it).
+        max_slope: steepest resting plane [rad].
+        w_slope, w_bump: cost weights (slope of the resting plane [rad], largest bump [m]).
+
+    Returns:
+        (feasible, z_m, location cost).
+    """
+    ok, z, frac, slope, rough, bump, _gx, _gy = foothold_terms(heights, state, cx, cy, b, fp_off, fp_n, support_tol,
+                                                                min_support, max_unknown, cell_size, max_slope)
+    if not ok:
         return False, 0.0, 0.0
-    cost = w_support * (1.0 - frac) + w_rough * (zmax - total / known)
-    return True, zmax, cost
+    cost = w_support * (1.0 - frac) + w_rough * rough + w_slope * slope + w_bump * bump
+    return True, z, cost
 
 
 @numba.njit(cache=True)

@@ -53,8 +53,8 @@ class SearchParams(NamedTuple):
         support_weight: cost per unsupported fraction of the sole.
         roughness_weight: cost per metre of mean gap under the sole.
         height_change_weight: cost per metre of height change from the stance foot.
-        max_step_up_m, max_step_down_m: height limits of a step [m].
-        step_over_height_m: highest terrain a swing may pass above the higher foothold [m].
+        max_step_up_m, max_step_down_m: height limits of a step [m] (the robot's; ``step_limits`` per transition).
+        step_over_height_m: highest terrain a swing may pass above the higher foothold [m] (the robot's).
         goal_x, goal_y: the goal for the feet's midpoint.
         goal_tol: goal radius.
         h_scale: heuristic cost per window cell of remaining distance (weight included).
@@ -63,6 +63,11 @@ class SearchParams(NamedTuple):
         grid_off_x, grid_off_y: the heuristic grid's origin in window cells.
         grid_ratio: heuristic grid cells per window cell.
         grid_inv_cell: 1 / window cell size [1/m] (heuristic metres -> window cells).
+        cell_size_m: window cell size [m].
+        max_slope_rad: steepest plane a sole may rest on [rad].
+        slope_weight: cost per radian of slope of the resting plane.
+        bump_weight: cost per metre of the largest bump under the sole.
+        step_limits: (T, 3) float64 ``[max_step_up_m, max_step_down_m, clearance_m]`` of each transition.
     """
 
     support_tol_m: float
@@ -84,6 +89,11 @@ class SearchParams(NamedTuple):
     grid_off_y: float
     grid_ratio: float
     grid_inv_cell: float
+    cell_size_m: float
+    max_slope_rad: float
+    slope_weight: float
+    bump_weight: float
+    step_limits: np.ndarray
 
 
 class WindowArrays(NamedTuple):
@@ -162,8 +172,8 @@ def heuristic(mx: float, my: float, p: SearchParams, hgrid: np.ndarray, use_grid
 
 @numba.njit(cache=True)
 def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stance_z: float, from_x: float,
-               from_y: float, from_z: float, check_swing: bool) -> tuple[bool, float, float]:
-    """Foothold evaluation: place a foot at lattice ``(li, lj, b)``.
+               from_y: float, from_z: float, check_swing: bool, t: int) -> tuple[bool, float, float]:
+    """Foothold evaluation: place a foot at lattice ``(li, lj, b)`` by transition ``t`` (its step limits).
 
     The stance foot stands at height ``stance_z``; the swing foot comes from ``(from_x, from_y, from_z)``
     (swing check only when ``check_swing``). The foothold grids are filled on first use.
@@ -178,7 +188,8 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
     st = w.fh_status[b, lj, li]
     if st == FH_UNSEEN:
         ok, z, c = eval_foothold(w.heights, w.state, w.k * li, w.k * lj, b, w.fp_off, w.fp_n, p.support_tol_m,
-                                 p.min_support, p.max_unknown, p.support_weight, p.roughness_weight)
+                                 p.min_support, p.max_unknown, p.support_weight, p.roughness_weight, p.cell_size_m,
+                                 p.max_slope_rad, p.slope_weight, p.bump_weight)
         if ok:
             w.fh_status[b, lj, li] = FH_OK
             w.fh_z[b, lj, li] = z
@@ -191,10 +202,10 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
         return False, 0.0, 0.0
     z = float(w.fh_z[b, lj, li])
     dz = z - stance_z
-    if dz > p.max_step_up_m + 1e-9 or -dz > p.max_step_down_m + 1e-9:
+    if dz > p.step_limits[t, 0] + 1e-9 or -dz > p.step_limits[t, 1] + 1e-9:
         return False, 0.0, 0.0
     if check_swing:
-        limit = max(from_z, z) + p.step_over_height_m
+        limit = max(from_z, z) + p.step_limits[t, 2]
         if not swing_clear(w.swing, from_x, from_y, w.k * li + 0.5, w.k * lj + 0.5, limit):
             return False, 0.0, 0.0
     return True, z, float(w.fh_cost[b, lj, li]) + p.height_change_weight * abs(dz)
@@ -250,7 +261,8 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
         if li < 0 or lj < 0 or lj >= index.shape[2] or li >= index.shape[3] or index[side, b, lj, li] >= 0:
             break
         par = ni[prev, I_PARENT]
-        ok, z, c = place_foot(w, p, li, lj, b, nf[prev, F_Z], nf[par, F_X], nf[par, F_Y], nf[par, F_Z], True)
+        ok, z, c = place_foot(w, p, li, lj, b, nf[prev, F_Z], nf[par, F_X], nf[par, F_Y], nf[par, F_Z], True,
+                              tmatch)
         if not ok:
             break
         node = count
@@ -312,7 +324,7 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
         if idx >= 0 and nc[idx]:
             has_successor = True
             continue
-        ok, zn, c = place_foot(w, p, li, lj, b, z, fx, fy, fz, False)
+        ok, zn, c = place_foot(w, p, li, lj, b, z, fx, fy, fz, False, t)
         if not ok:
             continue
         gn = g + trans_cost[t] + c
@@ -320,7 +332,7 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
             has_successor = True
             continue
         # the swing check last: it is the dearest test and depends on the parent, not on the cost
-        if not swing_clear(w.swing, fx, fy, k * li + 0.5, k * lj + 0.5, max(fz, zn) + p.step_over_height_m):
+        if not swing_clear(w.swing, fx, fy, k * li + 0.5, k * lj + 0.5, max(fz, zn) + p.step_limits[t, 2]):
             continue
         has_successor = True
         xn = k * li + 0.5
