@@ -3,9 +3,17 @@
 Terrain rules, at the height map's own resolution (fine cells):
     * ``relief = height - (lowest known height within +-floor_window_m)``: how far a cell stands above the
       floor around it. Unknown and SIDE cells give no floor evidence.
-    * ``raised``: relief > ``raised_tolerance_m``. A raised cell is *narrow* when it is not covered by any
-      raised square of side ``straddle_width_m`` plus one cell (a square opening); the default straddle width
-      is the longest forward step minus the foot length: the widest obstacle the swing foot can clear.
+    * ``gap``: a surface more than ``max_step_down`` below the floor datum (z = 0): a pit's bottom. Gap cells
+      give no floor evidence either (the floor beside a pit is floor, a stepping stone in it is a low obstacle).
+      Where the gap is no wider than the straddle width (not covered by a disc of that diameter inside the
+      gap: a distance transform), it is crossed like a low obstacle (straddle); a wider gap is impassable
+      where it is (a coarse cell with more than half its fine cells in it), without the body clearance (the
+      body can lean over a pit, the feet cannot land in it).
+    * ``raised``: relief > ``raised_tolerance_m``. A raised cell is *narrow* when its obstacle (its connected
+      component of raised cells) has an inscribed width (twice the largest distance-transform value of the
+      component) of at most ``straddle_width_m``; the default straddle width is the longest forward step minus
+      the foot length: the widest obstacle the swing foot can clear. A wide obstacle has no narrow cells,
+      rotated or not.
     * ``straddle`` (passable at a cost): narrow and relief <= ``step_over_height``.
     * ``blocked``: SIDE cells (only a vertical face was seen: a wall or tall box) whose height, a lower
       bound, stands more than ``step_over_height`` above the local floor or that have no floor near, narrow
@@ -13,6 +21,11 @@ Terrain rules, at the height map's own resolution (fine cells):
       A lower SIDE cell is ruled like a surface of that height: the head's fan hits any face in range up
       high, so a face seen only up to a few centimetres is a low obstacle's (the front of a bar to step
       over, a platform's edge). Everything else, including low wide obstacles (platforms, stairs), is floor.
+
+Uneven walkable ground (slopes, rubble) costs more per metre: where the heights within +-2 fine cells span at
+most ``raised_tolerance_m`` (no obstacle edge), a fine cell's factor is ``1 + slope_cost_per_rad * slope +
+roughness_cost_per_m * (standard deviation of those heights)``; a coarse cell's weight is at least the mean
+factor of its fine cells. Flat floor keeps factor 1.
 
 Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * impassable: a blocked fine cell centre within the clearance radius
@@ -35,7 +48,7 @@ from scipy import ndimage
 
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
-from bipedsim.planning.kernels.cell_rules import clearance_blocked, coarsen_flags, fine_rules
+from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 
@@ -51,8 +64,9 @@ class TerrainClasses(FramedRaster):
             ``shape`` read from it.
         impassable: (ny, nx) bool.
         unknown: (ny, nx) bool (passable at ``unknown_cost_factor``).
-        straddle: (ny, nx) bool (a low narrow obstacle to step over).
+        straddle: (ny, nx) bool (a low narrow obstacle to step over, or a gap narrow enough to step across).
         weight: (ny, nx) float64 cost per metre of each cell.
+        surface: (ny, nx) float64 cost factor of uneven ground (1 on flat floor); None: all 1.
     """
 
     frame: GridFrame
@@ -60,6 +74,7 @@ class TerrainClasses(FramedRaster):
     unknown: np.ndarray
     straddle: np.ndarray
     weight: np.ndarray
+    surface: np.ndarray | None = None
 
 
 class TerrainClassifier:
@@ -96,8 +111,8 @@ class TerrainClassifier:
     def classify(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
         """Coarse terrain classes of every cell of the coarse grid ``frame``."""
         ny, nx = frame.shape
-        imp, unk, strad = self.classify_box(heightmap, frame, (0, 0, nx, ny))
-        return self.terrain(frame, imp, unk, strad)
+        imp, unk, strad, surf = self.classify_box(heightmap, frame, (0, 0, nx, ny))
+        return self.terrain(frame, imp, unk, strad, surf)
 
     def update(self, heightmap: HeightMap, old: TerrainClasses,
                changed_box: CellBox) -> tuple[TerrainClasses, CellBox, bool]:
@@ -113,30 +128,33 @@ class TerrainClassifier:
         ix0, iy0, ix1, iy1 = window
         if ix0 >= ix1 or iy0 >= iy1:
             return old, (0, 0, 0, 0), False
-        imp, unk, strad = self.classify_box(heightmap, old.frame, window)
+        imp, unk, strad, surf = self.classify_box(heightmap, old.frame, window)
         sl = (slice(iy0, iy1), slice(ix0, ix1))
+        old_surf = old.surface if old.surface is not None else np.ones(old.impassable.shape)
         changed = not (np.array_equal(imp, old.impassable[sl]) and np.array_equal(unk, old.unknown[sl])
-                       and np.array_equal(strad, old.straddle[sl]))
+                       and np.array_equal(strad, old.straddle[sl]) and np.array_equal(surf, old_surf[sl]))
         if not changed:
             return old, window, False
         new_imp, new_unk, new_strad = old.impassable.copy(), old.unknown.copy(), old.straddle.copy()
-        new_imp[sl], new_unk[sl], new_strad[sl] = imp, unk, strad
-        return self.terrain(old.frame, new_imp, new_unk, new_strad), window, True
+        new_surf = old_surf.copy()
+        new_imp[sl], new_unk[sl], new_strad[sl], new_surf[sl] = imp, unk, strad, surf
+        return self.terrain(old.frame, new_imp, new_unk, new_strad, new_surf), window, True
 
-    def terrain(self, frame: GridFrame, imp: np.ndarray, unk: np.ndarray, strad: np.ndarray) -> TerrainClasses:
+    def terrain(self, frame: GridFrame, imp: np.ndarray, unk: np.ndarray, strad: np.ndarray,
+                surface: np.ndarray | None = None) -> TerrainClasses:
         """The classes with their per-cell weights (cost per metre)."""
         c = self.config
-        weight = np.ones(imp.shape, np.float64)
-        weight[unk] = c.unknown_cost_factor
+        weight = np.ones(imp.shape, np.float64) if surface is None else np.maximum(surface, 1.0)
+        weight[unk] = np.maximum(weight[unk], c.unknown_cost_factor)
         weight[strad] = np.maximum(weight[strad], c.straddle_cost_factor)
-        return TerrainClasses(frame, imp, unk, strad, weight)
+        return TerrainClasses(frame, imp, unk, strad, weight, surface)
 
     def classify_box(self, hm: HeightMap, frame: GridFrame,
-                     box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                     box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Classes of the coarse cells ``[iy0:iy1, ix0:ix1]`` of ``frame`` (box = (ix0, iy0, ix1, iy1)).
 
         Returns:
-            impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool.
+            impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
         """
         ix0, iy0, ix1, iy1 = box
         margin = self.margin_m
@@ -148,33 +166,112 @@ class TerrainClassifier:
         heights = hm.heights_m[fy0:fy1, fx0:fx1]
         state = hm.state[fy0:fy1, fx0:fx1]
         f = fine.cell_size_m
-        blocked, straddle = self.fine_rules(heights, state, f)
+        blocked, straddle, wide_gap = self.fine_rules(heights, state, f)
         cx0, cy0 = fine.origin_xy
         xs, ys = frame.cell_center_xy(np.arange(ix0, ix1), np.arange(iy0, iy1))
         impassable = clearance_blocked(blocked, cx0, cy0, f, xs, ys, float(self.clearance_m))
         coarse = frame.window(box)
-        frac, strad = coarsen_flags(state == UNKNOWN, straddle, cx0, cy0, f, coarse.origin_xy[0],
-                                    coarse.origin_xy[1], coarse.cell_size_m, coarse.ny, coarse.nx)
+        args = (cx0, cy0, f, coarse.origin_xy[0], coarse.origin_xy[1], coarse.cell_size_m, coarse.ny, coarse.nx)
+        frac, strad = coarsen_flags(state == UNKNOWN, straddle, *args)
+        if wide_gap.any():
+            gap_frac, _ = coarsen_flags(wide_gap, straddle, *args)
+            impassable |= gap_frac > 0.5
         unknown = (frac > 0.5) & ~impassable
         strad = strad & ~impassable
-        return impassable, unknown, strad
+        surface = self._coarse_surface(self.surface_factor(heights, state, f), cx0, cy0, f, xs, ys,
+                                       coarse.cell_size_m)
+        return impassable, unknown, strad, surface
 
-    def fine_rules(self, heights: np.ndarray, state: np.ndarray, f: float) -> tuple[np.ndarray, np.ndarray]:
-        """Blocked and straddle fine cells of a crop of ``f``-metre cells (rules in the module doc).
+    def surface_factor(self, heights: np.ndarray, state: np.ndarray, f: float) -> np.ndarray:
+        """(fy, fx) float64 cost factor of uneven walkable ground (module doc; 1 on flat floor)."""
+        cfg = self.config
+        out = np.ones(heights.shape, np.float64)
+        if cfg.slope_cost_per_rad == 0 and cfg.roughness_cost_per_m == 0:
+            return out
+        h = heights.astype(np.float64)
+        surface = state == SURFACE
+        span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
+        even = surface & (span <= cfg.raised_tolerance_m) & (span > 1e-6)
+        if not even.any():
+            return out
+        gy, gx = np.gradient(h, f)
+        slope = np.arctan(np.hypot(gx, gy))
+        mean = ndimage.uniform_filter(h, size=5, mode="nearest")
+        var = np.maximum(ndimage.uniform_filter(h * h, size=5, mode="nearest") - mean * mean, 0.0)
+        factor = 1.0 + cfg.slope_cost_per_rad * slope + cfg.roughness_cost_per_m * np.sqrt(var)
+        out[even] = factor[even]
+        return out
+
+    @staticmethod
+    def _coarse_surface(factor: np.ndarray, x0: float, y0: float, f: float, xs: np.ndarray, ys: np.ndarray,
+                        cell_m: float) -> np.ndarray:
+        """Mean of the fine factors around each coarse cell centre (a box of the coarse cell's size)."""
+        if np.all(factor == 1.0):
+            return np.ones((len(ys), len(xs)), np.float64)
+        size = max(1, int(round(cell_m / f)))
+        mean = ndimage.uniform_filter(factor, size=size, mode="nearest")
+        fx = np.clip(np.floor((xs - x0) / f).astype(np.int64), 0, factor.shape[1] - 1)
+        fy = np.clip(np.floor((ys - y0) / f).astype(np.int64), 0, factor.shape[0] - 1)
+        return np.asarray(mean[np.ix_(fy, fx)], np.float64)
+
+    def fine_rules(self, heights: np.ndarray, state: np.ndarray,
+                   f: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Blocked, straddle and wide-gap fine cells of a crop of ``f``-metre cells (rules in the module doc).
 
         Args:
             heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 cell states.
             f: fine cell edge [m].
 
         Returns:
-            blocked, straddle: (fy, fx) bool.
+            blocked, straddle, wide_gap: (fy, fx) bool.
         """
         cfg = self.config
-        floor_src = np.where(state == SURFACE, heights, np.float32(np.inf)).astype(np.float32)
+        gap = (state == SURFACE) & (heights < -self.robot.max_step_down_m)
+        floor_src = np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)).astype(np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
         floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
-        k = int(round(self.straddle_width_m / f)) + 1
-        blocked, straddle = fine_rules(np.ascontiguousarray(heights, np.float32), np.ascontiguousarray(state),
-                                       floor, float(cfg.raised_tolerance_m), k,
-                                       float(self.robot.step_over_height_m), float(self.robot.max_step_up_m))
-        return blocked, straddle
+        relief, raised, tall_side = raised_cells(np.ascontiguousarray(heights, np.float32),
+                                                 np.ascontiguousarray(state), floor, float(cfg.raised_tolerance_m),
+                                                 float(self.robot.step_over_height_m))
+        raised &= ~gap
+        narrow = narrow_obstacles(raised, self.straddle_width_m / f)
+        blocked, straddle = cell_rules(relief, raised, tall_side, narrow, float(self.robot.step_over_height_m),
+                                       float(self.robot.max_step_up_m))
+        wide_gap = np.zeros(gap.shape, bool)
+        if gap.any():
+            wide_gap = wide_region(gap, self.straddle_width_m / f)
+            straddle |= gap & ~wide_gap
+        return blocked, straddle, wide_gap
+
+
+def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
+    """Raised cells whose connected component has an inscribed width of at most ``width_cells``.
+
+    The inscribed width of a component, in cells, is ``2 * d - 1`` where ``d`` is its largest Euclidean
+    distance-transform value (centre to the nearest cell outside): the cells across its widest inscribed disc
+    (a one-cell line: 1, a three-cell bar: 3).
+
+    Args:
+        raised: (fy, fx) bool.
+        width_cells: the straddle width in cells.
+
+    Returns:
+        (fy, fx) bool.
+    """
+    if not raised.any():
+        return np.zeros(raised.shape, bool)
+    labels, n = ndimage.label(raised)
+    edt = ndimage.distance_transform_edt(raised)
+    widest = np.asarray(ndimage.maximum(edt, labels, index=np.arange(1, n + 1)), np.float64)
+    narrow_label = np.concatenate([[False], 2.0 * widest - 1.0 <= width_cells + 1e-9])
+    return np.asarray(narrow_label[labels], bool)
+
+
+def wide_region(mask: np.ndarray, width_cells: float) -> np.ndarray:
+    """Cells of ``mask`` covered by a disc of diameter ``width_cells`` lying inside it (a disc opening done
+    with two distance transforms): where the region is wider than the straddle width."""
+    radius = width_cells / 2.0
+    core = ndimage.distance_transform_edt(mask) > radius
+    if not core.any():
+        return np.zeros(mask.shape, bool)
+    return np.asarray(ndimage.distance_transform_edt(~core) <= radius, bool) & mask

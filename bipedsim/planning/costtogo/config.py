@@ -21,6 +21,8 @@ class CostToGoConfig:
             foot length.
         floor_window_m: half-size of the square window in which the local floor is the lowest height [m].
         raised_tolerance_m: relief below this is floor [m].
+        slope_cost_per_rad: extra cost factor per radian of slope of walkable ground (ramps are slower).
+        roughness_cost_per_m: extra cost factor per metre of height deviation of walkable ground (rubble).
         cache_goals: how many goals' cost grids are kept for reuse.
     """
 
@@ -32,6 +34,8 @@ class CostToGoConfig:
     straddle_width_m: float | None = None
     floor_window_m: float = 0.25
     raised_tolerance_m: float = 0.03
+    slope_cost_per_rad: float = 1.0
+    roughness_cost_per_m: float = 20.0
     cache_goals: int = 4
 
     def __post_init__(self) -> None:
@@ -39,7 +43,8 @@ class CostToGoConfig:
             raise OptionsError(f"costtogo cell_size_m must be within 0.05-0.1 m, got {self.cell_size_m:g}")
         if self.unknown_cost_factor < 1.0 or self.straddle_cost_factor < 1.0:
             raise OptionsError("costtogo cost factors must be >= 1 (the heuristic counts metres of walking)")
-        for name in ("step_over_penalty_m", "floor_window_m", "raised_tolerance_m"):
+        for name in ("step_over_penalty_m", "floor_window_m", "raised_tolerance_m", "slope_cost_per_rad",
+                     "roughness_cost_per_m"):
             if getattr(self, name) < 0:
                 raise OptionsError(f"costtogo {name} must be >= 0")
         for name in ("body_radius_m", "straddle_width_m"):

@@ -170,9 +170,73 @@ def square_opening(mask: np.ndarray, k: int) -> np.ndarray:
 
 
 @numba.njit(cache=True)
+def raised_cells(heights: np.ndarray, state: np.ndarray, floor: np.ndarray, raised_tolerance_m: float,
+                 step_over_height_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Relief above the local floor, raised cells and tall SIDE cells (rules in ``costtogo.classes``).
+
+    Args:
+        heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 UNKNOWN=0 / SURFACE=1 / SIDE=2.
+        floor: (fy, fx) float32 local floor height [m] (``inf`` where no surface is near).
+        raised_tolerance_m: relief below which a cell is floor [m].
+        step_over_height_m: the robot's step-over height [m].
+
+    Returns:
+        relief: (fy, fx) float32 [m]; raised, tall_side: (fy, fx) bool.
+    """
+    fy, fx = heights.shape
+    relief = np.zeros((fy, fx), np.float32)
+    raised = np.zeros((fy, fx), np.bool_)
+    tall_side = np.zeros((fy, fx), np.bool_)
+    for r in range(fy):
+        for i in range(fx):
+            if state[r, i] == 0:
+                continue
+            if not np.isfinite(floor[r, i]):
+                tall_side[r, i] = state[r, i] == 2
+                continue
+            rel = heights[r, i] - floor[r, i]
+            if state[r, i] == 2 and rel > step_over_height_m:
+                tall_side[r, i] = True
+                continue
+            relief[r, i] = rel
+            raised[r, i] = rel > raised_tolerance_m
+    return relief, raised, tall_side
+
+
+@numba.njit(cache=True)
+def cell_rules(relief: np.ndarray, raised: np.ndarray, tall_side: np.ndarray, narrow_raised: np.ndarray,
+               step_over_height_m: float, max_step_up_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Blocked and straddle fine cells from the relief and which raised cells are narrow.
+
+    Args:
+        relief, raised, tall_side: from :func:`raised_cells`.
+        narrow_raised: (fy, fx) bool raised cells of obstacles narrow enough to straddle.
+        step_over_height_m, max_step_up_m: the robot's limits [m].
+
+    Returns:
+        blocked, straddle: (fy, fx) bool.
+    """
+    fy, fx = relief.shape
+    blocked = np.zeros((fy, fx), np.bool_)
+    straddle = np.zeros((fy, fx), np.bool_)
+    for r in range(fy):
+        for i in range(fx):
+            if tall_side[r, i]:
+                blocked[r, i] = True
+                continue
+            narrow = raised[r, i] and narrow_raised[r, i]
+            if narrow and relief[r, i] <= step_over_height_m:
+                straddle[r, i] = True
+            elif narrow or relief[r, i] > max_step_up_m:
+                blocked[r, i] = True
+    return blocked, straddle
+
+
+@numba.njit(cache=True)
 def fine_rules(heights: np.ndarray, state: np.ndarray, floor: np.ndarray, raised_tolerance_m: float,
                k: int, step_over_height_m: float, max_step_up_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Blocked and straddle fine cells from heights and the local floor (rules in ``costtogo.classes``).
+    """Blocked and straddle fine cells with the square-opening narrowness test (raised cells not covered by a
+    raised ``k x k`` square are narrow); the classifier itself uses the inscribed width per obstacle.
 
     Args:
         heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 UNKNOWN=0 / SURFACE=1 / SIDE=2.
