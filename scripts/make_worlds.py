@@ -235,6 +235,52 @@ def terrain() -> dict[str, Any]:
     }
 
 
+def _stones(x0: float, x1: float, y: float, size: tuple[float, float], depth: float, pitch: float,
+            top: float = 0.05) -> list[dict[str, Any]]:
+    """Stepping stones in a pit: boxes standing on its bottom, tops ``top`` above the floor, every ``pitch``."""
+    n = int(math.floor((x1 - x0 - size[0]) / pitch + 1e-9)) + 1
+    start = (x0 + x1) / 2 - (n - 1) * pitch / 2
+    return [{"shape": "box", "center": [r(start + i * pitch), r(y)], "size": [size[0], size[1], r(depth + top)],
+             "base": -depth} for i in range(n)]
+
+
+def rough_terrain() -> dict[str, Any]:
+    sx, sy = 17.0, 3.0
+    cy = sy / 2
+    slope = 0.19  # just below the default footsteps.terrain.max_slope_rad (0.2)
+    rise = r(2.4 * math.tan(slope))
+    depth = 0.5
+    return {
+        "name": "rough_terrain",
+        "description": "A corridor over rough ground: a ramp up near the robot's slope limit and back down, a "
+                       "rubble field, and a trench crossed on stepping stones.",
+        "size": [sx, sy], "wall_height": 2.0, "wall_thickness": 0.2, "walls": outer(sx, sy),
+        "ramps": [{"id": "up", "from": [2.0, cy], "to": [4.4, cy], "width": sy, "rise": rise},
+                  {"id": "down", "from": [4.4, cy], "to": [6.8, cy], "width": sy, "rise": -rise, "base": rise}],
+        "heightfields": [{"id": "rubble", "center": [9.0, cy], "size": [2.4, sy],
+                          "rubble": {"seed": 3, "max_height": 0.07, "bump_size": 0.3}}],
+        "pits": [{"id": "trench", "center": [12.6, cy], "size": [1.2, sy], "depth": depth}],
+        "obstacles": _stones(12.0, 13.2, cy, (0.3, 0.5), depth, 0.4),
+        "graph": {"vertices": {"west": [1.0, cy], "east": [16.0, cy]}, "edges": [["west", "east"]]},
+        "start": {"position": [1.0, cy], "yaw": 0.0}, "goal": {"position": [15.8, cy]},
+    }
+
+
+def stepping_stones() -> dict[str, Any]:
+    sx, sy = 9.0, 3.0
+    cy = sy / 2
+    depth = 0.6
+    return {
+        "name": "stepping_stones",
+        "description": "A pit wider than any step across the hall, crossable only on a row of stepping stones.",
+        "size": [sx, sy], "wall_height": 2.0, "wall_thickness": 0.2, "walls": outer(sx, sy),
+        "pits": [{"id": "pit", "center": [4.5, cy], "size": [2.0, sy], "depth": depth}],
+        "obstacles": _stones(3.5, 5.5, cy, (0.3, 0.5), depth, 0.4),
+        "graph": {"vertices": {"west": [1.0, cy], "east": [8.0, cy]}, "edges": [["west", "east"]]},
+        "start": {"position": [1.0, cy], "yaw": 0.0}, "goal": {"position": [8.0, cy]},
+    }
+
+
 def sealed_room() -> dict[str, Any]:
     sx, sy = 16.0, 8.0
     return {
@@ -281,7 +327,7 @@ def moving_goal() -> dict[str, Any]:
 
 
 WORLDS = {f.__name__: f for f in (office, blocked_hallway, double_blocked, cluttered, trap, terrain, sealed_room)}
-WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal)})
+WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal, rough_terrain, stepping_stones)})
 
 
 class _Dumper(yaml.SafeDumper):

@@ -25,8 +25,8 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
     """
     from bipedsim.execution.executive import Executive
     from bipedsim.execution.options import RunOptions
-    from bipedsim.execution.report import CycleRecord
-    from bipedsim.planning.footsteps import Foothold, foothold_is_feasible, swing_is_clear
+    from bipedsim.execution.report import CycleRecord, foothold_of
+    from bipedsim.planning.footsteps import foothold_is_feasible, swing_is_clear
     from bipedsim.robot.biped import BipedPose
     from bipedsim.sensing.ground_truth import ground_truth_heightmap
     from bipedsim.world import load_world
@@ -43,8 +43,8 @@ def run_checked(name: str, overrides: dict[str, Any] | None = None) -> dict[str,
         if truth["events"] != len(ex.report.events):  # the scene changed (or this is the first step)
             truth["map"] = ground_truth_heightmap(ex.scene, ex.map.cell_size_m)
             truth["events"] = len(ex.report.events)
-        x, y, z, yaw, side = record.executed
-        new = Foothold(float(x), float(y), float(z), float(yaw), side)
+        new = foothold_of(record.executed)
+        side = new.side
         if not foothold_is_feasible(truth["map"], new, ex.robot, ex.footsteps.terrain):
             violations.append(f"step {record.step}: foothold {record.executed} infeasible on the true map")
         if not swing_is_clear(truth["map"], feet[side], new, ex.robot):
