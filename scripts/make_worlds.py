@@ -175,24 +175,46 @@ def cluttered() -> dict[str, Any]:
     edges += [[f"x{i}y{j}", f"x{i}y{j + 1}"] for i in range(3) for j in range(2)]
     rng = np.random.default_rng(9)
     obstacles: list[dict[str, Any]] = []
-    kinds = [("box", 0.04), ("box", 0.08), ("box", 0.12), ("box", 0.9), ("cylinder", 0.8), ("box", 0.06)]
+    hall = w - 0.2  # free width between the walls
+
+    def box(c: np.ndarray, along_x: bool, u: float, v: float, size: tuple[float, float, float], yaw: float = 0.0
+            ) -> None:
+        """A box at ``u`` along the hall and ``v`` across it from station ``c``; size (along, across, height)."""
+        x, y = (c[0] + u, c[1] + v) if along_x else (c[0] + v, c[1] + u)
+        sx_, sy_ = (size[0], size[1]) if along_x else (size[1], size[0])
+        obstacles.append({"shape": "box", "center": [r(x), r(y)], "size": [r(sx_), r(sy_), r(size[2])],
+                          "yaw": r(yaw)})
+
+    # Paper Fig. 9: every station strews the whole hall width with low obstacles, so that stepping onto and
+    # over them is the cheap way: a long thin bar across the hall, a row of low platforms, or low boxes beside
+    # a tall one (which must be walked around).
     for (a, b) in edges:
         pa, pb = np.array(vertices[a]), np.array(vertices[b])
+        along_x = abs(pb[0] - pa[0]) > 0
         for t in (0.3, 0.55, 0.8):
-            kind, h = kinds[int(rng.integers(len(kinds)))]
             c = pa + (pb - pa) * t
-            along_x = abs(pb[0] - pa[0]) > 0
-            off = float(rng.uniform(-0.9, 0.9))
-            c = c + (np.array([0.0, off]) if along_x else np.array([off, 0.0]))
-            if kind == "cylinder":
-                obstacles.append({"shape": "cylinder", "center": [r(c[0]), r(c[1])], "radius": 0.25, "height": h})
-            else:
-                sz = [r(rng.uniform(0.3, 0.7)), r(rng.uniform(0.3, 0.7)), h]
-                obstacles.append({"shape": "box", "center": [r(c[0]), r(c[1])], "size": sz,
-                                  "yaw": r(rng.uniform(0, math.pi))})
+            kind = int(rng.integers(3))
+            if kind == 0:  # a thin bar across the hall: step over it
+                box(c, along_x, 0.0, 0.0, (0.06, hall - 0.1, r(rng.uniform(0.05, 0.1))), r(rng.uniform(-0.1, 0.1)))
+            elif kind == 1:  # low platforms side by side, gaps narrower than the body: step onto them
+                n = 3
+                width = (hall - 0.1 - (n - 1) * 0.15) / n
+                for k in range(n):
+                    v = -hall / 2 + 0.05 + width / 2 + k * (width + 0.15)
+                    box(c, along_x, r(rng.uniform(-0.1, 0.1)), v, (r(rng.uniform(0.6, 0.9)), width,
+                                                                   r(rng.uniform(0.06, 0.12))),
+                        r(rng.uniform(-0.15, 0.15)))
+            else:  # a tall box at one side, low bars and a low box across the rest
+                side = 1.0 if rng.uniform() < 0.5 else -1.0
+                box(c, along_x, 0.0, side * (hall / 2 - 0.35), (0.6, 0.6, 0.9))
+                rest = hall - 0.7 - 0.55
+                box(c, along_x, -0.5, -side * (hall / 2 - 0.05 - rest / 2), (0.06, rest, 0.08))
+                box(c, along_x, 0.5, -side * (hall / 2 - 0.05 - rest / 2), (0.5, rest, 0.1),
+                    r(rng.uniform(-0.2, 0.2)))
     return {
         "name": "cluttered",
-        "description": "A grid of 3 m halls strewn with boxes and bins; many are low enough to step on or over.",
+        "description": "A grid of 3 m halls densely strewn with low obstacles across their width (paper Fig. 9): "
+                       "thin bars to step over, low platforms to step onto, and a few tall boxes to walk round.",
         "size": [sx, sy], "wall_height": 2.5, "wall_thickness": 0.2, "walls": walls, "obstacles": obstacles,
         "graph": {"vertices": vertices, "edges": edges},
         "start": {"position": [1.5, 1.5], "yaw": 0.0}, "goal": {"position": [28.5, 18.5]},
