@@ -5,7 +5,8 @@ Usage: ``python scripts/bench_footsteps.py [--worlds terrain office] [--budget 6
 Prints medians over ``--repeat`` runs (the machine is shared and noisy), the peak resident memory of the
 process, and a per-cycle-like replanning loop: a local window around the robot, a subgoal a few metres
 ahead, a small budget, the previous plan's remainder as seed, one executed step per cycle.
-Targets (issue 3): >= 200,000 expansions/s; a complete `terrain` plan in < 1 s.
+Targets (issue 3): >= 200,000 expansions/s; a complete `terrain` plan in < 1 s. Issue 16: >= 200,000
+expansions/s on `rough_terrain` (slope, roughness and bump terms included).
 """
 
 from __future__ import annotations
@@ -94,7 +95,7 @@ def cycle_loop(hm: HeightMap, world: Any, robot: Any, cycles: int, budget_s: flo
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--worlds", nargs="+", default=["terrain", "office"])
+    ap.add_argument("--worlds", nargs="+", default=["terrain", "office", "rough_terrain"])
     ap.add_argument("--budget", type=float, default=60.0, help="budget of a full-knowledge plan [s]")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--cycles", type=int, default=40)

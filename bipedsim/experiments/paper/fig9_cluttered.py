@@ -45,6 +45,24 @@ def _plan_use(fk: FullKnowledgePlan, world: Any, run: Report | None, robot: Any)
                                 robot.max_step_up_m, robot.step_over_height_m)
 
 
+def fig9_verdict(run: pm.ObstacleUse | None, plan: pm.ObstacleUse) -> str:
+    """The verdict of the Fig. 9 row from the counts: the paper's robot steps onto and over obstacles.
+
+    Args:
+        run: the executed (vertex) run's obstacle use; None when it failed or was unsafe (footholds in or swings
+            through tall obstacles).
+        plan: the full-knowledge plan's obstacle use.
+    """
+    if run is None:
+        return "worse: see section 4"
+    missing = [what for what, n in (("steps onto", run.steps_onto), ("steps over", run.stepped_over)) if n == 0]
+    if not missing:
+        if plan.steps_onto and plan.stepped_over:
+            return "same behaviour"
+        return "same behaviour (the full-knowledge plan does not both step onto and over obstacles)"
+    return f"differs: the executed run never {' or '.join(missing)} an obstacle"
+
+
 def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, FullKnowledgePlan]:
     """Section 4 of the write-up and ``fig9_cluttered.png``; returns the full-knowledge plan too."""
     world = runs.worlds[WORLD]
@@ -93,17 +111,12 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     u0 = pm.obstacle_use(world, r, robot.max_step_up_m, robot.step_over_height_m) if r else None
     safe = (r is not None and r["reached_goal"] and u0 is not None and u0.footholds_inside_tall == 0
             and u0.swings_through_tall == 0)
-    if not safe:
-        verdict = "worse: see section 4"
-    elif u0 is not None and u0.stepped_onto + u0.stepped_over == 0:
-        verdict = "differs: walks around every obstacle, steps onto or over none"
-        lines += ["**Differs from the paper:** the executed run (and here the carrot run too) walks around every "
-                  "obstacle, low ones included; it never steps onto or over one, although the halls leave room "
-                  "to go around and the full-knowledge plan does step onto one. The paper's run stepped onto "
-                  "obstacles.", ""]
-    else:
-        verdict = "same behaviour"
+    verdict = fig9_verdict(u0 if safe else None, fk_use)
+    if verdict.startswith("differs"):
+        lines += [f"**Differs from the paper:** {verdict.removeprefix('differs: ')}. The paper's robot steps onto "
+                  "and over the obstacles on its way.", ""]
     head = ["Fig. 9 cluttered", "steps around and onto obstacles",
-            f"{outcome(r)}; stepped onto {u0.stepped_onto}, over {u0.stepped_over}, around {u0.walked_around} of "
-            f"{u0.on_route} route obstacles" if u0 else "error", verdict]
+            f"{outcome(r)}; {u0.steps_onto} footholds on {u0.stepped_onto} obstacles, {u0.stepped_over} obstacles "
+            f"stepped over, {u0.walked_around} of {u0.on_route} route obstacles walked around" if u0 else "error",
+            verdict]
     return Section("4. Obstacles on the route (Fig. 9)", lines, head), fk
