@@ -25,7 +25,7 @@ from bipedsim.world.element_parse import (
     parse_wall,
 )
 from bipedsim.world.event_parse import parse_events
-from bipedsim.world.model import Obstacle, Pit, Wall, World, footprint_contains
+from bipedsim.world.model import AddObstacle, Obstacle, Pit, Wall, World, footprint_contains
 
 TOP_KEYS = (
     "name", "version", "description", "size", "wall_height", "wall_thickness", "walls", "obstacles",
@@ -104,6 +104,9 @@ def parse_world(r: SpecReader) -> World:
     start = parse_pose(r, r.require(d, "start"), "start", size)
     goal = parse_pose(r, r.require(d, "goal"), "goal", size)
     events = parse_events(r, d.get("events", []), obstacles, size)
+    for i, e in enumerate(events):
+        if isinstance(e, AddObstacle):
+            _check_base(r, e.obstacle, pits, join(join(join("events", i), "add"), "base"))
     return World(
         name=name, size_xy=(size[0], size[1]), wall_height_m=wall_h, wall_thickness_m=wall_t, walls=walls,
         obstacles=obstacles, stairs=stairs, graph=graph, start=start, goal=goal,
