@@ -204,3 +204,49 @@ def test_per_footstep_limits_default_to_the_robot_and_may_only_lower_it(tmp_path
     with pytest.raises(RobotSpecError, match="exceeds the robot's step_over_height") as err:
         load_robot(p)
     assert err.value.key.endswith(".clearance") and err.value.line is not None
+
+
+CLASSES = textwrap.dedent("""\
+    name: classes
+    size: [12.0, 3.0]
+    walls: [[[0, 0], [12, 0]], [[0, 3], [12, 3]]]
+    obstacles:
+      - {shape: box, center: [1.5, 1.5], size: [0.6, 0.6, 0.1], yaw: 0.5}
+      - {shape: box, center: [3.0, 1.5], size: [0.06, 2.95, 0.08]}
+      - {shape: box, center: [6.4, 1.5], size: [0.3, 0.5, 0.65], base: -0.6}
+      - {shape: box, center: [6.8, 1.5], size: [0.3, 0.5, 0.65], base: -0.6}
+    pits:
+      - {center: [6.6, 1.5], size: [1.2, 3.0], depth: 0.6}
+    ramps:
+      - {from: [9.0, 1.5], to: [11.0, 1.5], width: 2.8, rise: 0.3}
+    start: {position: [0.5, 1.5]}
+    goal: {position: [11.5, 1.5]}
+    """)
+
+
+def test_costtogo_classes_of_terrain(tmp_path: Path) -> None:
+    from bipedsim.grid import GridFrame
+    from bipedsim.planning.costtogo.classes import TerrainClassifier
+    from bipedsim.planning.costtogo.config import CostToGoConfig
+    from bipedsim.robot.spec import load_robot
+
+    w = load_world(write(tmp_path, CLASSES))
+    with BuildingScene.create(w) as scene:
+        hm = ground_truth_heightmap(scene)
+    frame = GridFrame.covering(w.size_xy, 0.1)
+    t = TerrainClassifier(load_robot(), CostToGoConfig()).classify(hm, frame)
+
+    def cells(x0: float, x1: float, y0: float = 0.4, y1: float = 2.6) -> tuple[slice, slice]:
+        return slice(int(y0 / 0.1), int(y1 / 0.1)), slice(int(x0 / 0.1), int(x1 / 0.1))
+
+    box = cells(1.0, 2.0)
+    assert not t.straddle[box].any() and not t.impassable[box].any()  # a rotated wide low box: floor
+    bar = cells(2.9, 3.1)
+    assert t.straddle[bar].any(axis=1).all()  # a thin bar touching the walls: step over it, all along
+    trench = cells(6.0, 7.2, 0.4, 1.1)  # beside the stones the pit is wider than a step: impassable
+    assert t.impassable[trench].all()
+    stones = cells(6.3, 6.9, 1.35, 1.65)  # on the stone row: stones are floor, the 0.1 m gap between is crossed
+    assert not t.impassable[stones].any() and t.straddle[stones].any()
+    ramp = cells(9.3, 10.4)  # (it ends in a 0.3 m drop at x = 11)
+    assert (t.weight[ramp] > 1.1).all() and not t.impassable[ramp].any()  # ramps are walkable and slower
+    assert (t.weight[cells(4.0, 5.0)] == 1.0).all()  # flat floor

@@ -10,10 +10,10 @@ Terrain rules, at the height map's own resolution (fine cells):
       where it is (a coarse cell with more than half its fine cells in it), without the body clearance (the
       body can lean over a pit, the feet cannot land in it).
     * ``raised``: relief > ``raised_tolerance_m``. A raised cell is *narrow* when its obstacle (its connected
-      component of raised cells) has an inscribed width (twice the largest distance-transform value of the
-      component) of at most ``straddle_width_m``; the default straddle width is the longest forward step minus
-      the foot length: the widest obstacle the swing foot can clear. A wide obstacle has no narrow cells,
-      rotated or not.
+      component of raised cells no higher than ``max_step_up``; higher ones are blocked either way) has an
+      inscribed width (from the largest distance-transform value of the component) of at most
+      ``straddle_width_m``; the default straddle width is the longest forward step minus the foot length: the
+      widest obstacle the swing foot can clear. A wide obstacle has no narrow cells, rotated or not.
     * ``straddle`` (passable at a cost): narrow and relief <= ``step_over_height``.
     * ``blocked``: SIDE cells (only a vertical face was seen: a wall or tall box) whose height, a lower
       bound, stands more than ``step_over_height`` above the local floor or that have no floor near, narrow
@@ -234,7 +234,9 @@ class TerrainClassifier:
                                                  np.ascontiguousarray(state), floor, float(cfg.raised_tolerance_m),
                                                  float(self.robot.step_over_height_m))
         raised &= ~gap
-        narrow = narrow_obstacles(raised, self.straddle_width_m / f)
+        # obstacles too high to step onto are blocked either way: they do not join the low ones they touch
+        # (a bar across a corridor stays a bar, not part of the walls)
+        narrow = narrow_obstacles(raised & (relief <= self.robot.max_step_up_m), self.straddle_width_m / f)
         blocked, straddle = cell_rules(relief, raised, tall_side, narrow, float(self.robot.step_over_height_m),
                                        float(self.robot.max_step_up_m))
         wide_gap = np.zeros(gap.shape, bool)

@@ -17,6 +17,8 @@ import numpy as np
 FH_UNSEEN = np.int8(0)
 FH_OK = np.int8(1)
 FH_BAD = np.int8(2)
+#: Residuals above the best-fit plane below this are rounding, not bumps [m].
+BUMP_EPS_M = 1e-6
 
 
 @numba.njit(cache=True)
@@ -112,7 +114,8 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
             r = h - (a + gx * fp_off[b, m, 0] + gy * fp_off[b, m, 1])
             if r > rmax:
                 rmax = r
-    bump = rmax if rmax > 0.0 else 0.0
+    # below a micrometre the residual is rounding of the fit (flat ground costs exactly nothing)
+    bump = rmax if rmax > BUMP_EPS_M else 0.0
     sup = 0
     gap = 0.0
     for m in range(n):
