@@ -62,6 +62,7 @@ nav:
       - Robots, any URDF humanoid: manual/robots.md
       - Exit codes, signals and limits: manual/robustness.md
       - World format: manual/world_format.md
+      - "Terrain: ramps, pits, rubble": manual/terrain.md
       - Real floor plans and scenarios: manual/floor_plans.md
       - Dynamic worlds: manual/dynamic_worlds.md
       - Video and live window: manual/video.md

@@ -175,24 +175,46 @@ def cluttered() -> dict[str, Any]:
     edges += [[f"x{i}y{j}", f"x{i}y{j + 1}"] for i in range(3) for j in range(2)]
     rng = np.random.default_rng(9)
     obstacles: list[dict[str, Any]] = []
-    kinds = [("box", 0.04), ("box", 0.08), ("box", 0.12), ("box", 0.9), ("cylinder", 0.8), ("box", 0.06)]
+    hall = w - 0.2  # free width between the walls
+
+    def box(c: np.ndarray, along_x: bool, u: float, v: float, size: tuple[float, float, float], yaw: float = 0.0
+            ) -> None:
+        """A box at ``u`` along the hall and ``v`` across it from station ``c``; size (along, across, height)."""
+        x, y = (c[0] + u, c[1] + v) if along_x else (c[0] + v, c[1] + u)
+        sx_, sy_ = (size[0], size[1]) if along_x else (size[1], size[0])
+        obstacles.append({"shape": "box", "center": [r(x), r(y)], "size": [r(sx_), r(sy_), r(size[2])],
+                          "yaw": r(yaw)})
+
+    # Paper Fig. 9: every station strews the whole hall width with low obstacles, so that stepping onto and
+    # over them is the cheap way: a long thin bar across the hall, a row of low platforms, or low boxes beside
+    # a tall one (which must be walked around).
     for (a, b) in edges:
         pa, pb = np.array(vertices[a]), np.array(vertices[b])
+        along_x = abs(pb[0] - pa[0]) > 0
         for t in (0.3, 0.55, 0.8):
-            kind, h = kinds[int(rng.integers(len(kinds)))]
             c = pa + (pb - pa) * t
-            along_x = abs(pb[0] - pa[0]) > 0
-            off = float(rng.uniform(-0.9, 0.9))
-            c = c + (np.array([0.0, off]) if along_x else np.array([off, 0.0]))
-            if kind == "cylinder":
-                obstacles.append({"shape": "cylinder", "center": [r(c[0]), r(c[1])], "radius": 0.25, "height": h})
-            else:
-                sz = [r(rng.uniform(0.3, 0.7)), r(rng.uniform(0.3, 0.7)), h]
-                obstacles.append({"shape": "box", "center": [r(c[0]), r(c[1])], "size": sz,
-                                  "yaw": r(rng.uniform(0, math.pi))})
+            kind = int(rng.integers(3))
+            if kind == 0:  # a thin bar across the hall: step over it
+                box(c, along_x, 0.0, 0.0, (0.06, hall - 0.1, r(rng.uniform(0.05, 0.1))), r(rng.uniform(-0.1, 0.1)))
+            elif kind == 1:  # low platforms side by side, gaps narrower than the body: step onto them
+                n = 3
+                width = (hall - 0.1 - (n - 1) * 0.15) / n
+                for k in range(n):
+                    v = -hall / 2 + 0.05 + width / 2 + k * (width + 0.15)
+                    box(c, along_x, r(rng.uniform(-0.1, 0.1)), v, (r(rng.uniform(0.6, 0.9)), width,
+                                                                   r(rng.uniform(0.06, 0.12))),
+                        r(rng.uniform(-0.15, 0.15)))
+            else:  # a tall box at one side, low bars and a low box across the rest
+                side = 1.0 if rng.uniform() < 0.5 else -1.0
+                box(c, along_x, 0.0, side * (hall / 2 - 0.35), (0.6, 0.6, 0.9))
+                rest = hall - 0.7 - 0.55
+                box(c, along_x, -0.5, -side * (hall / 2 - 0.05 - rest / 2), (0.06, rest, 0.08))
+                box(c, along_x, 0.5, -side * (hall / 2 - 0.05 - rest / 2), (0.5, rest, 0.1),
+                    r(rng.uniform(-0.2, 0.2)))
     return {
         "name": "cluttered",
-        "description": "A grid of 3 m halls strewn with boxes and bins; many are low enough to step on or over.",
+        "description": "A grid of 3 m halls densely strewn with low obstacles across their width (paper Fig. 9): "
+                       "thin bars to step over, low platforms to step onto, and a few tall boxes to walk round.",
         "size": [sx, sy], "wall_height": 2.5, "wall_thickness": 0.2, "walls": walls, "obstacles": obstacles,
         "graph": {"vertices": vertices, "edges": edges},
         "start": {"position": [1.5, 1.5], "yaw": 0.0}, "goal": {"position": [28.5, 18.5]},
@@ -232,6 +254,52 @@ def terrain() -> dict[str, Any]:
                     "landing": 1.2, "down": True}],
         "graph": {"vertices": {"west": [1.0, 2.0], "east": [16.0, 2.0]}, "edges": [["west", "east"]]},
         "start": {"position": [1.0, 2.0], "yaw": 0.0}, "goal": {"position": [15.8, 2.0]},
+    }
+
+
+def _stones(x0: float, x1: float, y: float, size: tuple[float, float], depth: float, pitch: float,
+            top: float = 0.05) -> list[dict[str, Any]]:
+    """Stepping stones in a pit: boxes standing on its bottom, tops ``top`` above the floor, every ``pitch``."""
+    n = int(math.floor((x1 - x0 - size[0]) / pitch + 1e-9)) + 1
+    start = (x0 + x1) / 2 - (n - 1) * pitch / 2
+    return [{"shape": "box", "center": [r(start + i * pitch), r(y)], "size": [size[0], size[1], r(depth + top)],
+             "base": -depth} for i in range(n)]
+
+
+def rough_terrain() -> dict[str, Any]:
+    sx, sy = 17.0, 3.0
+    cy = sy / 2
+    slope = 0.19  # just below the default footsteps.terrain.max_slope_rad (0.2)
+    rise = r(2.4 * math.tan(slope))
+    depth = 0.5
+    return {
+        "name": "rough_terrain",
+        "description": "A corridor over rough ground: a ramp up near the robot's slope limit and back down, a "
+                       "rubble field, and a trench crossed on stepping stones.",
+        "size": [sx, sy], "wall_height": 2.0, "wall_thickness": 0.2, "walls": outer(sx, sy),
+        "ramps": [{"id": "up", "from": [2.0, cy], "to": [4.4, cy], "width": sy, "rise": rise},
+                  {"id": "down", "from": [4.4, cy], "to": [6.8, cy], "width": sy, "rise": -rise, "base": rise}],
+        "heightfields": [{"id": "rubble", "center": [9.0, cy], "size": [2.4, sy],
+                          "rubble": {"seed": 3, "max_height": 0.07, "bump_size": 0.3}}],
+        "pits": [{"id": "trench", "center": [12.6, cy], "size": [1.2, sy], "depth": depth}],
+        "obstacles": _stones(12.0, 13.2, cy, (0.3, 0.5), depth, 0.4),
+        "graph": {"vertices": {"west": [1.0, cy], "east": [16.0, cy]}, "edges": [["west", "east"]]},
+        "start": {"position": [1.0, cy], "yaw": 0.0}, "goal": {"position": [15.8, cy]},
+    }
+
+
+def stepping_stones() -> dict[str, Any]:
+    sx, sy = 9.0, 3.0
+    cy = sy / 2
+    depth = 0.6
+    return {
+        "name": "stepping_stones",
+        "description": "A pit wider than any step across the hall, crossable only on a row of stepping stones.",
+        "size": [sx, sy], "wall_height": 2.0, "wall_thickness": 0.2, "walls": outer(sx, sy),
+        "pits": [{"id": "pit", "center": [4.5, cy], "size": [2.0, sy], "depth": depth}],
+        "obstacles": _stones(3.5, 5.5, cy, (0.3, 0.5), depth, 0.4),
+        "graph": {"vertices": {"west": [1.0, cy], "east": [8.0, cy]}, "edges": [["west", "east"]]},
+        "start": {"position": [1.0, cy], "yaw": 0.0}, "goal": {"position": [8.0, cy]},
     }
 
 
@@ -281,7 +349,7 @@ def moving_goal() -> dict[str, Any]:
 
 
 WORLDS = {f.__name__: f for f in (office, blocked_hallway, double_blocked, cluttered, trap, terrain, sealed_room)}
-WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal)})
+WORLDS.update({f.__name__: f for f in (temporary_blockage, moving_goal, rough_terrain, stepping_stones)})
 
 
 class _Dumper(yaml.SafeDumper):

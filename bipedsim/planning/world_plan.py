@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
-from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight
+from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight, footing
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
@@ -36,6 +36,7 @@ class WorldPlan:
         heuristic_s: time to build the heuristic [s].
         map_s: time to build the ground-truth height map [s] (0 when it was given).
         load_s: time to load the world, as the caller measured it [s] (0: not measured).
+        robot: the robot planned for.
     """
 
     world: World
@@ -47,6 +48,7 @@ class WorldPlan:
     heuristic_s: float
     map_s: float = 0.0
     load_s: float = 0.0
+    robot: RobotSpec | None = None
 
     @property
     def reached_goal(self) -> bool:
@@ -74,7 +76,23 @@ class WorldPlan:
             "start": [self.start.left.as_list(), self.start.right.as_list()],
             "goal": [self.goal_xy[0], self.goal_xy[1]],
             "footholds": [f.as_list() for f in p.footholds],
+            "foothold_terms": self.foothold_terms(),
         }
+
+    def foothold_terms(self) -> list[dict[str, float] | None]:
+        """The location cost terms of each foothold (support, slope, roughness, largest bump and their weighted
+        cost, :class:`~bipedsim.planning.footsteps.terrain.Footing`) on the map planned on; None where a foothold
+        is not feasible there."""
+        from bipedsim.planning.full_knowledge import full_knowledge_config
+        from bipedsim.robot.spec import load_robot
+
+        robot = self.robot or load_robot("biped")
+        terrain = full_knowledge_config().terrain
+        out: list[dict[str, float] | None] = []
+        for f in self.plan.footholds:
+            terms = footing(self.heightmap, f.x_m, f.y_m, f.yaw_rad, robot, terrain)
+            out.append(None if terms is None else terms.as_dict())
+        return out
 
 
 def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float = 30.0,
@@ -125,4 +143,4 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
                                   budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
                                   anytime_weight=anytime_weight)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s)
+    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s, robot)

@@ -14,16 +14,22 @@ class Footstep:
         dy_m: to the left of the stance foot [m] (positive; the right-foot swing mirrors it).
         dyaw_rad: yaw of the new foot relative to the stance foot [rad].
         cost: the transition's own cost (in metres of walking, comparable with the cost-to-go).
+        max_step_up_m, max_step_down_m: this step's height limits [m]; None: the robot's.
+        clearance_m: this step's swing clearance (its step-over height) [m]; None: the robot's.
     """
 
     dx_m: float
     dy_m: float
     dyaw_rad: float
     cost: float
+    max_step_up_m: float | None = None
+    max_step_down_m: float | None = None
+    clearance_m: float | None = None
 
     def mirrored(self) -> Footstep:
         """The same transition for a right-foot swing relative to a left stance foot."""
-        return Footstep(self.dx_m, -self.dy_m, -self.dyaw_rad, self.cost)
+        return Footstep(self.dx_m, -self.dy_m, -self.dyaw_rad, self.cost, self.max_step_up_m,
+                        self.max_step_down_m, self.clearance_m)
 
 
 @dataclass(frozen=True)

@@ -63,6 +63,24 @@ def _plan_use(fk: FullKnowledgePlan, world: Any, run: Report | None, robot: Any)
                                 robot.max_step_up_m, robot.step_over_height_m)
 
 
+def fig9_verdict(run: pm.ObstacleUse | None, plan: pm.ObstacleUse) -> str:
+    """The verdict of the Fig. 9 row from the counts: the paper's robot steps onto and over obstacles.
+
+    Args:
+        run: the executed (vertex) run's obstacle use; None when it failed or was unsafe (footholds in or swings
+            through tall obstacles).
+        plan: the full-knowledge plan's obstacle use.
+    """
+    if run is None:
+        return "worse: see section 4"
+    missing = [what for what, n in (("steps onto", run.steps_onto), ("steps over", run.stepped_over)) if n == 0]
+    if not missing:
+        if plan.steps_onto and plan.stepped_over:
+            return "same behaviour"
+        return "same behaviour (the full-knowledge plan does not both step onto and over obstacles)"
+    return f"differs: the executed run never {' or '.join(missing)} an obstacle"
+
+
 def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> tuple[Section, FullKnowledgePlan]:
     """Section 4 of the write-up and ``fig9_cluttered.png``; returns the yardstick (the optimal plan) too."""
     world = runs.worlds[WORLD]
@@ -127,10 +145,14 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     n_onto = sum(1 for u in done if u.stepped_onto + u.stepped_over > 0)
     if n_reached < n_runs or n_safe < len(done):
         verdict = f"worse: {n_runs - n_reached} of {n_runs} runs failed, {len(done) - n_safe} unsafe"
-    elif n_onto * 2 > n_runs:
-        verdict = f"same behaviour: {n_onto} of {n_runs} runs step onto or over an obstacle"
     else:
-        verdict = f"differs: {n_runs - n_onto} of {n_runs} runs step onto or over no obstacle"
+        per_run = [fig9_verdict(u, fk_use) for u in done]  # from the counts onto and over, run by run
+        n_same = sum(v.startswith("same behaviour") for v in per_run)
+        if n_same * 2 > n_runs:
+            verdict = f"same behaviour: {n_same} of {n_runs} runs step onto and over obstacles"
+        else:
+            reasons = sorted({v.removeprefix("differs: ") for v in per_run if not v.startswith("same behaviour")})
+            verdict = f"differs: {n_runs - n_same} of {n_runs} runs ({'; '.join(reasons)})"
     lines += [f"Vertex runs: {n_reached} of {n_runs} reached the goal, {n_onto} stepped onto or over at least one "
               f"obstacle, {n_safe} never put a foot in or swung through a tall obstacle; the optimal plan steps onto "
               f"{fk_use.stepped_onto} and over {fk_use.stepped_over}.", ""]

@@ -16,12 +16,14 @@ from bipedsim.planning.footsteps.config import FootstepConfig, HeuristicName, Se
 from bipedsim.planning.footsteps.lattice import lattice_transitions
 from bipedsim.planning.footsteps.planner import FootstepPlanner
 from bipedsim.planning.footsteps.terrain import (
+    Footing,
     TerrainConfig,
     TerrainModel,
     body_is_clear,
     build_terrain_model,
     foothold_cost,
     foothold_is_feasible,
+    footing,
     swing_is_clear,
 )
 from bipedsim.planning.footsteps.types import Foothold, FootstepPlan, GroundHeight, PlanStatus, Side, Stance
@@ -29,5 +31,6 @@ from bipedsim.planning.footsteps.types import Foothold, FootstepPlan, GroundHeig
 __all__ = [
     "Foothold", "FootstepConfig", "FootstepPlan", "FootstepPlanner", "GroundHeight", "HeuristicName", "PlanStatus",
     "SearchBudget", "Side", "Stance", "TerrainConfig", "TerrainModel", "body_is_clear", "build_terrain_model",
-    "foothold_cost", "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear",
+    "foothold_cost", "foothold_is_feasible", "check_search_weight", "lattice_transitions", "swing_is_clear", "Footing",
+    "footing",
 ]
