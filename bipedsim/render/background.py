@@ -200,15 +200,19 @@ class BackgroundVideo:
                 msg = self._outbox.get_nowait()
             except queue.Empty:
                 break
-            if msg[0] == "progress":
-                self.frames_written = msg[1]
-            elif msg[0] == "failed":
-                self._failed(msg[1])
-            elif msg[0] == "done":
-                self._done(msg)
+            self._handle(msg)
         if self.error is None and not self._proc.is_alive():
             self._failed(f"the render process died ({_how_it_ended(self._proc.exitcode)}) after "
                          f"{self.frames_written} of {self.frames_sent} frames")
+
+    def _handle(self, msg: tuple[Any, ...]) -> None:
+        """One message of the render process: its frame count, a failure, or its totals once closed."""
+        if msg[0] == "progress":
+            self.frames_written = msg[1]
+        elif msg[0] == "failed":
+            self._failed(msg[1])
+        elif msg[0] == "done":
+            self._done(msg)
 
     def _failed(self, reason: str) -> None:
         if self.error is None:
@@ -267,12 +271,7 @@ class BackgroundVideo:
                     if not proc.is_alive():
                         break
                     continue
-                if msg[0] == "progress":
-                    self.frames_written = msg[1]
-                elif msg[0] == "failed":
-                    self._failed(msg[1])
-                elif msg[0] == "done":
-                    self._done(msg)
+                self._handle(msg)
         except KeyboardInterrupt:  # a second Ctrl-C: stop now; the process closes the mp4 where it is
             log.warning("video %s: stopped before the render process finished", self.path)
             proc.terminate()

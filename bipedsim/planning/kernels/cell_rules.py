@@ -248,34 +248,6 @@ def fine_rules(heights: np.ndarray, state: np.ndarray, floor: np.ndarray, raised
     Returns:
         blocked, straddle: (fy, fx) bool.
     """
-    fy, fx = heights.shape
-    relief = np.zeros((fy, fx), np.float32)
-    raised = np.zeros((fy, fx), np.bool_)
-    tall_side = np.zeros((fy, fx), np.bool_)
-    for r in range(fy):
-        for i in range(fx):
-            if state[r, i] == 0:
-                continue
-            if not np.isfinite(floor[r, i]):
-                tall_side[r, i] = state[r, i] == 2
-                continue
-            rel = heights[r, i] - floor[r, i]
-            if state[r, i] == 2 and rel > step_over_height_m:
-                tall_side[r, i] = True
-                continue
-            relief[r, i] = rel
-            raised[r, i] = rel > raised_tolerance_m
-    wide = square_opening(raised, k)
-    blocked = np.zeros((fy, fx), np.bool_)
-    straddle = np.zeros((fy, fx), np.bool_)
-    for r in range(fy):
-        for i in range(fx):
-            if tall_side[r, i]:
-                blocked[r, i] = True
-                continue
-            narrow = raised[r, i] and not wide[r, i]
-            if narrow and relief[r, i] <= step_over_height_m:
-                straddle[r, i] = True
-            elif narrow or relief[r, i] > max_step_up_m:
-                blocked[r, i] = True
-    return blocked, straddle
+    relief, raised, tall_side = raised_cells(heights, state, floor, raised_tolerance_m, step_over_height_m)
+    narrow_raised = raised & ~square_opening(raised, k)
+    return cell_rules(relief, raised, tall_side, narrow_raised, step_over_height_m, max_step_up_m)
