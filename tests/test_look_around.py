@@ -77,7 +77,7 @@ def test_look_around_sees_the_floor_behind_the_robot() -> None:
     assert np.all(panned.state[iy, ix] != UNKNOWN)
 
 
-def test_robot_facing_the_wall_turns_round_and_leaves_by_the_door() -> None:
+def test_robot_facing_the_wall_sees_behind_it_and_leaves_by_the_door() -> None:
     ex = Executive(room_world(), deterministic())
     try:
         report = ex.run()
@@ -87,8 +87,10 @@ def test_robot_facing_the_wall_turns_round_and_leaves_by_the_door() -> None:
     first = report.cycles[0]
     assert first.state == "looking around" and first.look_around_scans == 3
     assert report.escalations[0]["kind"] == "look_around" and report.escalations[0]["step"] == 0
-    # it turned round: the last footholds face roughly east (the door), not west
-    assert all(math.cos(f[3]) > 0.5 for f in report.footholds[-2:])
+    # it left by the door, which lay behind it (it may back out: the footstep set has backward steps, and with
+    # the body check a turn in the room costs more than stepping backwards to the door)
+    xs = [f[0] for f in report.footholds]
+    assert xs[0] < 2.0 and max(xs) > 4.0
 
 
 def test_without_look_around_the_robot_cannot_turn() -> None:
