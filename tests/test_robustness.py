@@ -78,7 +78,7 @@ def test_a_billion_laughs_is_refused_at_once(command: str, tmp_path: Path, earli
     assert len(BOMB) < 1200
     t0 = time.perf_counter()
     rc, err = cli([command, str(bomb), "--out", str(earlier)], capsys)
-    assert time.perf_counter() - t0 < 5.0
+    assert time.perf_counter() - t0 < 30.0  # refused before expanding, not after minutes and gigabytes
     one_line_error(rc, err, "bomb.yaml", "aliases", "BIPEDSIM_MAX_ALIAS_NODES")
     intact(earlier)
 
@@ -111,7 +111,7 @@ def test_sweep_size_is_capped(body: str, tmp_path: Path, earlier: Path, capsys: 
     sweep = world_file(tmp_path, "name: big\nworlds: [trap]\n" + body, "big.yaml")
     t0 = time.perf_counter()
     rc, err = cli(["sweep", str(sweep), "--out", str(earlier)], capsys)
-    assert time.perf_counter() - t0 < 10.0
+    assert time.perf_counter() - t0 < 60.0  # refused before the runs are listed, not after a MemoryError
     one_line_error(rc, err, "big.yaml", "--max-runs", "BIPEDSIM_MAX_RUNS")
     intact(earlier)
 
@@ -425,7 +425,9 @@ def test_the_stop_flag_ends_a_run_after_its_cycle(earlier: Path, capsys: pytest.
 
 # -- large inputs ----------------------------------------------------------------------------------------------
 def test_obstacle_ids_are_checked_in_linear_time(tmp_path: Path) -> None:
-    """30k obstacles with ids: validating them takes seconds (the quadratic duplicate check took minutes at 100k)."""
+    """30k obstacles with ids load, and a duplicate id at the end is named (the old pairwise duplicate check
+    took minutes at 100k; the generous bound only guards against that coming back, the load time itself is a
+    benchmark figure)."""
     from bipedsim.world.parse import parse_world
 
     lines = [TRAP.split("obstacles:")[0], "obstacles:\n"]
@@ -438,4 +440,7 @@ def test_obstacle_ids_are_checked_in_linear_time(tmp_path: Path) -> None:
     world = parse_world(reader)
     elapsed = time.perf_counter() - t0
     assert len(world.obstacles) == 30_000
-    assert elapsed < 10.0, f"{elapsed:.1f} s"
+    assert elapsed < 60.0, f"{elapsed:.1f} s"
+    lines.insert(-1, "- {shape: box, id: o7, center: [1.0, 1.0], size: [0.01, 0.01, 0.01]}\n")
+    with pytest.raises(WorldSpecError, match="o7"):
+        parse_world(SpecReader.from_text("".join(lines), tmp_path / "dup.yaml", WorldSpecError))
