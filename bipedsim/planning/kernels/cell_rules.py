@@ -230,24 +230,3 @@ def cell_rules(relief: np.ndarray, raised: np.ndarray, tall_side: np.ndarray, na
             elif narrow or relief[r, i] > max_step_up_m:
                 blocked[r, i] = True
     return blocked, straddle
-
-
-@numba.njit(cache=True)
-def fine_rules(heights: np.ndarray, state: np.ndarray, floor: np.ndarray, raised_tolerance_m: float,
-               k: int, step_over_height_m: float, max_step_up_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Blocked and straddle fine cells with the square-opening narrowness test (raised cells not covered by a
-    raised ``k x k`` square are narrow); the classifier itself uses the inscribed width per obstacle.
-
-    Args:
-        heights: (fy, fx) float32 heights [m]; state: (fy, fx) uint8 UNKNOWN=0 / SURFACE=1 / SIDE=2.
-        floor: (fy, fx) float32 local floor height [m] (``inf`` where no surface is near).
-        raised_tolerance_m: relief below which a cell is floor [m].
-        k: side of the square [cells] a raised region must contain to be wide (not straddlable).
-        step_over_height_m, max_step_up_m: the robot's limits [m].
-
-    Returns:
-        blocked, straddle: (fy, fx) bool.
-    """
-    relief, raised, tall_side = raised_cells(heights, state, floor, raised_tolerance_m, step_over_height_m)
-    narrow_raised = raised & ~square_opening(raised, k)
-    return cell_rules(relief, raised, tall_side, narrow_raised, step_over_height_m, max_step_up_m)
