@@ -25,13 +25,31 @@ ErrorFactory = Callable[[str, str, str, "int | None"], SpecError]
 MAX_DEPTH = 100
 
 
+class _MemoLoader(_LOADER):  # type: ignore[misc,valid-type]
+    """The safe loader with its implicit-tag resolution memoised: large documents repeat few scalar spellings."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._tags: dict[tuple[Any, str, Any], str] = {}
+
+    def resolve(self, kind: Any, value: Any, implicit: Any) -> Any:
+        if kind is not yaml.ScalarNode:
+            return super().resolve(kind, value, implicit)
+        key = (kind, value, implicit)
+        tag = self._tags.get(key)
+        if tag is None:
+            tag = self._tags[key] = super().resolve(kind, value, implicit)
+        return tag
+
+
 def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml.Node | None, Any]:
     """Parse YAML ``text`` once into its node tree and its data, refusing what could exhaust memory or recurse.
 
     Aliases are allowed (``&anchor`` / ``*anchor``) as long as they add at most
     :data:`bipedsim.limits.ALIAS_NODES` nodes to the document once expanded (a "billion laughs" of nested
     aliases is refused in milliseconds, before anything is built); an alias inside its own anchor, nesting
-    deeper than :data:`MAX_DEPTH` levels and integers too long for Python are refused too.
+    deeper than :data:`MAX_DEPTH` levels and integers too long for Python are refused too. The data are the
+    safe loader's, built faster for plain documents (see :func:`_build`).
 
     Returns:
         The root node (None for an empty document) and the data built from it.
@@ -39,8 +57,9 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
     Raises:
         SpecError: of class ``error``, one line naming ``path`` (and the line where YAML knows it).
     """
+    loader = _MemoLoader(text)
     try:
-        node = yaml.compose(text, Loader=_LOADER)
+        node = loader.get_single_node()
     except yaml.MarkedYAMLError as exc:
         line = exc.problem_mark.line + 1 if exc.problem_mark is not None else None
         raise error(str(path), "", f"not valid YAML ({_one_line(exc.problem)})", line) from None
@@ -49,12 +68,15 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
     except RecursionError:
         raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
     if node is None:
+        loader.dispose()
         return None, None
-    if "&" in text:  # without an anchor there is no alias: skip the walk (large imported worlds load faster)
+    has_anchors = "&" in text  # without an anchor there is no alias: skip the walk (large imported worlds load faster)
+    if has_anchors:
         _check_aliases(node, path, error)
-    loader = _LOADER("")
     try:
-        data = loader.construct_document(node)
+        data = _build_or_construct(loader, node, plain=not has_anchors)
+    except _TooDeep:
+        raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         raise error(str(path), "", f"not valid YAML ({_one_line(exc.problem)})",
@@ -68,6 +90,71 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
     finally:
         loader.dispose()
     return node, data
+
+
+class _TooDeep(Exception):
+    pass
+
+
+class _NotPlain(Exception):
+    """The document uses something :func:`_build` leaves to the safe loader (merge keys, other tags, odd keys)."""
+
+
+_MAP_TAG = "tag:yaml.org,2002:map"
+_SEQ_TAG = "tag:yaml.org,2002:seq"
+#: Scalar tags whose values are immutable, so one constructed value may stand for every equal spelling.
+_SCALAR_TAGS = frozenset(f"tag:yaml.org,2002:{t}" for t in ("null", "bool", "int", "float", "str"))
+
+
+def _build_or_construct(loader: Any, root: yaml.Node, *, plain: bool) -> Any:
+    """The document's data: by :func:`_build` when it is plain, else (or when it turns out not to be) by the
+    safe loader itself, after checking the nesting depth without recursion."""
+    if plain:
+        try:
+            return _build(loader, root, {}, 1)
+        except _NotPlain:
+            pass
+    _check_depth(root)
+    return loader.construct_document(root)
+
+
+def _build(loader: Any, node: yaml.Node, memo: dict[tuple[str, str], Any], depth: int) -> Any:
+    """What the safe loader builds from an alias-free ``node``, with each scalar spelling constructed once."""
+    if depth > MAX_DEPTH:
+        raise _TooDeep
+    if isinstance(node, yaml.ScalarNode):
+        key = (node.tag, node.value)
+        if key in memo:
+            return memo[key]
+        if node.tag not in _SCALAR_TAGS:
+            raise _NotPlain
+        value = memo[key] = loader.construct_object(node)
+        return value
+    if isinstance(node, yaml.SequenceNode):
+        if node.tag != _SEQ_TAG:
+            raise _NotPlain
+        return [_build(loader, item, memo, depth + 1) for item in node.value]
+    if not isinstance(node, yaml.MappingNode) or node.tag != _MAP_TAG:
+        raise _NotPlain
+    out: dict[Any, Any] = {}
+    for key_node, value_node in node.value:
+        if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+            raise _NotPlain  # merge keys and collection keys: the safe loader's rules and messages
+        out[_build(loader, key_node, memo, depth + 1)] = _build(loader, value_node, memo, depth + 1)
+    return out
+
+
+def _check_depth(root: yaml.Node) -> None:
+    stack = [(root, 1)]
+    seen: set[int] = set()
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            raise _TooDeep
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        stack.extend((c, depth + 1) for c in _children(node))
 
 
 def _one_line(message: object) -> str:
@@ -125,24 +212,34 @@ def parse_value(text: str, what: str, error: type[SpecError]) -> Any:
     return data
 
 
-class _TooDeep(Exception):
-    pass
+def _line_in(root: yaml.Node, key: str) -> int | None:
+    """1-based line of the node at key path ``key`` (``walls[3].center``), or of its deepest ancestor found.
 
-
-def _collect_lines(node: yaml.Node, path: str, lines: dict[str, int], depth: int = 0) -> None:
-    if depth > MAX_DEPTH:
-        raise _TooDeep
-    lines[path] = node.start_mark.line + 1
-    if isinstance(node, yaml.MappingNode):
-        for key_node, value_node in node.value:
-            key = str(key_node.value)
-            child = f"{path}.{key}" if path else key
-            lines[child] = key_node.start_mark.line + 1
-            _collect_lines(value_node, child, lines, depth + 1)
-            lines[child] = key_node.start_mark.line + 1
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            _collect_lines(item, f"{path}[{i}]", lines, depth + 1)
+    Entries of a mapping are found at their key's line, items of a list at their own first line. Keys that
+    contain dots are matched whole (the longest key that fits wins).
+    """
+    node, line, rest = root, root.start_mark.line + 1, key
+    while rest:
+        if isinstance(node, yaml.SequenceNode) and rest.startswith("["):
+            close = rest.find("]")
+            if close < 0 or not rest[1:close].isdigit() or int(rest[1:close]) >= len(node.value):
+                break
+            node = node.value[int(rest[1:close])]
+            line, rest = node.start_mark.line + 1, rest[close + 1:]
+        elif isinstance(node, yaml.MappingNode):
+            name = rest[1:] if rest.startswith(".") else rest
+            best: tuple[yaml.Node, yaml.Node] | None = None
+            for key_node, value_node in node.value:
+                k = str(key_node.value)
+                fits = name == k or name.startswith((k + ".", k + "["))
+                if fits and (best is None or len(k) > len(str(best[0].value))):
+                    best = (key_node, value_node)
+            if best is None:
+                break
+            line, node, rest = best[0].start_mark.line + 1, best[1], name[len(str(best[0].value)):]
+        else:
+            break
+    return line
 
 
 def join(path: str, key: str | int) -> str:
@@ -158,14 +255,15 @@ class SpecReader:
     Args:
         path: the file it came from (used in messages and to resolve relative paths).
         data: the parsed document.
-        lines: key path -> 1-based line number.
+        root: the document's YAML node tree, where the line of a key path is looked up when one is needed
+            (None: no line numbers).
         error: the :class:`SpecError` subclass to raise.
     """
 
-    def __init__(self, path: str | Path, data: Any, lines: dict[str, int], error: type[SpecError]) -> None:
+    def __init__(self, path: str | Path, data: Any, root: yaml.Node | None, error: type[SpecError]) -> None:
         self.path = Path(path)
         self.data = data
-        self.lines = lines
+        self.root = root
         self.error = error
 
     @classmethod
@@ -188,25 +286,14 @@ class SpecReader:
         node, data = load_yaml(text, path, error)
         if node is None or data is None:
             raise error(str(path), "", "file is empty")
-        lines: dict[str, int] = {}
-        try:
-            _collect_lines(node, "", lines)
-        except (_TooDeep, RecursionError):
-            raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
         if not isinstance(data, dict):
             raise error(str(path), "", f"top level must be a mapping, got {type_name(data)}", 1)
-        return cls(path, data, lines, error)
+        return cls(path, data, node, error)
 
     # -- errors -------------------------------------------------------------------------------------------
     def line_of(self, key: str) -> int | None:
         """Line of ``key`` or of its nearest parent that has one."""
-        k = key
-        while k:
-            if k in self.lines:
-                return self.lines[k]
-            cut = max(k.rfind("."), k.rfind("["))
-            k = k[:cut] if cut > 0 else ""
-        return self.lines.get("")
+        return None if self.root is None else _line_in(self.root, key)
 
     def fail(self, key: str, reason: str) -> NoReturn:
         raise self.error(str(self.path), key, reason, self.line_of(key))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pybullet as p
@@ -11,6 +12,7 @@ from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World, load_world
 from bipedsim.world.building import stairs_height_at
+from bipedsim.world.model import Obstacle
 from bipedsim.world.scene import BuildingScene, split_mesh
 
 
@@ -100,9 +102,22 @@ def test_split_mesh_respects_vertex_limit() -> None:
 
 
 def test_moved_obstacle_is_seen_at_once(terrain_world: World) -> None:
-    with BuildingScene.create(terrain_world) as scene:
+    with BuildingScene.create(terrain_world, movable=["platform"]) as scene:
         body = scene.obstacle_ids["platform"]
         scene.move_body(body, (5.0, 1.0, 0.0), 0.0)
         hm = ground_truth_heightmap(scene, 0.05)
         assert np.isclose(hm.height_at(np.array([[5.0, 1.0]]))[0], 0.1)
         assert abs(hm.height_at(np.array([[13.5, 2.0]]))[0]) < 1e-6
+
+
+def test_merged_obstacles_cast_the_same_rays_as_one_body_each(terrain_world: World) -> None:
+    """Obstacles that stay put are merged into one mesh; a sensor sees the same heights as with a body each."""
+    extra = (Obstacle("cylinder", (9.0, 3.0), (0.4, 0.4, 0.3), yaw_rad=0.3, id="drum"),
+             Obstacle("box", (10.5, 1.0), (0.5, 0.3, 0.2), yaw_rad=0.6, base_z_m=0.05, id="crate"))
+    world = replace(terrain_world, obstacles=terrain_world.obstacles + extra)
+    names = [o.id for o in world.obstacles if o.id is not None]
+    with BuildingScene.create(world) as merged, BuildingScene.create(world, movable=names) as separate:
+        assert not merged.obstacle_bodies and len(separate.obstacle_bodies) == len(names)
+        a, b = ground_truth_heightmap(merged, 0.05), ground_truth_heightmap(separate, 0.05)
+        assert np.array_equal(a.known, b.known)
+        assert np.allclose(a.heights_m[a.known], b.heights_m[b.known], atol=1e-9)

@@ -91,7 +91,7 @@ def test_seeded_noise_is_reproducible_and_noisy(terrain_scene: BuildingScene) ->
 
 
 def test_latest_scan_clears_removed_obstacle(terrain_world) -> None:  # type: ignore[no-untyped-def]
-    with BuildingScene.create(terrain_world) as scene:
+    with BuildingScene.create(terrain_world, movable=["platform"]) as scene:
         sensor = RaycastSensor(scene.client)
         hm = HeightMap.empty(terrain_world.size_xy, 0.02)
         footprint = (slice(round(1.45 / 0.02), round(2.55 / 0.02)), slice(round(12.95 / 0.02), round(14.05 / 0.02)))

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from matplotlib.collections import LineCollection
 
 from bipedsim.execution.report import RunReport
 from bipedsim.render import style
@@ -55,16 +56,14 @@ def obstacle_outline_xy(o: Obstacle) -> np.ndarray:
 def draw_obstacles(ax: Any, world: World) -> list[Any]:
     """Outlines of the world's obstacles (solid) and of those events add later (dashed); legend handles."""
     handles = []
-    for o in world.obstacles:
-        xy = obstacle_outline_xy(o)
-        ax.plot(xy[:, 0], xy[:, 1], "-", color="black", lw=0.9, zorder=4)
-    if world.obstacles:
+    if world.obstacles:  # one collection, not one line each: worlds may hold 100k obstacles
+        ax.add_collection(LineCollection([obstacle_outline_xy(o) for o in world.obstacles], colors="black",
+                                         linewidths=0.9, zorder=4))
         handles.append(marker_handle("none", "black", "obstacle", ls="-", lw=0.9))
     added = [e.obstacle for e in world.events if isinstance(e, AddObstacle)]
-    for o in added:
-        xy = obstacle_outline_xy(o)
-        ax.plot(xy[:, 0], xy[:, 1], "--", color="black", lw=0.9, zorder=4)
     if added:
+        ax.add_collection(LineCollection([obstacle_outline_xy(o) for o in added], colors="black",
+                                         linewidths=0.9, linestyles="--", zorder=4))
         handles.append(marker_handle("none", "black", "obstacle from an event", ls="--", lw=0.9))
     return handles
 

@@ -11,13 +11,23 @@ slab at its depth.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import trimesh
 
-from bipedsim.world.model import Heightfield, Obstacle, Pit, Ramp, Stairs, Wall, World
+from bipedsim.world.model import (
+    Heightfield,
+    MoveObstacle,
+    Obstacle,
+    Pit,
+    Ramp,
+    RemoveObstacle,
+    Stairs,
+    Wall,
+    World,
+)
 
 FLOOR_THICKNESS_M = 0.1
 
@@ -161,6 +171,32 @@ def obstacle_mesh_local(obstacle: Obstacle) -> trimesh.Trimesh:
     return cyl
 
 
+def obstacles_mesh(obstacles: Sequence[Obstacle]) -> trimesh.Trimesh:
+    """Obstacles as one mesh in the world frame: the shapes of :func:`obstacle_mesh_local` placed at their poses,
+    built in one vectorised pass per shape (a trimesh primitive each takes about 1 ms; worlds may hold 100k)."""
+    parts = []
+    for shape, template in (("box", trimesh.creation.box(extents=(1.0, 1.0, 1.0))),
+                            ("cylinder", trimesh.creation.cylinder(radius=1.0, height=1.0, sections=32))):
+        group = [o for o in obstacles if o.shape == shape]
+        if not group:
+            continue
+        size = np.array([o.size_xyz for o in group], dtype=np.float64).reshape(-1, 3)
+        if shape == "cylinder":
+            size[:, 0] = size[:, 1] = [o.radius_m for o in group]
+        center = np.array([o.center_xy for o in group], dtype=np.float64).reshape(-1, 2)
+        base = np.array([o.base_z_m for o in group], dtype=np.float64)
+        yaw = np.array([o.yaw_rad for o in group], dtype=np.float64)
+        unit = np.asarray(template.vertices)
+        local = unit[None, :, :] * size[:, None, :]
+        c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+        vertices = np.stack([c * local[:, :, 0] - s * local[:, :, 1] + center[:, :1],
+                             s * local[:, :, 0] + c * local[:, :, 1] + center[:, 1:],
+                             local[:, :, 2] + size[:, 2:] / 2 + base[:, None]], axis=2)
+        faces = np.asarray(template.faces)[None, :, :] + len(unit) * np.arange(len(group))[:, None, None]
+        parts.append(trimesh.Trimesh(vertices.reshape(-1, 3), faces.reshape(-1, 3), process=False))
+    return _concatenate(parts) if len(parts) > 1 else parts[0]
+
+
 def obstacle_pose(obstacle: Obstacle) -> tuple[tuple[float, float, float], float]:
     """Base position (x, y, z of the bottom face) and yaw of an obstacle in the world frame."""
     return (obstacle.center_xy[0], obstacle.center_xy[1], obstacle.base_z_m), obstacle.yaw_rad
@@ -215,33 +251,49 @@ def stairs_height_at(stairs: Stairs, xy: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class BuildingMeshes:
-    """The static parts of a world as meshes in the world frame, plus each obstacle in its own frame."""
+    """The static parts of a world as meshes in the world frame, plus each movable obstacle in its own frame.
+
+    Attributes:
+        obstacles: the obstacles that stay where they are, merged into one mesh (None: there are none).
+        movable: ``(obstacle, mesh in its own frame)`` of each obstacle that events may move or remove.
+    """
 
     floor: trimesh.Trimesh
     walls: trimesh.Trimesh | None
     stairs: trimesh.Trimesh | None
-    obstacles: tuple[trimesh.Trimesh, ...]
+    obstacles: trimesh.Trimesh | None = None
+    movable: tuple[tuple[Obstacle, trimesh.Trimesh], ...] = ()
     ramps: trimesh.Trimesh | None = None
     terrain: trimesh.Trimesh | None = None
     pits: trimesh.Trimesh | None = None
 
     def parts(self) -> dict[str, trimesh.Trimesh | None]:
         """The static parts by name (the keys of :data:`COLORS`)."""
-        return {"floor": self.floor, "walls": self.walls, "stairs": self.stairs, "ramps": self.ramps,
-                "terrain": self.terrain, "pits": self.pits}
+        return {"floor": self.floor, "walls": self.walls, "stairs": self.stairs, "obstacles": self.obstacles,
+                "ramps": self.ramps, "terrain": self.terrain, "pits": self.pits}
 
 
-def build_meshes(world: World) -> BuildingMeshes:
+def event_obstacle_ids(world: World) -> frozenset[str]:
+    """Ids of the obstacles that the world's events move or remove."""
+    return frozenset(e.id for e in world.events if isinstance(e, RemoveObstacle | MoveObstacle))
+
+
+def build_meshes(world: World, movable_ids: Iterable[str] | None = None) -> BuildingMeshes:
+    """The world's meshes; the obstacles named in ``movable_ids`` (default: those the world's events move or
+    remove) stay separate, every other obstacle is merged into one static mesh."""
     walls = walls_mesh(world.walls) if world.walls else None
     stairs = _concatenate([stairs_mesh(s) for s in world.stairs]) if world.stairs else None
     ramps = _concatenate([ramp_mesh(r) for r in world.ramps]) if world.ramps else None
     terrain = _concatenate([heightfield_mesh(f) for f in world.heightfields]) if world.heightfields else None
     bottoms = [m for m in (pit_bottom_mesh(p, world) for p in world.pits) if m is not None]
+    movable = event_obstacle_ids(world) if movable_ids is None else frozenset(movable_ids)
+    fixed = [o for o in world.obstacles if o.id is None or o.id not in movable]
     return BuildingMeshes(
         floor=floor_mesh(world),
         walls=walls,
         stairs=stairs,
-        obstacles=tuple(obstacle_mesh_local(o) for o in world.obstacles),
+        obstacles=obstacles_mesh(fixed) if fixed else None,
+        movable=tuple((o, obstacle_mesh_local(o)) for o in world.obstacles if o.id is not None and o.id in movable),
         ramps=ramps,
         terrain=terrain,
         pits=_concatenate(bottoms) if bottoms else None,

@@ -11,6 +11,7 @@ import hashlib
 import logging
 import os
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -93,10 +94,10 @@ class BuildingScene:
     Attributes:
         world: the world it was built from.
         client: the PyBullet physics client id; pass it to every PyBullet call.
-        static_bodies: body ids of floor, walls, stairs, ramps, terrain (heightfields) and pit bottoms, by part
-            name (a part may have several bodies).
-        obstacle_bodies: body id of each obstacle, in world order; obstacles with an ``id`` are also in
-            ``obstacle_ids``.
+        static_bodies: body ids of floor, walls, stairs, the obstacles that stay put (merged), ramps, terrain
+            (heightfields) and pit bottoms, by part name (a part may have several bodies).
+        obstacle_bodies: body id of each movable obstacle (those named in ``movable``) and of each obstacle
+            added later, in order; those with an ``id`` are also in ``obstacle_ids``.
     """
 
     world: World
@@ -108,11 +109,17 @@ class BuildingScene:
     obstacle_ids: dict[str, int] = field(default_factory=dict)
 
     @classmethod
-    def create(cls, world: World, client: int | None = None) -> BuildingScene:
-        """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns."""
+    def create(cls, world: World, client: int | None = None, movable: Iterable[str] | None = None
+               ) -> BuildingScene:
+        """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns.
+
+        Obstacles named in ``movable`` (default: those the world's events move or remove) get a body each, so
+        that :meth:`move_body` can place them; all other obstacles are merged into static meshes (one PyBullet
+        body per obstacle takes about 1 ms to create, and worlds may hold 100k).
+        """
         owns = client is None
         cid = connect(p.DIRECT) if client is None else client
-        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world))
+        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world, movable))
         scene._load()
         return scene
 
@@ -121,9 +128,9 @@ class BuildingScene:
             if mesh is None:
                 continue
             self.static_bodies[name] = [self._add_body(piece, COLORS[name]) for piece in split_mesh(mesh)]
-        for obstacle, mesh in zip(self.world.obstacles, self.meshes.obstacles, strict=True):
+        for obstacle, mesh in self.meshes.movable:
             self.add_obstacle(obstacle, mesh)
-        log.debug("scene %s: %d static bodies, %d obstacles", self.world.name,
+        log.debug("scene %s: %d static bodies, %d movable obstacles", self.world.name,
                   sum(len(b) for b in self.static_bodies.values()), len(self.obstacle_bodies))
 
     def _add_body(self, mesh: trimesh.Trimesh, rgba: tuple[float, float, float, float],
