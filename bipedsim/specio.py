@@ -6,8 +6,10 @@ the same way: ``FILE:LINE: key.path[3]: what is wrong``.
 
 from __future__ import annotations
 
+import gc
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -43,39 +45,68 @@ class _MemoLoader(_LOADER):  # type: ignore[misc,valid-type]
 
 
 def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml.Node | None, Any]:
-    """Parse YAML ``text`` once into its node tree and its data, refusing what could exhaust memory or recurse.
+    """Parse YAML ``text`` into its data, refusing what could exhaust memory or recurse.
 
     Aliases are allowed (``&anchor`` / ``*anchor``) as long as they add at most
     :data:`bipedsim.limits.ALIAS_NODES` nodes to the document once expanded (a "billion laughs" of nested
     aliases is refused in milliseconds, before anything is built); an alias inside its own anchor, nesting
-    deeper than :data:`MAX_DEPTH` levels and integers too long for Python are refused too. The data are the
-    safe loader's, built faster for plain documents (see :func:`_build`).
+    deeper than :data:`MAX_DEPTH` levels and integers too long for Python are refused too.
+
+    A document without anchors, explicit tags or merge keys (nearly every world, robot and options file) is
+    built straight from the parser's events, several times faster than through the node tree; its node tree
+    (for line numbers) is composed only when a line is asked for. The data are the safe loader's either way.
 
     Returns:
-        The root node (None for an empty document) and the data built from it.
+        The root node (None when not composed, or for an empty document) and the data.
 
     Raises:
         SpecError: of class ``error``, one line naming ``path`` (and the line where YAML knows it).
     """
+    if "&" not in text:  # without an anchor there is no alias
+        with _translated_errors(path, error), _no_collection():
+            try:
+                return None, _build_from_events(text)
+            except _NotPlain:
+                pass
+    return _load_through_nodes(text, path, error)
+
+
+@contextmanager
+def _no_collection() -> Iterator[None]:
+    """Pause the cyclic garbage collector: building many containers (none in a cycle) would trigger collections
+    that rescan all of them again and again."""
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _load_through_nodes(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml.Node | None, Any]:
     loader = _MemoLoader(text)
     try:
-        node = loader.get_single_node()
-    except yaml.MarkedYAMLError as exc:
-        line = exc.problem_mark.line + 1 if exc.problem_mark is not None else None
-        raise error(str(path), "", f"not valid YAML ({_one_line(exc.problem)})", line) from None
-    except yaml.YAMLError as exc:
-        raise error(str(path), "", f"not valid YAML ({_one_line(exc)})") from None
-    except RecursionError:
-        raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
-    if node is None:
+        with _translated_errors(path, error), _no_collection():
+            node = loader.get_single_node()
+            if node is None:
+                return None, None
+            if "&" in text:
+                _check_aliases(node, path, error)
+            _check_depth(node)
+            return node, loader.construct_document(node)
+    finally:
         loader.dispose()
-        return None, None
-    has_anchors = "&" in text  # without an anchor there is no alias: skip the walk (large imported worlds load faster)
-    if has_anchors:
-        _check_aliases(node, path, error)
+
+
+@contextmanager
+def _translated_errors(path: str | Path, error: type[SpecError]) -> Iterator[None]:
+    """Turn what PyYAML and Python raise on a bad document into one-line errors of class ``error``."""
     try:
-        data = _build_or_construct(loader, node, plain=not has_anchors)
+        yield
     except _TooDeep:
+        raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
+    except RecursionError:
         raise error(str(path), "", f"nested deeper than {MAX_DEPTH} levels") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -87,9 +118,6 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
         raise error(str(path), "", f"not a valid value ({_one_line(exc)})") from None
     except yaml.YAMLError as exc:
         raise error(str(path), "", f"not valid YAML ({_one_line(exc)})") from None
-    finally:
-        loader.dispose()
-    return node, data
 
 
 class _TooDeep(Exception):
@@ -97,51 +125,84 @@ class _TooDeep(Exception):
 
 
 class _NotPlain(Exception):
-    """The document uses something :func:`_build` leaves to the safe loader (merge keys, other tags, odd keys)."""
+    """The document uses something the event builder leaves to the safe loader (aliases, explicit tags, merge
+    keys, collections as keys, several documents)."""
 
 
-_MAP_TAG = "tag:yaml.org,2002:map"
-_SEQ_TAG = "tag:yaml.org,2002:seq"
 #: Scalar tags whose values are immutable, so one constructed value may stand for every equal spelling.
 _SCALAR_TAGS = frozenset(f"tag:yaml.org,2002:{t}" for t in ("null", "bool", "int", "float", "str"))
+_NO_KEY = object()
 
 
-def _build_or_construct(loader: Any, root: yaml.Node, *, plain: bool) -> Any:
-    """The document's data: by :func:`_build` when it is plain, else (or when it turns out not to be) by the
-    safe loader itself, after checking the nesting depth without recursion."""
-    if plain:
-        try:
-            return _build(loader, root, {}, 1)
-        except _NotPlain:
-            pass
-    _check_depth(root)
-    return loader.construct_document(root)
+def _build_from_events(text: str) -> Any:
+    """What the safe loader builds from ``text``, made from the parser's events without a node tree.
+
+    Raises:
+        _NotPlain: the document needs the safe loader's own rules (see :class:`_NotPlain`).
+    """
+    loader = _MemoLoader(text)
+    scalars: dict[tuple[str, Any], Any] = {}
+    containers: list[Any] = []  # open lists and dicts, innermost last
+    keys: list[Any] = []  # per open container: the key waiting for its value (dicts) or _NO_KEY
+    root: Any = None
+    documents = 0
+    try:
+        while True:
+            event = loader.get_event()
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                if event.anchor is not None or event.tag not in (None, "!"):
+                    raise _NotPlain
+                key = (event.value, event.implicit)
+                value = scalars.get(key, _NO_KEY)
+                if value is _NO_KEY:
+                    value = scalars[key] = _construct_scalar(loader, event)
+            elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+                if event.anchor is not None or event.tag is not None:
+                    raise _NotPlain
+                if len(containers) >= MAX_DEPTH:
+                    raise _TooDeep
+                value = {} if kind is yaml.MappingStartEvent else []
+            elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+                containers.pop()
+                keys.pop()
+                continue
+            elif kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise _NotPlain  # the safe loader names the second document
+                continue
+            elif kind is yaml.StreamEndEvent:
+                return root
+            elif kind is yaml.AliasEvent:
+                raise _NotPlain
+            else:  # stream start, document end
+                continue
+            if not containers:
+                root = value
+            else:
+                parent = containers[-1]
+                if type(parent) is list:
+                    parent.append(value)
+                elif keys[-1] is _NO_KEY:
+                    if type(value) in (dict, list):
+                        raise _NotPlain  # a collection as a key: the safe loader's message
+                    keys[-1] = value
+                else:
+                    parent[keys[-1]] = value
+                    keys[-1] = _NO_KEY
+            if type(value) in (dict, list):
+                containers.append(value)
+                keys.append(_NO_KEY)
+    finally:
+        loader.dispose()
 
 
-def _build(loader: Any, node: yaml.Node, memo: dict[tuple[str, str], Any], depth: int) -> Any:
-    """What the safe loader builds from an alias-free ``node``, with each scalar spelling constructed once."""
-    if depth > MAX_DEPTH:
-        raise _TooDeep
-    if isinstance(node, yaml.ScalarNode):
-        key = (node.tag, node.value)
-        if key in memo:
-            return memo[key]
-        if node.tag not in _SCALAR_TAGS:
-            raise _NotPlain
-        value = memo[key] = loader.construct_object(node)
-        return value
-    if isinstance(node, yaml.SequenceNode):
-        if node.tag != _SEQ_TAG:
-            raise _NotPlain
-        return [_build(loader, item, memo, depth + 1) for item in node.value]
-    if not isinstance(node, yaml.MappingNode) or node.tag != _MAP_TAG:
-        raise _NotPlain
-    out: dict[Any, Any] = {}
-    for key_node, value_node in node.value:
-        if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
-            raise _NotPlain  # merge keys and collection keys: the safe loader's rules and messages
-        out[_build(loader, key_node, memo, depth + 1)] = _build(loader, value_node, memo, depth + 1)
-    return out
+def _construct_scalar(loader: Any, event: Any) -> Any:
+    tag = loader.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if tag not in _SCALAR_TAGS:
+        raise _NotPlain  # merge keys, timestamps, binary, '=': the safe loader's rules
+    return loader.construct_object(yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style))
 
 
 def _check_depth(root: yaml.Node) -> None:
@@ -208,8 +269,7 @@ def _children(node: yaml.Node) -> list[yaml.Node]:
 
 def parse_value(text: str, what: str, error: type[SpecError]) -> Any:
     """One YAML value given on the command line (``--set KEY=VALUE``), with the same bounds as a file."""
-    node, data = load_yaml(text, what, error)
-    return data
+    return load_yaml(text, what, error)[1]
 
 
 def _line_in(root: yaml.Node, key: str) -> int | None:
@@ -255,16 +315,19 @@ class SpecReader:
     Args:
         path: the file it came from (used in messages and to resolve relative paths).
         data: the parsed document.
-        root: the document's YAML node tree, where the line of a key path is looked up when one is needed
-            (None: no line numbers).
         error: the :class:`SpecError` subclass to raise.
+        text: the document's YAML text, composed into a node tree when a line number is first needed
+            (None: no line numbers).
+        root: that node tree, if already composed.
     """
 
-    def __init__(self, path: str | Path, data: Any, root: yaml.Node | None, error: type[SpecError]) -> None:
+    def __init__(self, path: str | Path, data: Any, error: type[SpecError], text: str | None = None,
+                 root: yaml.Node | None = None) -> None:
         self.path = Path(path)
         self.data = data
-        self.root = root
         self.error = error
+        self._text = text
+        self._root = root
 
     @classmethod
     def from_file(cls, path: str | Path, error: type[SpecError]) -> SpecReader:
@@ -284,16 +347,18 @@ class SpecReader:
     def from_text(cls, text: str, path: str | Path, error: type[SpecError]) -> SpecReader:
         """Parse YAML ``text`` as if read from ``path`` (see :func:`load_yaml` for the bounds on aliases)."""
         node, data = load_yaml(text, path, error)
-        if node is None or data is None:
+        if data is None:
             raise error(str(path), "", "file is empty")
         if not isinstance(data, dict):
             raise error(str(path), "", f"top level must be a mapping, got {type_name(data)}", 1)
-        return cls(path, data, node, error)
+        return cls(path, data, error, text, node)
 
     # -- errors -------------------------------------------------------------------------------------------
     def line_of(self, key: str) -> int | None:
         """Line of ``key`` or of its nearest parent that has one."""
-        return None if self.root is None else _line_in(self.root, key)
+        if self._root is None and self._text is not None:
+            self._root = _load_through_nodes(self._text, self.path, self.error)[0]
+        return None if self._root is None else _line_in(self._root, key)
 
     def fail(self, key: str, reason: str) -> NoReturn:
         raise self.error(str(self.path), key, reason, self.line_of(key))

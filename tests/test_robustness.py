@@ -298,7 +298,8 @@ def test_an_unwritable_cache_is_one_line(tmp_path: Path, earlier: Path, capsys: 
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
     monkeypatch.setenv("BIPEDSIM_CACHE", str(blocker / "meshes"))
-    rc, err = cli(["run", "trap", "--max-steps", "1", "--out", str(earlier)], capsys)
+    # the visual meshes are cached only where something renders: a run without video needs no cache
+    rc, err = cli(["run", "trap", "--max-steps", "1", "--video", "--size", "64x48", "--out", str(earlier)], capsys)
     one_line_error(rc, err, "BIPEDSIM_CACHE")
     intact(earlier)
 

@@ -45,7 +45,7 @@ def main(args: argparse.Namespace) -> int:
                           hfov_rad=math.radians(args.hfov_deg), vfov_rad=math.radians(args.vfov_deg),
                           noise_std_m=args.noise, dropout=args.dropout)
     directory = out_dir(args.out, f"runs/sense-{world.name}")
-    with BuildingScene.create(world) as scene:
+    with BuildingScene.create(world, visuals=False) as scene:
         sensor = RaycastSensor(scene.client, config)
         hm = HeightMap.empty(world.size_xy, args.cell_size)
         t0 = time.perf_counter()

@@ -91,8 +91,9 @@ class Executive:
         robot: the robot description (default: ``options.robot`` loaded).
         frames_per_step: biped poses produced per step for observers (video); 1 = only the landing pose.
         observers: called after every cycle.
-        client: a PyBullet client to build the scene in (e.g. one with a renderer already attached); None:
-            a new DIRECT client owned by the executive.
+        client: a PyBullet client to build the scene in, with visual meshes (e.g. one with a renderer
+            attached); None: a new DIRECT client owned by the executive, collision shapes only (videos render
+            in their own process and scene).
 
     Attributes:
         scene, client, map, rng: the run's handles: the PyBullet scene and its client, the sensed height map,
@@ -113,7 +114,7 @@ class Executive:
         self.robot = robot or load_robot(o.robot)
         self.frames_per_step = max(1, frames_per_step)
         self.observers = list(observers or [])
-        self.scene = BuildingScene.create(world, client)
+        self.scene = BuildingScene.create(world, client, visuals=client is not None)
         self.client = self.scene.client
         self.rng = np.random.default_rng(o.seed)
         self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)

@@ -136,7 +136,7 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
         from bipedsim.sensing.ground_truth import ground_truth_heightmap
         from bipedsim.world.scene import BuildingScene
 
-        with BuildingScene.create(world) as scene:
+        with BuildingScene.create(world, visuals=False) as scene:
             heightmap = ground_truth_heightmap(scene)
     map_s = time.perf_counter() - t_map
     fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,

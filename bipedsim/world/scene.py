@@ -98,6 +98,7 @@ class BuildingScene:
             (heightfields) and pit bottoms, by part name (a part may have several bodies).
         obstacle_bodies: body id of each movable obstacle (those named in ``movable``) and of each obstacle
             added later, in order; those with an ``id`` are also in ``obstacle_ids``.
+        visuals: whether bodies have visual meshes (False: collision shapes only, nothing to render).
     """
 
     world: World
@@ -107,11 +108,15 @@ class BuildingScene:
     static_bodies: dict[str, list[int]] = field(default_factory=dict)
     obstacle_bodies: list[int] = field(default_factory=list)
     obstacle_ids: dict[str, int] = field(default_factory=dict)
+    visuals: bool = True
 
     @classmethod
-    def create(cls, world: World, client: int | None = None, movable: Iterable[str] | None = None
-               ) -> BuildingScene:
+    def create(cls, world: World, client: int | None = None, movable: Iterable[str] | None = None,
+               visuals: bool = True) -> BuildingScene:
         """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns.
+
+        With ``visuals=False`` the bodies have collision shapes only: rays see the same, but nothing renders
+        (exporting the visual meshes of a large building takes seconds).
 
         Obstacles named in ``movable`` (default: those the world's events move or remove) get a body each, so
         that :meth:`move_body` can place them; all other obstacles are merged into static meshes (one PyBullet
@@ -119,7 +124,8 @@ class BuildingScene:
         """
         owns = client is None
         cid = connect(p.DIRECT) if client is None else client
-        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world, movable))
+        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world, movable),
+                    visuals=visuals)
         scene._load()
         return scene
 
@@ -138,8 +144,10 @@ class BuildingScene:
         col = p.createCollisionShape(
             p.GEOM_MESH, vertices=np.asarray(mesh.vertices, dtype=np.float64),
             indices=np.asarray(mesh.faces, dtype=np.int32).ravel(), physicsClientId=self.client)
-        vis = p.createVisualShape(p.GEOM_MESH, fileName=str(write_obj(mesh)), rgbaColor=rgba,
-                                  physicsClientId=self.client)
+        vis = -1
+        if self.visuals:
+            vis = p.createVisualShape(p.GEOM_MESH, fileName=str(write_obj(mesh)), rgbaColor=rgba,
+                                      physicsClientId=self.client)
         return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
                                  basePosition=position, baseOrientation=_quat_yaw(yaw_rad),
                                  physicsClientId=self.client)

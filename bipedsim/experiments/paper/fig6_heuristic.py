@@ -121,7 +121,7 @@ def run_fig6(out: Path, cap_s: float, budget_s: float, weights: tuple[float, ...
     out.mkdir(parents=True, exist_ok=True)
     world = load_world("trap")
     robot = load_robot("biped")
-    with BuildingScene.create(world) as scene:
+    with BuildingScene.create(world, visuals=False) as scene:
         hm = ground_truth_heightmap(scene)
     goal = world.goal.position_xy
     start = Stance.initial(*world.start.position_xy, world.start.yaw_rad, robot.stance_width_m, hm)

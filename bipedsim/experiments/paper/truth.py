@@ -97,7 +97,7 @@ class FullKnowledge:
         """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
         if geometry not in self._maps:
             t0 = time.perf_counter()
-            with BuildingScene.create(world) as scene:
+            with BuildingScene.create(world, visuals=False) as scene:
                 self._maps[geometry] = ground_truth_heightmap(scene)
             self.map_s[geometry] = time.perf_counter() - t0
         return self._maps[geometry]
