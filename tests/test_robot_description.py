@@ -131,3 +131,34 @@ def test_robot_check_passes_the_bundled_robots_and_names_an_unreachable_step(tmp
     with contextlib.redirect_stdout(out):
         assert main(["robot", "check", str(path), "--out", str(tmp_path / "x")]) == 1
     assert "unreachable: footsteps[1] (dx 1.1" in out.getvalue()
+
+
+def test_closed_form_ik_reports_a_pose_beyond_the_joint_limits() -> None:
+    """The closed form reaches a foot yawed 1.2 rad out, but the hip yaw limit is 0.9 rad: infeasible."""
+    import pybullet as p
+
+    from bipedsim.pbclient import connect
+    from bipedsim.robot.biped import KinematicBiped
+    from bipedsim.robot.footpose import FootPose
+    from bipedsim.robot.leg_ik import leg_inverse_kinematics, rot_z
+
+    robot = load_robot("biped")
+    assert robot.closed_form
+    client = connect()
+    try:
+        biped = KinematicBiped(client, robot)
+        w = robot.stance_width_m / 2
+        right = FootPose(0.0, -w, 0.0, 0.0)
+        level = biped.stance_pose(FootPose(0.0, w, 0.0, 0.0), right)
+        assert level.reachable
+        for yaw, feasible in ((0.5, True), (1.2, False)):
+            left = FootPose(0.0, w, 0.0, yaw)
+            geometric = leg_inverse_kinematics(robot.legs, "left", level.position_pelvis_in_world, np.eye(3),
+                                               left.position_in_world, rot_z(yaw))
+            assert geometric.reachable  # the leg is long enough either way
+            pose = biped.solve(level.position_pelvis_in_world, 0.0, {"left": left, "right": right})
+            assert pose.reachable is feasible
+            assert (abs(pose.joint_angles_rad["left_hip_yaw"]) <= biped.joint_limits_rad["left_hip_yaw"][1]) \
+                is feasible
+    finally:
+        p.disconnect(physicsClientId=client)

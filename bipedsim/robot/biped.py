@@ -26,6 +26,7 @@ import pybullet as p
 from bipedsim.angles import wrap_angle
 from bipedsim.errors import RobotSpecError
 from bipedsim.robot.footpose import FootPose, as_foot_pose
+from bipedsim.robot.leg_chain import LegChain
 from bipedsim.robot.leg_ik import SIDES, leg_inverse_kinematics, rot_z
 from bipedsim.robot.numeric_ik import solve_leg_ik
 from bipedsim.robot.spec import RobotSpec
@@ -43,6 +44,8 @@ log = logging.getLogger(__name__)
 
 #: Elbow bend of the relaxed arms [rad] (negative bends the forearm forward).
 ELBOW_REST_RAD = -0.35
+#: A closed-form joint angle may pass its URDF limit by this much (rounding) [rad].
+JOINT_LIMIT_TOLERANCE_RAD = 1e-9
 
 
 @dataclass(frozen=True)
@@ -55,7 +58,8 @@ class BipedPose:
         joint_angles_rad: URDF joint name -> angle [rad], for all leg and arm joints.
         feet: ``"left"``/``"right"`` -> the sole pose the legs were solved for.
         phase: phase of the step in [0, 1] (1 for a standing pose).
-        reachable: False if a leg could not reach its sole target (it then falls short).
+        reachable: False if a leg could not reach its sole target (it then falls short), or the closed form
+            would leave a URDF joint limit (the angles are then outside the limits).
     """
 
     position_pelvis_in_world: np.ndarray
@@ -64,6 +68,13 @@ class BipedPose:
     feet: dict[str, FootPose]
     phase: float = 1.0
     reachable: bool = True
+
+
+def within_joint_limits(chain: LegChain, angles_rad: np.ndarray) -> bool:
+    """Whether the leg angles ``angles_rad`` (n,) [rad] lie within the chain's URDF joint limits."""
+    q = np.asarray(angles_rad, dtype=np.float64)
+    tol = JOINT_LIMIT_TOLERANCE_RAD
+    return bool(np.all(q >= chain.lower_rad - tol) and np.all(q <= chain.upper_rad + tol))
 
 
 def _quat_yaw(yaw_rad: float) -> tuple[float, float, float, float]:
@@ -161,8 +172,11 @@ class KinematicBiped:
                                              foot.position_in_world, foot.rotation_in_world())
                 self.ik_time_s += time.perf_counter() - t0
                 self.ik_solves += 1
-                reachable &= res.reachable
                 q = res.angles_rad
+                within = within_joint_limits(chain, q)
+                if not within:
+                    log.debug("%s leg: the closed-form solution leaves the URDF's joint limits", side)
+                reachable &= res.reachable and within
             else:
                 target = np.eye(4)
                 target[:3, :3] = r_pelvis.T @ foot.rotation_in_world()
