@@ -1,4 +1,4 @@
-"""``bipedsim robot check``: load a robot description, report its legs and check every footstep is reachable."""
+"""``bipedsim robot check|footsteps``: report a robot's legs and check its footsteps; derive a footstep set."""
 
 from __future__ import annotations
 
@@ -8,8 +8,12 @@ import math
 from pathlib import Path
 from typing import Any
 
+from bipedsim.commands.common import positive_int
+from bipedsim.robot.footstep_derivation import DerivationConfig as DerivationDefaults
+
 NAME = "robot"
-HELP = "Check a robot description: its URDF chains, leg length, reach, foot size, and every footstep's reach."
+HELP = ("Check a robot description (its URDF chains, leg length, reach, foot size, every footstep's reach), or "
+        "derive a footstep set from its kinematics.")
 
 log = logging.getLogger(__name__)
 
@@ -21,9 +25,24 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     c.add_argument("robot", metavar="ROBOT.yaml", help="robot description YAML or bundled name")
     c.add_argument("--out", default=None, metavar="DIR",
                    help="folder for robot.png and footsteps.png (default: runs/robot-<name>)")
+    f = sub.add_parser("footsteps", help="derive a footstep set from the robot's kinematics: landings the leg IK "
+                                         "reaches with margin to the joint limits and no foot collision, a spread "
+                                         "set of them; written as a copy of the description with that set")
+    f.add_argument("robot", metavar="ROBOT.yaml", help="robot description YAML or bundled name")
+    f.add_argument("--count", type=positive_int, default=DerivationDefaults.count,
+                   help=f"number of footsteps (default: {DerivationDefaults.count})")
+    f.add_argument("--out", default=None, metavar="FILE",
+                   help="robot YAML to write: the description with its footsteps replaced, usable as --robot FILE "
+                        "(default: runs/robot-<name>/footsteps.yaml); '-' prints only the footsteps: block")
 
 
 def main(args: argparse.Namespace) -> int:
+    if args.action == "footsteps":
+        return _footsteps(args)
+    return _check(args)
+
+
+def _check(args: argparse.Namespace) -> int:
     from bipedsim.commands.common import out_dir
     from bipedsim.pbclient import connect
     from bipedsim.robot.biped import KinematicBiped
@@ -58,6 +77,61 @@ def main(args: argparse.Namespace) -> int:
         print(f"unreachable: footsteps[{r.index}] (dx {f.dx_m:g}, dy {f.dy_m:g}, dyaw {f.dyaw_rad:g}) landing "
               f"{r.dz_m:+.3f} m")
     return 1 if bad else 0
+
+
+def _footsteps(args: argparse.Namespace) -> int:
+    import sys
+
+    import pybullet as p
+
+    from bipedsim.atomic import write_text_atomic
+    from bipedsim.commands.common import refuse_overwriting_inputs, run_folder_name
+    from bipedsim.errors import OptionsError
+    from bipedsim.pbclient import connect
+    from bipedsim.planning.footsteps import TerrainConfig
+    from bipedsim.robot.biped import KinematicBiped
+    from bipedsim.robot.footstep_derivation import DerivationConfig, derive_footsteps
+    from bipedsim.robot.footstep_yaml import description_with_footsteps, footsteps_block
+    from bipedsim.robot.spec import load_robot
+    from bipedsim.sensing.ground_truth import DEFAULT_CELL_SIZE_M
+
+    robot = load_robot(args.robot)
+    to_stdout = args.out == "-"
+    out = None if to_stdout else Path(args.out or Path("runs") / run_folder_name(f"robot-{robot.name}")
+                                      / "footsteps.yaml")
+    if out is not None:
+        refuse_overwriting_inputs(out, [p_ for p_ in (robot.source, robot.urdf_path) if p_ is not None])
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OptionsError(f"--out {out}: cannot create its folder ({exc.strerror})") from None
+    terrain = TerrainConfig()
+    cfg = DerivationConfig(count=args.count, lattice_m=terrain.lattice_cells * DEFAULT_CELL_SIZE_M,
+                           yaw_step_rad=terrain.yaw_step_rad)
+    client = connect()
+    try:
+        derivation = derive_footsteps(KinematicBiped(client, robot), cfg)
+    finally:
+        p.disconnect(physicsClientId=client)
+    if not derivation.footsteps:
+        print(f"{robot.name}: no landing passed the checks ({derivation.tried} tried); nothing written",
+              file=sys.stderr)
+        return 1
+    comment = (f"Derived by `bipedsim robot footsteps` from the kinematics of {robot.name}: {len(derivation.footsteps)}"
+               f" of {len(derivation.kept)} landings\nthe leg IK reaches with {cfg.joint_margin_rad:g} rad to "
+               f"the joint limits and {cfg.foot_gap_m:g} m between the feet (lattice {cfg.lattice_m:g} m, "
+               f"{cfg.yaw_step_rad:.4f} rad).")
+    if out is None:
+        sys.stdout.write(footsteps_block(derivation.footsteps, comment))
+        return 0
+    text = description_with_footsteps(robot, derivation.footsteps, out, comment)
+    write_text_atomic(out, text)
+    longest = max(derivation.footsteps, key=lambda f: f.dx_m)
+    turn = max(abs(f.dyaw_rad) for f in derivation.footsteps)
+    print(f"{robot.name}: {len(derivation.footsteps)} footsteps of {len(derivation.kept)} reachable landings "
+          f"({derivation.tried} checked by the IK); longest forward {longest.dx_m:g} m, sharpest turn {turn:g} rad")
+    print(f"wrote {out} (use it as --robot {out})")
+    return 0
 
 
 def _robot_picture(client: int, biped: Any, path: Path) -> None:

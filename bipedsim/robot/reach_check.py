@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bipedsim.robot.biped import KinematicBiped
+from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.footpose import FootPose
 
 
@@ -28,6 +28,18 @@ class FootstepReach:
     reachable: bool
 
 
+def step_from_nominal_stance(biped: KinematicBiped, dx_m: float, dy_m: float, dyaw_rad: float, dz_m: float,
+                             frames: int = 8) -> list[BipedPose]:
+    """The ``frames`` poses of a left swing from the nominal stance (right foot at the origin, left foot
+    ``stance_width`` to its left, level) to ``(dx_m, dy_m, dz_m)`` [m] and yaw ``dyaw_rad`` [rad] in the right
+    foot's frame."""
+    robot = biped.robot
+    stance = FootPose(0.0, 0.0, 0.0, 0.0)
+    start = FootPose(0.0, robot.stance_width_m, 0.0, 0.0)
+    biped.set_stance(start, stance)
+    return biped.step_poses("right", start, FootPose(dx_m, dy_m, dz_m, dyaw_rad), None, frames)
+
+
 def check_footsteps(biped: KinematicBiped, frames: int = 8) -> list[FootstepReach]:
     """Step every transition of ``biped.robot`` from the nominal stance at level, up and down (see module)."""
     robot = biped.robot
@@ -35,9 +47,6 @@ def check_footsteps(biped: KinematicBiped, frames: int = 8) -> list[FootstepReac
     out = []
     for i, f in enumerate(robot.footsteps):
         for dz in heights:
-            stance = FootPose(0.0, 0.0, 0.0, 0.0)
-            start = FootPose(0.0, robot.stance_width_m, 0.0, 0.0)
-            biped.set_stance(start, stance)
-            poses = biped.step_poses("right", start, FootPose(f.dx_m, f.dy_m, dz, f.dyaw_rad), None, frames)
+            poses = step_from_nominal_stance(biped, f.dx_m, f.dy_m, f.dyaw_rad, dz, frames)
             out.append(FootstepReach(i, dz, all(p.reachable for p in poses)))
     return out
