@@ -175,6 +175,7 @@ def test_ray_rows_equal_local(local_sweep: tuple[Path, list[int], str], small_ya
     ("worlds: [trap]\noptions:\n  seed: [1, 2]\n", ":3: options.seed: set seeds with the top-level seeds list"),
     ("worlds: [trap]\noptions: {max_steps: [3]}\nruns: [{seed: 1}]\n", ":3: runs: give either options"),
     ("worlds: [trap]\nruns:\n  - {seed: 1, option: {}}\n", ":3: runs[0].option: unknown key"),
+    ("worlds: [trap]\noptions:\n  robot: [biped, nosuch]\n", ":3: options.robot[1]: nosuch: no such file"),
 ])
 def test_bad_sweep_file_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
                                 where: str) -> None:

@@ -113,6 +113,13 @@ def _canonical(options: RunOptions, dotted: str) -> Any:
 
 
 def _check(r: SpecReader, base: RunOptions, overrides: dict[str, Any], key: str) -> RunOptions:
+    if isinstance(overrides.get("robot"), str):
+        from bipedsim.resources import resolve_robot
+
+        try:
+            resolve_robot(overrides["robot"])
+        except InputError as exc:
+            r.fail(key, str(exc))
     try:
         return base.with_overrides(overrides)
     except (InputError, ValueError, TypeError) as exc:
