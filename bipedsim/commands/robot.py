@@ -9,13 +9,15 @@ from pathlib import Path
 from typing import Any
 
 from bipedsim.commands.common import positive_int
-from bipedsim.robot.footstep_derivation import DerivationConfig as DerivationDefaults
 
 NAME = "robot"
 HELP = ("Check a robot description (its URDF chains, leg length, reach, foot size, every footstep's reach), or "
         "derive a footstep set from its kinematics.")
 
 log = logging.getLogger(__name__)
+
+#: Default size of a derived footstep set.
+DEFAULT_FOOTSTEP_COUNT = 20
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -29,8 +31,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                                          "reaches with margin to the joint limits and no foot collision, a spread "
                                          "set of them; written as a copy of the description with that set")
     f.add_argument("robot", metavar="ROBOT.yaml", help="robot description YAML or bundled name")
-    f.add_argument("--count", type=positive_int, default=DerivationDefaults.count,
-                   help=f"number of footsteps (default: {DerivationDefaults.count})")
+    f.add_argument("--count", type=positive_int, default=DEFAULT_FOOTSTEP_COUNT,
+                   help=f"number of footsteps (default: {DEFAULT_FOOTSTEP_COUNT})")
     f.add_argument("--out", default=None, metavar="FILE",
                    help="robot YAML to write: the description with its footsteps replaced, usable as --robot FILE "
                         "(default: runs/robot-<name>/footsteps.yaml); '-' prints only the footsteps: block")
