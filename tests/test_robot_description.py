@@ -119,8 +119,9 @@ def test_numeric_ik_reports_an_unreachable_target() -> None:
 def test_robot_check_passes_the_bundled_robots_and_names_an_unreachable_step(tmp_path: Path) -> None:
     from bipedsim.cli import main
 
-    assert main(["robot", "check", "biped", "--out", str(tmp_path / "b")]) == 0
-    assert (tmp_path / "b" / "robot.png").is_file() and (tmp_path / "b" / "footsteps.png").is_file()
+    for name in ("biped", "g1"):
+        assert main(["robot", "check", str(ROBOTS / f"{name}.yaml"), "--out", str(tmp_path / name)]) == 0
+        assert (tmp_path / name / "robot.png").is_file() and (tmp_path / name / "footsteps.png").is_file()
     path = _copy_biped(tmp_path, yaml_edit=("  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}",
                                             "  - {dx: 0.00, dy: 0.20, dyaw: 0.0, cost: 0.10}\n"
                                             "  - {dx: 1.10, dy: 0.20, dyaw: 0.0, cost: 1.10}"))
