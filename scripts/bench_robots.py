@@ -6,7 +6,7 @@ Usage::
 
 Each robot walks the world in deterministic mode (an expansion budget per cycle); the leg IK time of every
 step (both legs, every pose of the step) is read from the biped's IK timer, with the number of leg solves per
-step and the mean time of one solve. Prints one row per robot.
+step and the median time of one solve. Prints one row per robot.
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
             wall = time.perf_counter() - t0
         finally:
             ex.close()
-        per_solve_us = 1e3 * sum(ik_ms) / max(1, sum(solves))
+        per_solve_us = statistics.median(1e3 * t / n for t, n in zip(ik_ms, solves, strict=True) if n)
         print(f"{name:<8}{'yes' if r.reached_goal else 'no':<5}{r.steps:>6}{statistics.median(ik_ms):>12.2f}"
               f"{statistics.median(solves):>12.0f}{per_solve_us:>10.1f}{statistics.median(step_ms):>9.2f}"
               f"{wall:>8.1f}{r.sim_time_s / wall:>8.2f}")
