@@ -119,3 +119,26 @@ def test_derived_set_plans_the_office_within_5_percent_of_the_hand_written(deriv
         lengths.append(fk.plan.path_length_m)
     hand_m, derived_m = lengths
     assert derived_m <= 1.05 * hand_m, (derived_m, hand_m)
+
+
+def test_description_copy_keeps_the_text_and_finds_the_urdf(tmp_path: Path) -> None:
+    from bipedsim.robot.footstep_yaml import description_with_footsteps
+
+    src = tmp_path / "robot"
+    src.mkdir()
+    (src / "biped.urdf").write_text((ROBOTS / "biped.urdf").read_text())
+    text = (ROBOTS / "biped.yaml").read_text().replace("footsteps:\n", "footsteps:   # typed by hand\n")
+    text += "# about the body\nbody_box: {length: 0.3, width: 0.5}\n"  # a key after the set, with its comment
+    (src / "robot.yaml").write_text(text)
+    robot = load_robot(src / "robot.yaml")
+    steps = (Footstep(0.0, 0.2, 0.0, 0.1), Footstep(0.24, 0.2, 0.0, 0.34))
+    beside = description_with_footsteps(robot, steps, src / "derived.yaml")
+    assert "urdf: biped.urdf" in beside and "typed by hand" not in beside
+    assert beside.split("footsteps:")[0] == text.split("footsteps:")[0]  # everything before the set is kept
+    assert beside.endswith("# about the body\nbody_box: {length: 0.3, width: 0.5}\n")
+    (tmp_path / "elsewhere").mkdir()
+    away = tmp_path / "elsewhere" / "derived.yaml"
+    away.write_text(description_with_footsteps(robot, steps, away))
+    copy = load_robot(away)
+    assert copy.footsteps == steps and copy.body_box_m == (0.3, 0.5)
+    assert copy.urdf_path.resolve() == (src / "biped.urdf").resolve()
