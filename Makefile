@@ -25,8 +25,9 @@ $(STAMP_RUN): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e .
 	touch $@
 
+# make test: the test extra, and rerun so that the --rerun test runs too
 $(STAMP_TEST): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet -e ".[test]"
+	$(BIN)/python -m pip install --quiet -e ".[test,rerun]"
 	touch $@ $(STAMP_RUN)
 
 run: $(STAMP_RUN)

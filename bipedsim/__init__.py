@@ -8,6 +8,9 @@ nothing else::
     world = bipedsim.load_world("terrain")
     report = bipedsim.run(world, bipedsim.RunOptions(seed=0))
     result = bipedsim.plan(world)  # full-knowledge footstep plan, cost-to-go heuristic
+
+    with bipedsim.RerunLog("trap.rrd") as rerun_log:  # needs pip install 'bipedsim[rerun]'
+        bipedsim.run(world, observers=[rerun_log])
 """
 
 from __future__ import annotations
@@ -53,6 +56,7 @@ __all__ = [
     "MapError",
     "OptionsError",
     "RendererError",
+    "RerunLog",
     "ReportError",
     "RobotSpec",
     "RobotSpecError",
@@ -75,6 +79,7 @@ __all__ = [
 __version__ = "0.1.0"
 
 #: Imported on first use (they pull in the planners and PyBullet, so ``import bipedsim`` stays quick).
+#: ``RerunLog`` is not imported for type checkers either: the lower layers import this package (``__version__``).
 _LAZY = {
     "Executive": "bipedsim.execution.executive",
     "run": "bipedsim.execution.executive",
@@ -84,6 +89,7 @@ _LAZY = {
     "plan": "bipedsim.planning.world_plan",
     "WorldPlan": "bipedsim.planning.world_plan",
     "KinematicBiped": "bipedsim.robot.biped",
+    "RerunLog": "bipedsim.render.rerun_log",
 }
 
 

@@ -59,6 +59,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="show the run live in PyBullet's window (needs a display; space pauses, q quits)")
     p.add_argument("--speed", type=positive_float, default=1.0, metavar="X",
                    help="live window: play X times faster than real time")
+    p.add_argument("--rerun", default=None, metavar="FILE.rrd",
+                   help="also log the run on a timeline for the Rerun viewer (needs pip install 'bipedsim[rerun]')")
     p.add_argument("--json", action="store_true", help="print the report summary as JSON on stdout")
 
 
@@ -135,6 +137,12 @@ def main(args: argparse.Namespace) -> int:
     frames = 1
     if args.gui and args.video:
         raise OptionsError("--gui and --video cannot be combined: record the video later with bipedsim render")
+    rerun_log = None
+    if args.rerun is not None:
+        from bipedsim.render.rerun_log import RerunLog
+
+        rerun_log = RerunLog(args.rerun)  # OptionsError (exit 2) at once without rerun-sdk
+        observers.append(rerun_log)
     if args.gui:
         from bipedsim.render.gui import LiveWindow, open_gui_client
         from bipedsim.robot.spec import load_robot
@@ -184,8 +192,12 @@ def main(args: argparse.Namespace) -> int:
             ex.map.save_npz(directory / "sensed.npz")
         save_topdown_png(report.to_dict(), world, ex.map, directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
+        if rerun_log is not None:
+            rerun_log.close()
     finally:
         progress.close()
+        if rerun_log is not None:
+            rerun_log.discard()  # after an error: no half recording (a no-op once closed)
         if video is not None:
             video.close()
         ex.close()
@@ -209,6 +221,8 @@ def main(args: argparse.Namespace) -> int:
         outputs = [directory / name for name in ("report.json", "footholds.csv", "sensed.npz", "topdown.png")]
         if report.video is not None and report.video["status"] != "failed":
             outputs.append(directory / "run.mp4")
+        if rerun_log is not None:
+            outputs.append(rerun_log.path)
         print("outputs: " + ", ".join(str(o) for o in outputs if o.exists()))
     if report.video is not None and report.video["status"] != "ok" and not interrupt.stop_requested():
         log.error("%s", report.video["error"])

@@ -323,9 +323,14 @@ class Executive:
         self.scene.close()
 
 
-def run(world: World, options: RunOptions | None = None, robot: RobotSpec | None = None) -> RunReport:
-    """Run ``world`` with ``options`` headless and return the report."""
-    ex = Executive(world, options, robot)
+def run(world: World, options: RunOptions | None = None, robot: RobotSpec | None = None,
+        observers: list[CycleObserver] | None = None) -> RunReport:
+    """Run ``world`` with ``options`` headless and return the report.
+
+    ``observers`` are called after every cycle (see :data:`CycleObserver`), e.g. a
+    :class:`bipedsim.RerunLog` that records the run for the Rerun viewer.
+    """
+    ex = Executive(world, options, robot, observers=observers)
     try:
         return ex.run()
     finally:
