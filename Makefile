@@ -32,7 +32,7 @@ $(STAMP_TEST): pyproject.toml | $(BIN)/python
 
 run: $(STAMP_RUN)
 	$(BIN)/bipedsim run office --video --size 960x544 --frames-per-step 4 --out $(OUT)
-	@echo "outputs are in $(OUT)/ (report.json, topdown.png, run.mp4)"
+	@echo "outputs are in $(OUT)/ (report.json, footholds.csv, sensed.npz, topdown.png, run.mp4)"
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check bipedsim tests scripts

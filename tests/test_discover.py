@@ -74,7 +74,8 @@ def test_description_must_be_one_line_text(tmp_path: Path) -> None:
 def test_package_exports_its_public_api() -> None:
     names = dir(bipedsim)
     for public in ("run", "plan", "RunOptions", "RunReport", "load_world", "load_robot", "RobotSpec",
-                   "KinematicBiped", "World", "BipedsimError", "InputError", "WorldSpecError", "OptionsError"):
+                   "KinematicBiped", "World", "BipedsimError", "InputError", "WorldSpecError", "OptionsError",
+                   "RerunLog"):
         assert public in names and public in bipedsim.__all__
         assert getattr(bipedsim, public) is not None
     for private in ("annotations", "logging", "TYPE_CHECKING", "import_quietly", "pbclient"):
