@@ -84,6 +84,19 @@ def _quat_xyzw(yaw_rad: float, pitch_rad: float = 0.0, roll_rad: float = 0.0) ->
     return [float(q) for q in Rotation.from_euler("ZYX", [yaw_rad, pitch_rad, roll_rad]).as_quat()]
 
 
+def sole_boxes(footholds: list[Any], length_m: float, width_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Boxes of sole rectangles: centres (n, 3) [m] (the box on the sole), half sizes (n, 3) [m] and
+    quaternions (n, 4) (x, y, z, w) of the sole frames, all float32 in the world frame."""
+    if not footholds:
+        empty = np.zeros((0, 3), np.float32)
+        return empty, empty, np.zeros((0, 4), np.float32)
+    f = np.array([[h.x_m, h.y_m, h.z_m, h.yaw_rad, h.pitch_rad, h.roll_rad] for h in footholds], np.float64)
+    centres = f[:, :3] + [0.0, 0.0, SOLE_THICKNESS_M / 2]
+    halves = np.tile([length_m / 2, width_m / 2, SOLE_THICKNESS_M / 2], (len(footholds), 1))
+    quats = Rotation.from_euler("ZYX", f[:, 3:6]).as_quat()
+    return centres.astype(np.float32), halves.astype(np.float32), quats.astype(np.float32)
+
+
 def height_map_rgba(heights_m: np.ndarray, state: np.ndarray) -> np.ndarray:
     """The sensed map in the figures' colours, as the grid map's pixels.
 
@@ -142,7 +155,8 @@ class RerunLog:
         self._blocked: tuple[tuple[float, ...], ...] = ()
         self._goal: tuple[float, float] | None = None
         self._state: str | None = None
-        self._executed: list[Any] = []
+        self._executed = [np.zeros((0, 3), np.float32), np.zeros((0, 3), np.float32), np.zeros((0, 4), np.float32)]
+        self._executed_colours: list[list[int]] = []
 
     # -- the timeline ------------------------------------------------------------------------------------
     def _at(self, step: int, sim_time_s: float) -> None:
@@ -260,11 +274,8 @@ class RerunLog:
         self.map_logs += 1
 
     def _sole_boxes(self, ex: Any, footholds: list[Any], colours: list[list[int]]) -> Any:
-        half = [ex.robot.foot_length_m / 2, ex.robot.foot_width_m / 2, SOLE_THICKNESS_M / 2]
-        return self.rr.Boxes3D(centers=[[f.x_m, f.y_m, f.z_m + half[2]] for f in footholds],
-                               half_sizes=[half] * len(footholds),
-                               quaternions=[_quat_xyzw(f.yaw_rad, f.pitch_rad, f.roll_rad) for f in footholds],
-                               colors=colours)
+        centres, halves, quats = sole_boxes(footholds, ex.robot.foot_length_m, ex.robot.foot_width_m)
+        return self.rr.Boxes3D(centers=centres, half_sizes=halves, quaternions=quats, colors=colours)
 
     def _log_robot(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
         rr, s = self.rr, self.stream
@@ -281,9 +292,14 @@ class RerunLog:
         s.log("robot/feet", self._sole_boxes(ex, feet, [_rgba8(style.foot_colour(f.side, executed=True))
                                                         for f in feet]))
         if record.executed is not None:
-            self._executed.append(foothold_of(record.executed))
-            s.log("footholds/executed", self._sole_boxes(
-                ex, self._executed, [_rgba8(style.foot_colour(f.side, executed=True)) for f in self._executed]))
+            f = foothold_of(record.executed)
+            centre, half, quat = sole_boxes([f], ex.robot.foot_length_m, ex.robot.foot_width_m)
+            self._executed = [np.concatenate([a, b]) for a, b in zip(self._executed, (centre, half, quat),
+                                                                          strict=True)]
+            self._executed_colours.append(_rgba8(style.foot_colour(f.side, executed=True)))
+            centres, halves, quats = self._executed
+            s.log("footholds/executed", rr.Boxes3D(centers=centres, half_sizes=halves, quaternions=quats,
+                                                   colors=np.array(self._executed_colours, np.uint8)))
 
     def _log_plan(self, ex: Any, record: CycleRecord) -> None:
         rr, s = self.rr, self.stream
