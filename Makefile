@@ -25,13 +25,14 @@ $(STAMP_RUN): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e .
 	touch $@
 
+# make test: the test extra, and rerun so that the --rerun test runs too
 $(STAMP_TEST): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet -e ".[test]"
+	$(BIN)/python -m pip install --quiet -e ".[test,rerun]"
 	touch $@ $(STAMP_RUN)
 
 run: $(STAMP_RUN)
 	$(BIN)/bipedsim run office --video --size 960x544 --frames-per-step 4 --out $(OUT)
-	@echo "outputs are in $(OUT)/ (report.json, topdown.png, run.mp4)"
+	@echo "outputs are in $(OUT)/ (report.json, footholds.csv, sensed.npz, topdown.png, run.mp4)"
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check bipedsim tests scripts
