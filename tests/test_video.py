@@ -342,3 +342,44 @@ def test_title_card_wraps_long_descriptions_and_frames_carry_a_legend() -> None:
     assert corner.mean() < 150 and np.array_equal(out[200:], frame[200:])
     left = tuple(round(255 * c) for c in LEGEND[0][1])
     assert (np.abs(out[:40, :40].astype(int) - left).sum(axis=2) < 3).any()  # the left-foot swatch
+
+
+def test_sensor_rays_are_rods_from_the_sensor_to_the_hits(stage: Stage) -> None:
+    c = stage.client
+    overlays = Overlays(c)
+    origin = (2.0, 2.0, 1.2)
+    hits = ((4.0, 2.0, 0.0), (2.0, 3.5, 0.0), (3.0, 3.0, 0.05))
+    overlays.apply(OverlayState(rays=tuple((origin, h) for h in hits)))
+    bodies = overlays.rays.body_ids()
+    assert len(bodies) == 3
+    for body in bodies:
+        (mx, my, mz), quat = p.getBasePositionAndOrientation(body, physicsClientId=c)
+        axis = np.array(p.getMatrixFromQuaternion(quat)).reshape(3, 3)[:, 2]  # the rod's +z in the world
+        # the rod starts at the sensor: its midpoint minus half its length along its axis is the origin
+        half = math.dist(origin, (mx, my, mz))
+        assert np.allclose(np.array((mx, my, mz)) - half * axis, origin, atol=1e-6)
+        assert any(np.allclose(axis, (np.array(h) - origin) / math.dist(h, origin), atol=1e-6) for h in hits)
+    hit = p.rayTest((3.0, 2.0, 1.0), (3.0, 2.0, -1.0), physicsClientId=c)[0]
+    assert hit[0] not in bodies  # rays are visual only
+    overlays.apply(OverlayState())
+    assert all(p.getBasePositionAndOrientation(b, physicsClientId=c)[0][2] == pytest.approx(PARK_XYZ[2])
+               for b in bodies)
+
+
+def test_a_live_frame_shows_rays_of_the_last_scan() -> None:
+    from bipedsim.execution.executive import Executive
+    from bipedsim.execution.options import RunOptions
+    from bipedsim.render.run_video import RAYS_SHOWN, executive_state
+
+    ex = Executive(load_world("trap"), RunOptions(max_steps=2))
+    try:
+        ex.run()
+        record = ex.report.cycles[-1]
+        state = executive_state(ex, record, "")
+        scan = ex.stages.perception.last_scan
+        assert scan is not None and len(state.rays) == RAYS_SHOWN
+        assert all(np.allclose(a, scan.origin_xyz) for a, _ in state.rays)
+        assert {b for _, b in state.rays} <= {tuple(q) for q in scan.points_xyz.tolist()}
+        assert executive_state(ex, None, "").rays == ()  # cards show no rays
+    finally:
+        ex.close()

@@ -61,7 +61,8 @@ def hud_text(step: int, time_s: float, state: str, goal_m: float | None = None, 
 
 #: The video's legend: (label, RGB in 0..1), drawn small in the top-left corner of every walking frame.
 LEGEND = (("left foot", style.LEFT), ("right foot", style.RIGHT), ("stepped (dark)", style.LEFT_EXECUTED),
-          ("route", style.ROUTE), ("blocked", style.BLOCKED), ("subgoal", style.SUBGOAL))
+          ("route", style.ROUTE), ("blocked", style.BLOCKED), ("subgoal", style.SUBGOAL),
+          ("sensor rays", style.RAY))
 
 
 def draw_legend(frame: np.ndarray, entries: tuple[tuple[str, tuple[float, float, float]], ...] = LEGEND,

@@ -11,7 +11,8 @@ Meaning of the overlays:
     * route graph edges: thin grey strips with small grey discs at the vertices;
     * current route: wider green strips;
     * blocked edges (removed from the graph after a blockage): red strips;
-    * current subgoal: a gold pole with a ball on top.
+    * current subgoal: a gold pole with a ball on top;
+    * the sensor's rays: thin pale-yellow rods from the sensor to where a sample of the last scan's rays hit.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ RGBA = tuple[float, float, float, float]
 #: One foothold: (x [m], y [m], z of the sole [m], yaw [rad], side "left" or "right").
 Foothold = tuple[float, float, float, float, str]
 XY = tuple[float, float]
+XYZ = tuple[float, float, float]
 
 #: Unused overlay bodies wait here, under the floor slab.
 PARK_XYZ = (0.0, 0.0, -50.0)
@@ -55,6 +57,7 @@ class OverlayState:
         robot_yaw_rad: the robot's heading [rad].
         robot_z_m: height of the robot's base above the floor [m] (for the follow camera on stairs).
         hud_text: the heads-up line drawn on the frame (empty: none).
+        rays: ``(sensor position, hit point)`` of a sample of the last scan's rays, world frame [m].
     """
 
     plan_footholds: tuple[Foothold, ...] = ()
@@ -69,6 +72,7 @@ class OverlayState:
     robot_yaw_rad: float = 0.0
     robot_z_m: float = 0.0
     hud_text: str = ""
+    rays: tuple[tuple[XYZ, XYZ], ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("plan_footholds", "executed_footholds"):
@@ -101,6 +105,7 @@ class OverlayStyle:
     blocked_width_m: float = 0.22
     vertex_radius_m: float = 0.12
     subgoal_height_m: float = 1.3
+    ray_radius_m: float = 0.006
     left: RGBA = style.rgba(style.LEFT)
     right: RGBA = style.rgba(style.RIGHT)
     left_partial: RGBA = style.rgba(style.LEFT_PARTIAL)
@@ -111,10 +116,12 @@ class OverlayStyle:
     route: RGBA = style.rgba(style.ROUTE)
     blocked: RGBA = style.rgba(style.BLOCKED)
     subgoal: RGBA = style.rgba(style.SUBGOAL)
+    ray: RGBA = style.rgba(style.RAY, 0.8)
 
     def __post_init__(self) -> None:
         sizes = (self.foot_length_m, self.foot_width_m, self.foot_thickness_m, self.edge_width_m,
-                 self.route_width_m, self.blocked_width_m, self.vertex_radius_m, self.subgoal_height_m)
+                 self.route_width_m, self.blocked_width_m, self.vertex_radius_m, self.subgoal_height_m,
+                 self.ray_radius_m)
         if min(sizes) <= 0:
             raise OptionsError("overlay sizes must be positive")
 
@@ -205,6 +212,58 @@ class _Segments:
             body.place((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, z_m, math.atan2(b[1] - a[1], b[0] - a[0]), rgba)
 
 
+def _quat_z_to(d: tuple[float, float, float]) -> tuple[float, float, float, float]:
+    """The rotation taking +z onto the unit vector ``d``."""
+    ax, ay = -d[1], d[0]  # +z cross d
+    n = math.hypot(ax, ay)
+    if n < 1e-9:
+        return (0.0, 0.0, 0.0, 1.0) if d[2] > 0 else (1.0, 0.0, 0.0, 0.0)
+    half = math.acos(max(-1.0, min(1.0, d[2]))) / 2
+    return (ax / n * math.sin(half), ay / n * math.sin(half), 0.0, math.cos(half))
+
+
+#: Rod lengths are rounded to this [m] so that a few visual shapes serve every ray.
+ROD_LENGTH_STEP_M = 0.05
+
+
+class _Rods:
+    """Thin rods between 3-D points, pooled by length (rounded to :data:`ROD_LENGTH_STEP_M`)."""
+
+    def __init__(self, client: int, radius_m: float, rgba: RGBA) -> None:
+        self.client = client
+        self.radius_m = radius_m
+        self.rgba = rgba
+        self.shown: dict[float, list[int]] = {}  # length key -> body ids (the first ``used`` ones placed)
+        self.used: dict[float, int] = {}
+
+    def show(self, rods: tuple[tuple[XYZ, XYZ], ...]) -> None:
+        placed: dict[float, int] = {}
+        for a, b in rods:
+            d = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
+            length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+            if length < ROD_LENGTH_STEP_M:
+                continue
+            key = round(length / ROD_LENGTH_STEP_M) * ROD_LENGTH_STEP_M
+            i = placed.get(key, 0)
+            bodies = self.shown.setdefault(key, [])
+            if i == len(bodies):
+                visual = p.createVisualShape(p.GEOM_CYLINDER, radius=self.radius_m, length=key,
+                                             rgbaColor=self.rgba, physicsClientId=self.client)
+                bodies.append(p.createMultiBody(baseMass=0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=visual,
+                                                basePosition=PARK_XYZ, physicsClientId=self.client))
+            unit = (d[0] / length, d[1] / length, d[2] / length)
+            mid = tuple(a[k] + unit[k] * key / 2 for k in range(3))  # drawn from the sensor, its length rounded
+            p.resetBasePositionAndOrientation(bodies[i], mid, _quat_z_to(unit), physicsClientId=self.client)
+            placed[key] = i + 1
+        for key, bodies in self.shown.items():
+            for body in bodies[placed.get(key, 0):self.used.get(key, 0)]:
+                p.resetBasePositionAndOrientation(body, PARK_XYZ, (0, 0, 0, 1), physicsClientId=self.client)
+        self.used = placed
+
+    def body_ids(self) -> list[int]:
+        return [b for bodies in self.shown.values() for b in bodies]
+
+
 class Overlays:
     """The overlay bodies of one PyBullet client, updated from an :class:`OverlayState` per frame.
 
@@ -235,11 +294,13 @@ class Overlays:
         self.edges = _Segments(client, s.edge_width_m)
         self.route = _Segments(client, s.route_width_m)
         self.blocked = _Segments(client, s.blocked_width_m)
+        self.rays = _Rods(client, s.ray_radius_m, s.ray)
 
     def body_ids(self) -> list[int]:
         """Every overlay body created so far."""
         pools = [self.plan, self.executed, self.vertices, *self.subgoal]
         ids = [b.body for pool in pools for b in pool.bodies]
+        ids += self.rays.body_ids()
         return ids + [b.body for seg in (self.edges, self.route, self.blocked) for b in seg.bodies.values()]
 
     def _foot_color(self, side: str, kind: str) -> RGBA:
@@ -265,6 +326,7 @@ class Overlays:
         self.edges.show([(v[a], v[b]) for a, b in state.graph_edges], z0 + 0.003, s.edge)
         self.route.show([(v[a], v[b]) for a, b in state.route_edges()], z0 + 0.006, s.route)
         self.blocked.show([(v[a], v[b]) for a, b in state.blocked_edges], z0 + 0.009, s.blocked)
+        self.rays.show(state.rays)
         pole, ball, ring = self.subgoal
         if state.subgoal_xy is None:
             for pool in self.subgoal:

@@ -10,9 +10,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numpy as np
+
 from bipedsim.execution.report import CycleRecord
 from bipedsim.render.cards import end_lines, title_lines
-from bipedsim.render.overlays import Foothold, OverlayState
+from bipedsim.render.overlays import XYZ, Foothold, OverlayState
 from bipedsim.render.status import StatusLine, along_route_m
 from bipedsim.render.video import VideoRecorder
 from bipedsim.robot.biped import BipedPose
@@ -22,10 +24,24 @@ def _fh(f: Sequence[Any]) -> Foothold:
     return (float(f[0]), float(f[1]), float(f[2]), float(f[3]), str(f[4]))
 
 
+#: Rays of the last scan a video frame draws (an even sample of those that hit).
+RAYS_SHOWN = 24
+
+
+def scan_rays(scan: Any, count: int = RAYS_SHOWN) -> tuple[tuple[XYZ, XYZ], ...]:
+    """``(sensor position, hit point)`` of ``count`` rays of ``scan`` that hit, evenly spread over the scan
+    (none for None)."""
+    if scan is None or len(scan.points_xyz) == 0:
+        return ()
+    origin = (float(scan.origin_xyz[0]), float(scan.origin_xyz[1]), float(scan.origin_xyz[2]))
+    picks = np.unique(np.linspace(0, len(scan.points_xyz) - 1, min(count, len(scan.points_xyz))).astype(int))
+    return tuple((origin, (float(q[0]), float(q[1]), float(q[2]))) for q in scan.points_xyz[picks])
+
+
 def overlay_state(graph: Mapping[str, Any], route_vertices: Sequence[str], route_waypoints_xy: Sequence[Any],
                   blocked_edges: Sequence[Sequence[str]], record: CycleRecord | None,
                   footholds: Sequence[Sequence[Any]], robot_xy: tuple[float, float], robot_yaw_rad: float,
-                  robot_z_m: float, text: str) -> OverlayState:
+                  robot_z_m: float, text: str, rays: tuple[tuple[XYZ, XYZ], ...] = ()) -> OverlayState:
     """What a frame shows.
 
     Args:
@@ -37,6 +53,7 @@ def overlay_state(graph: Mapping[str, Any], route_vertices: Sequence[str], route
         footholds: executed footholds so far, ``[x, y, z, yaw, side]`` each.
         robot_xy, robot_yaw_rad, robot_z_m: the robot's base (feet midpoint, heading, mean sole height).
         text: the heads-up line.
+        rays: sensor rays to draw (see :func:`scan_rays`).
     """
     vertices = {n: (float(xy[0]), float(xy[1])) for n, xy in graph["vertices"].items()}
     for name, xy in zip(route_vertices, route_waypoints_xy, strict=True):
@@ -49,7 +66,7 @@ def overlay_state(graph: Mapping[str, Any], route_vertices: Sequence[str], route
         executed_footholds=tuple(_fh(f) for f in footholds), graph_vertices=vertices, graph_edges=edges,
         route=tuple(route_vertices), blocked_edges=blocked,
         subgoal_xy=(record.subgoal_xy[0], record.subgoal_xy[1]) if record is not None else None,
-        robot_xy=robot_xy, robot_yaw_rad=robot_yaw_rad, robot_z_m=robot_z_m, hud_text=text)
+        robot_xy=robot_xy, robot_yaw_rad=robot_yaw_rad, robot_z_m=robot_z_m, hud_text=text, rays=rays)
 
 
 def executive_state(ex: Any, record: CycleRecord | None, text: str) -> OverlayState:
@@ -59,7 +76,8 @@ def executive_state(ex: Any, record: CycleRecord | None, text: str) -> OverlaySt
     return overlay_state(
         ex.report.graph, tuple(route.vertices) if route is not None else (),
         route.waypoints_xy if route is not None else (), ex.report.blocked_edges, record, ex.report.footholds,
-        (x, y), ex.yaw_rad, (ex.stance.left.z_m + ex.stance.right.z_m) / 2, text)
+        (x, y), ex.yaw_rad, (ex.stance.left.z_m + ex.stance.right.z_m) / 2, text,
+        scan_rays(ex.stages.perception.last_scan) if record is not None else ())
 
 
 class RunVideo:

@@ -39,6 +39,8 @@ ROUTE: RGB = (0.10, 0.68, 0.20)
 ROUTE_FINAL: RGB = (0.05, 0.45, 0.12)
 BLOCKED: RGB = (0.88, 0.06, 0.06)
 SUBGOAL: RGB = (1.00, 0.82, 0.00)
+#: The sensor's rays (a sample of the last scan) in the video.
+RAY: RGB = (1.00, 0.92, 0.35)
 GOAL: RGB = (1.00, 0.80, 0.10)
 START: RGB = (0.05, 0.05, 0.05)
 GRAPH: RGB = (0.45, 0.45, 0.45)

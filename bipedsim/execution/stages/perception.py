@@ -15,7 +15,7 @@ from bipedsim.execution.stance import stance_yaw_rad
 from bipedsim.planning.footsteps import Stance
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
-from bipedsim.sensing.raycast import RaycastSensor
+from bipedsim.sensing.raycast import RaycastSensor, Scan
 
 #: Cells within this of a sole that are still unknown get the foot's height [m].
 SOLE_MARGIN_M = 0.06
@@ -46,6 +46,9 @@ class PerceptionStage:
         sensor: the raycast sensor, bound to the scene's client; its config holds the look-around settings.
         robot: the robot (foot size, for the sole stamping).
         sole_margin_m: see :data:`SOLE_MARGIN_M`.
+
+    Attributes:
+        last_scan: the head's scan of the latest cycle (None before the first), e.g. for drawing its rays.
     """
 
     def __init__(self, sensor: RaycastSensor, robot: RobotSpec, sole_margin_m: float = SOLE_MARGIN_M) -> None:
@@ -54,6 +57,7 @@ class PerceptionStage:
         self.sole_margin_m = sole_margin_m
         cfg = sensor.config
         self.look_around_pending = cfg.look_around_at_start and cfg.look_around_scans > 1
+        self.last_scan: Scan | None = None
 
     def request_look_around(self) -> None:
         """Look around in the next cycle, when the options ask for it after escalations."""
@@ -65,7 +69,7 @@ class PerceptionStage:
         ground_z = (stance.left.z_m + stance.right.z_m) / 2
         x, y = stance.midpoint_xy
         yaw = stance_yaw_rad(stance)
-        self.sensor.sense_into(heightmap, x, y, yaw, ground_z, rng)
+        self.last_scan = self.sensor.sense_into(heightmap, x, y, yaw, ground_z, rng)
         scans = 0
         intents: tuple[Intent, ...] = ()
         if self.look_around_pending:
