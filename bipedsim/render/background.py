@@ -30,6 +30,7 @@ from typing import Any
 
 from bipedsim.errors import RendererError
 from bipedsim.execution.report import CycleRecord, RunReport
+from bipedsim.render.run_video import scan_rays
 from bipedsim.render.video import BoundsXY, VideoConfig, write_video_info
 from bipedsim.robot.biped import BipedPose
 from bipedsim.world import World
@@ -87,7 +88,7 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
             if kind == "title":
                 replay.title(recorder)
             elif kind == "cycle":
-                replay.cycle(recorder, msg[2])
+                replay.cycle(recorder, msg[2], msg[3])
             elif kind == "end":
                 replay.end(recorder, msg[2])
             outbox.put(("progress", recorder.frames_written))
@@ -233,7 +234,7 @@ class BackgroundVideo:
         self.frames_sent += self.config.title_frames
 
     def __call__(self, ex: Any, record: CycleRecord, poses: list[BipedPose]) -> None:
-        self._send("cycle", self._news(ex), record)
+        self._send("cycle", self._news(ex), record, scan_rays(ex.stages.perception.last_scan))
         self.frames_sent += self.config.frames_per_step
 
     def end(self, ex: Any, report: RunReport) -> None:

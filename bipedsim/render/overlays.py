@@ -105,7 +105,7 @@ class OverlayStyle:
     blocked_width_m: float = 0.22
     vertex_radius_m: float = 0.12
     subgoal_height_m: float = 1.3
-    ray_radius_m: float = 0.006
+    ray_radius_m: float = 0.01
     left: RGBA = style.rgba(style.LEFT)
     right: RGBA = style.rgba(style.RIGHT)
     left_partial: RGBA = style.rgba(style.LEFT_PARTIAL)
@@ -116,7 +116,7 @@ class OverlayStyle:
     route: RGBA = style.rgba(style.ROUTE)
     blocked: RGBA = style.rgba(style.BLOCKED)
     subgoal: RGBA = style.rgba(style.SUBGOAL)
-    ray: RGBA = style.rgba(style.RAY, 0.8)
+    ray: RGBA = style.rgba(style.RAY)
 
     def __post_init__(self) -> None:
         sizes = (self.foot_length_m, self.foot_width_m, self.foot_thickness_m, self.edge_width_m,

@@ -20,7 +20,7 @@ from typing import Any
 from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.planning.footsteps import Foothold
 from bipedsim.render.cards import end_lines, title_lines
-from bipedsim.render.overlays import OverlayState
+from bipedsim.render.overlays import XYZ, OverlayState
 from bipedsim.render.run_video import overlay_state
 from bipedsim.render.status import StatusLine, along_route_m
 from bipedsim.render.video import VideoRecorder
@@ -137,9 +137,9 @@ class RunReplay:
         return ((left.x_m + right.x_m) / 2, (left.y_m + right.y_m) / 2)
 
     def state(self, record: CycleRecord | None, route_index: int, text: str,
-              blocked_until_s: float | None = None) -> OverlayState:
+              blocked_until_s: float | None = None, rays: tuple[tuple[XYZ, XYZ], ...] = ()) -> OverlayState:
         """What a frame shows now (the biped already posed); blocks made by ``blocked_until_s`` (default:
-        the record's time; none without a record) are drawn."""
+        the record's time; none without a record) are drawn, and the sensor ``rays`` given."""
         names, waypoints = self._route(route_index)
         if blocked_until_s is None:
             blocked_until_s = record.sim_time_s if record is not None else -1.0
@@ -147,15 +147,16 @@ class RunReplay:
         left, right = self.feet["left"], self.feet["right"]
         return overlay_state(self.known.graph, names, waypoints, blocked, record, self.known.footholds,
                              self.midpoint_xy,
-                             _yaw(left, right), (left.z_m + right.z_m) / 2, text)
+                             _yaw(left, right), (left.z_m + right.z_m) / 2, text, rays)
 
     def title(self, recorder: VideoRecorder) -> None:
         """The title card: the world, its first route and the options."""
         lines = title_lines(self.world.name, self.known.options, self.world.description)
         recorder.card(self.state(None, 0, ""), lines, recorder.config.title_s)
 
-    def cycle(self, recorder: VideoRecorder, record: CycleRecord) -> None:
-        """The frames of one cycle: world events due at its start, then the step (or the held stance)."""
+    def cycle(self, recorder: VideoRecorder, record: CycleRecord, rays: tuple[tuple[XYZ, XYZ], ...] = ()) -> None:
+        """The frames of one cycle: world events due at its start, then the step (or the held stance), with
+        the sensor ``rays`` of the cycle's scan (a live run sends them; a report does not record them)."""
         self.events.apply_due(self._previous_s)  # the live run applies due events at the start of each cycle
         self._previous_s = record.sim_time_s
         self.status.cycle(record, recorder.config.fps)
@@ -173,7 +174,8 @@ class RunReplay:
         for i in range(len(poses) if poses else n):
             if i < len(poses):
                 self.biped.apply(poses[i])
-            recorder.frame(self.state(record, record.route_index, self.status.frame_text(record, goal_m)))
+            recorder.frame(self.state(record, record.route_index, self.status.frame_text(record, goal_m),
+                                      rays=rays))
 
     def end(self, recorder: VideoRecorder, report: RunReport) -> None:
         """The end card: outcome, steps, path length and replans of the finished ``report``."""
