@@ -133,11 +133,9 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
         heuristic_weight = check_search_weight(heuristic_weight)
     t_map = time.perf_counter()
     if heightmap is None:
-        from bipedsim.sensing.ground_truth import ground_truth_heightmap
-        from bipedsim.world.scene import BuildingScene
+        from bipedsim.sensing.geometry_truth import geometric_heightmap
 
-        with BuildingScene.create(world, visuals=False) as scene:
-            heightmap = ground_truth_heightmap(scene)
+        heightmap = geometric_heightmap(world)
     map_s = time.perf_counter() - t_map
     fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
                                   budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,

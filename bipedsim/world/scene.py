@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import hashlib
 import logging
+import math
 import os
 import tempfile
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -99,6 +100,7 @@ class BuildingScene:
         obstacle_bodies: body id of each movable obstacle (those named in ``movable``) and of each obstacle
             added later, in order; those with an ``id`` are also in ``obstacle_ids``.
         visuals: whether bodies have visual meshes (False: collision shapes only, nothing to render).
+        body_obstacles: the obstacle each body of ``obstacle_bodies`` was made from (at its first pose).
     """
 
     world: World
@@ -109,6 +111,7 @@ class BuildingScene:
     obstacle_bodies: list[int] = field(default_factory=list)
     obstacle_ids: dict[str, int] = field(default_factory=dict)
     visuals: bool = True
+    body_obstacles: dict[int, Obstacle] = field(default_factory=dict)
 
     @classmethod
     def create(cls, world: World, client: int | None = None, movable: Iterable[str] | None = None,
@@ -158,9 +161,21 @@ class BuildingScene:
         body = self._add_body(mesh if mesh is not None else obstacle_mesh_local(obstacle), COLORS["obstacles"],
                               position, yaw)
         self.obstacle_bodies.append(body)
+        self.body_obstacles[body] = obstacle
         if obstacle.id is not None:
             self.obstacle_ids[obstacle.id] = body
         return body
+
+    def standing_obstacles(self) -> list[Obstacle]:
+        """Every obstacle of the scene where it stands now: the merged static ones as in the world, and each
+        obstacle body at its current pose (read from PyBullet; removed obstacles are parked far below)."""
+        movable = {id(o) for o, _ in self.meshes.movable}
+        out = [o for o in self.world.obstacles if id(o) not in movable]
+        for body in self.obstacle_bodies:
+            (x, y, z), (_, _, qz, qw) = p.getBasePositionAndOrientation(body, physicsClientId=self.client)
+            out.append(replace(self.body_obstacles[body], center_xy=(x, y), base_z_m=z,
+                               yaw_rad=2.0 * math.atan2(qz, qw)))
+        return out
 
     def move_body(self, body: int, position: tuple[float, float, float], yaw_rad: float) -> None:
         """Place a body at a new pose; rays see it at once."""
