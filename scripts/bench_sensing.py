@@ -78,7 +78,8 @@ def main() -> None:
     print(f"raycast throughput: {out['rays_per_s_median'] / 1e6:.2f} M rays/s (median of {args.repeats} x {n} rays)")
     print(f"default scan: {out['rays_per_scan']} rays, cast {out['scan_ms_median']:.1f} ms, "
           f"carve + fuse {out['fuse_ms_median']:.1f} ms (medians)")
-    print(f"ground truth at 0.02 m: {out['ground_truth_cells']} cells in {out['ground_truth_s_median']:.2f} s (median)")
+    print(f"ground truth (geometry) at 0.02 m: {out['ground_truth_cells']} cells in "
+          f"{out['ground_truth_s_median']:.3f} s (median)")
 
 
 if __name__ == "__main__":

@@ -24,6 +24,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--anytime-weight", type=float, default=None, metavar="W",
                    help="anytime search (ARA*): first weight W, lowered to --weight while the budget lasts; the "
                         "report's epsilon is the bound reached")
+    p.add_argument("--whole-map", action="store_true",
+                   help="build the ground-truth map over the whole world (default: only the region the plan needs)")
     p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
     p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")
 
@@ -43,7 +45,7 @@ def main(args: argparse.Namespace) -> int:
     directory = out_dir(args.out, f"runs/plan-{world.name}")
     result = bipedsim.plan(world, heuristic=args.heuristic, budget_s=args.budget, max_expansions=args.max_expansions,
                            heuristic_weight=args.weight, robot=robot, anytime_weight=args.anytime_weight,
-                           load_s=load_s)
+                           load_s=load_s, whole_map=args.whole_map)
     plan = result.plan
     write_json_atomic(directory / "report.json", result.to_dict())
     save_plan_png(result.heightmap, plan, robot.foot_length_m, robot.foot_width_m, directory / "plan.png",

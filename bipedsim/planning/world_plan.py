@@ -1,12 +1,15 @@
 """``bipedsim.plan``: one full-knowledge footstep plan from a world's start to its goal (what ``bipedsim plan`` does).
 
-The world's ground-truth height map is built (unless one is given), the heuristic is either the straight line
-to the goal or the mid tier's cost-to-go grid on that map, and the low tier's A* plans once from the start
-stance, within a wall-clock budget and an expansion cap (the best partial plan when a cap is hit).
+The world's ground-truth height map is built from its geometry (unless one is given), by default only over the
+region the plan needs (:mod:`bipedsim.planning.plan_region`; when the plan made there is incomplete or comes near
+the region's border, it is made again on the whole map), the heuristic is either the straight line to the goal
+or the mid tier's cost-to-go grid on that map, and the low tier's A* plans once from the start stance, within a
+wall-clock budget and an expansion cap (the best partial plan when a cap is hit).
 """
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 from dataclasses import dataclass
@@ -14,12 +17,15 @@ from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
 from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight, footing
-from bipedsim.planning.full_knowledge import plan_with_full_knowledge
+from bipedsim.planning.full_knowledge import FullKnowledgePlan, plan_with_full_knowledge
+from bipedsim.planning.plan_region import PlanRegion, plan_region, plan_stays_inside, whole_region
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
 
 PlanHeuristic = Literal["euclidean", "costtogo"]
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True, eq=False)
@@ -37,6 +43,8 @@ class WorldPlan:
         map_s: time to build the ground-truth height map [s] (0 when it was given).
         load_s: time to load the world, as the caller measured it [s] (0: not measured).
         robot: the robot planned for.
+        region: the part of the world the map covers (None: the map was given).
+        discarded_s: time of a plan in the region that was discarded for one on the whole map [s] (0: none).
     """
 
     world: World
@@ -49,6 +57,8 @@ class WorldPlan:
     map_s: float = 0.0
     load_s: float = 0.0
     robot: RobotSpec | None = None
+    region: PlanRegion | None = None
+    discarded_s: float = 0.0
 
     @property
     def reached_goal(self) -> bool:
@@ -64,9 +74,12 @@ class WorldPlan:
             "status": p.status.value,
             "expansions": p.expansions,
             "generated": p.generated,
-            "planning_s": round(self.load_s + self.map_s + self.heuristic_s + p.elapsed_s, 4),
+            "planning_s": round(self.load_s + self.map_s + self.heuristic_s + p.elapsed_s + self.discarded_s, 4),
             "load_s": round(self.load_s, 4),
             "map_s": round(self.map_s, 4),
+            "map_region_xy": None if self.region is None else [round(v, 4) for v in self.region.rect_xy],
+            "map_cells": int(self.heightmap.heights_m.size),
+            "discarded_s": round(self.discarded_s, 4),
             "heuristic_s": round(self.heuristic_s, 4),
             "search_s": round(p.elapsed_s, 4),
             "epsilon": None if p.epsilon is None else round(p.epsilon, 4),
@@ -83,14 +96,16 @@ class WorldPlan:
         """The location cost terms of each foothold (support, slope, roughness, largest bump and their weighted
         cost, :class:`~bipedsim.planning.footsteps.terrain.Footing`) on the map planned on; None where a foothold
         is not feasible there."""
+        from bipedsim.planning.footsteps.terrain import noise_support_tol_m
         from bipedsim.planning.full_knowledge import full_knowledge_config
         from bipedsim.robot.spec import load_robot
 
         robot = self.robot or load_robot("biped")
         terrain = full_knowledge_config().terrain
+        tol = noise_support_tol_m(self.heightmap, terrain)
         out: list[dict[str, float] | None] = []
         for f in self.plan.footholds:
-            terms = footing(self.heightmap, f.x_m, f.y_m, f.yaw_rad, robot, terrain)
+            terms = footing(self.heightmap, f.x_m, f.y_m, f.yaw_rad, robot, terrain, tol)
             out.append(None if terms is None else terms.as_dict())
         return out
 
@@ -98,7 +113,7 @@ class WorldPlan:
 def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float = 30.0,
          max_expansions: int = 20_000_000, heuristic_weight: float | None = None,
          robot: RobotSpec | None = None, heightmap: HeightMap | None = None,
-         anytime_weight: float | None = None, load_s: float = 0.0) -> WorldPlan:
+         anytime_weight: float | None = None, load_s: float = 0.0, whole_map: bool = False) -> WorldPlan:
     """Plan footsteps with full knowledge from the world's start pose to its goal.
 
     Args:
@@ -109,9 +124,11 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
         max_expansions: expansion cap of the search.
         heuristic_weight: A* weight of the heuristic (finite, >= 0); None: ``FootstepConfig``'s (1).
         robot: the robot (default: the bundled biped).
-        heightmap: the ground-truth map to plan on; None: built from the world's scene.
+        heightmap: the ground-truth map to plan on; None: built from the world's geometry, over the region the
+            plan needs (module notes).
         anytime_weight: the anytime search's first weight (None: plain A*; see ``FootstepConfig``).
         load_s: the caller's time to load the world [s], reported as ``load_s`` (in ``planning_s``).
+        whole_map: build the map over the whole world, not only the region the plan needs (module notes).
 
     Returns:
         The plan (complete, or the best partial one when a cap was hit) with its start, map and timings.
@@ -131,14 +148,34 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
         heuristic_weight = FootstepConfig().heuristic_weight
     else:
         heuristic_weight = check_search_weight(heuristic_weight)
+
+    def search(hm: HeightMap) -> FullKnowledgePlan:
+        return plan_with_full_knowledge(world, hm, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
+                                        budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
+                                        anytime_weight=anytime_weight)
+
+    region: PlanRegion | None = None
+    discarded_s = 0.0
     t_map = time.perf_counter()
     if heightmap is None:
-        from bipedsim.sensing.geometry_truth import geometric_heightmap
+        from bipedsim.robot.spec import load_robot
+        from bipedsim.sensing.geometry_truth import DEFAULT_CELL_SIZE_M, geometric_heightmap
 
-        heightmap = geometric_heightmap(world)
+        robot = robot or load_robot("biped")
+        cell = DEFAULT_CELL_SIZE_M
+        region = whole_region(world, cell) if whole_map else plan_region(world, robot, cell)
+        heightmap = geometric_heightmap(world, cell, None if region.whole else region.box)
     map_s = time.perf_counter() - t_map
-    fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
-                                  budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
-                                  anytime_weight=anytime_weight)
+    fk = search(heightmap)
+    if region is not None and not plan_stays_inside(fk.plan, region, world):
+        log.info("the plan in the region %s is %s or comes near its border: planning on the whole map",
+                 region.rect_xy, fk.plan.status.value)
+        discarded_s = fk.total_s
+        t_map = time.perf_counter()
+        region = whole_region(world, region.cell_size_m)
+        heightmap = geometric_heightmap(world, region.cell_size_m)
+        map_s += time.perf_counter() - t_map
+        fk = search(heightmap)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
-    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s, robot)
+    return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s, robot,
+                     region, discarded_s)

@@ -25,10 +25,9 @@ from bipedsim.planning.full_knowledge import (
     plan_with_full_knowledge,
 )
 from bipedsim.robot.spec import load_robot
-from bipedsim.sensing.ground_truth import DEFAULT_CELL_SIZE_M, ground_truth_heightmap
+from bipedsim.sensing.geometry_truth import DEFAULT_CELL_SIZE_M, geometric_heightmap
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
-from bipedsim.world.scene import BuildingScene
 
 log = logging.getLogger(__name__)
 
@@ -97,8 +96,7 @@ class FullKnowledge:
         """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
         if geometry not in self._maps:
             t0 = time.perf_counter()
-            with BuildingScene.create(world, visuals=False) as scene:
-                self._maps[geometry] = ground_truth_heightmap(scene)
+            self._maps[geometry] = geometric_heightmap(world)
             self.map_s[geometry] = time.perf_counter() - t0
         return self._maps[geometry]
 

@@ -500,15 +500,16 @@ def lattice_tilt_rad(model: TerrainModel, i: int, j: int, b: int, config: Terrai
 
 
 def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
-            config: TerrainConfig) -> Footing | None:
+            config: TerrainConfig, support_tol_m: float | None = None) -> Footing | None:
     """The footing of a sole centred in the map cell holding ``(x_m, y_m)`` at the yaw bin nearest ``yaw_rad``
-    (None: infeasible), with the whole map as the window."""
+    (None: infeasible), with the whole map as the window; ``support_tol_m``: the map's
+    :func:`noise_support_tol_m` when the caller has it (None: computed here, a pass over the whole map)."""
     cx, cy = map_frame(hm).cell_of(x_m, y_m)
     fp_off, fp_n = footprint_offsets(robot, config, hm.cell_size_m)
     b = config.yaw_bin(yaw_rad)
     heights = np.ascontiguousarray(hm.heights_m, dtype=np.float32)
     state = np.ascontiguousarray(hm.state, dtype=np.uint8)
-    tol = noise_support_tol_m(hm, config)
+    tol = noise_support_tol_m(hm, config) if support_tol_m is None else support_tol_m
     ok, z, cost = eval_foothold(heights, state, cx, cy, b, fp_off, fp_n, tol, config.min_support_fraction,
                                 config.max_unknown_fraction, config.support_weight, config.roughness_weight,
                                 hm.cell_size_m, config.max_slope_rad, config.slope_weight, config.bump_weight)
