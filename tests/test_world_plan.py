@@ -46,8 +46,8 @@ def test_the_command_writes_what_the_call_returns(tmp_path: Path, terrain_world:
     assert cli_main(["plan", "terrain", "--heuristic", "costtogo", "--out", str(tmp_path)]) == 0
     report = json.loads((tmp_path / "report.json").read_text())
     assert (tmp_path / "plan.png").stat().st_size > 0
-    call = bipedsim.plan(terrain_world, heuristic="costtogo", heightmap=terrain_truth).to_dict()
-    for key in ("planning_s", "load_s", "map_s", "heuristic_s", "search_s"):  # timings
+    call = bipedsim.plan(terrain_world, heuristic="costtogo").to_dict()
+    for key in ("planning_s", "load_s", "map_s", "heuristic_s", "search_s", "discarded_s"):  # timings
         report.pop(key), call.pop(key)
     assert report == json.loads(json.dumps(call))
 

@@ -25,7 +25,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="anytime search (ARA*): first weight W, lowered to --weight while the budget lasts; the "
                         "report's epsilon is the bound reached")
     p.add_argument("--whole-map", action="store_true",
-                   help="build the ground-truth map over the whole world (default: only the region the plan needs)")
+                   help="let the footstep search use the whole map (default: only the region of the routes from start "
+                        "to goal, unless the plan made there is incomplete or comes near its border)")
     p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
     p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")
 
@@ -48,7 +49,10 @@ def main(args: argparse.Namespace) -> int:
                            load_s=load_s, whole_map=args.whole_map)
     plan = result.plan
     write_json_atomic(directory / "report.json", result.to_dict())
-    save_plan_png(result.heightmap, plan, robot.foot_length_m, robot.foot_width_m, directory / "plan.png",
+    shown = result.heightmap  # the figure shows the part of the map the search used
+    if result.region is not None and not result.region.whole:
+        shown = shown.window(shown.frame.box_overlapping(*result.region.rect_xy))
+    save_plan_png(shown, plan, robot.foot_length_m, robot.foot_width_m, directory / "plan.png",
                   f"{world.name}: {plan.status.value}, {plan.steps} steps, {plan.expansions} expansions, "
                   f"{plan.elapsed_s:.2f} s ({args.heuristic} heuristic)", result.goal_xy)
     eps = "" if plan.epsilon is None else f", epsilon {plan.epsilon:.3f}"

@@ -10,6 +10,7 @@ no step-over band (costed 1.5x per metre by the grid) lies on the way; it costs 
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass
 from typing import Literal
@@ -24,9 +25,12 @@ from bipedsim.planning.footsteps import (
     TerrainConfig,
 )
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
+from bipedsim.planning.plan_region import PlanRegion, corridor_region, plan_stays_inside, whole_region
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
+
+log = logging.getLogger(__name__)
 
 FullKnowledgeHeuristic = Literal["costtogo", "euclidean"]
 
@@ -46,6 +50,8 @@ class FullKnowledgePlan:
         heuristic_s: time to build the heuristic (the cost-to-go grid) [s].
         planning_s: time of the footstep search [s].
         start: the start stance planned from.
+        region: the part of the map the footstep search used (None: all of it, no corridor was asked for).
+        discarded_s: time of a search in the region that was discarded for one on the whole map [s].
     """
 
     plan: FootstepPlan
@@ -55,6 +61,8 @@ class FullKnowledgePlan:
     heuristic_s: float
     planning_s: float
     start: Stance
+    region: PlanRegion | None = None
+    discarded_s: float = 0.0
 
     @property
     def total_s(self) -> float:
@@ -75,7 +83,7 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
                              heuristic_weight: float | str = 1.0, body_radius_m: float | None = None,
                              budget_s: float = 120.0, max_expansions: int = 50_000_000,
                              check_start_feasible: bool = False,
-                             anytime_weight: float | None = None) -> FullKnowledgePlan:
+                             anytime_weight: float | None = None, corridor: bool = False) -> FullKnowledgePlan:
     """Plan footsteps from the world's start to its goal on a ground-truth height map.
 
     Args:
@@ -90,6 +98,9 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
         max_expansions: expansion cap of the search.
         check_start_feasible: give a ``start_invalid`` plan when the start stance is not feasible on the map.
         anytime_weight: the anytime search's first weight (None: plain A* at ``heuristic_weight``).
+        corridor: with the cost-to-go heuristic, let the footstep search use only the region of the routes from
+            start to goal (:mod:`bipedsim.planning.plan_region`), searching again on the whole map when the plan
+            made there is incomplete or comes near the region's border.
 
     Returns:
         The plan (complete, or the best partial plan when a cap was hit) and its timings.
@@ -101,14 +112,32 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     weight = planner.admissible_weight if admissible else float(heuristic_weight)
     t0 = time.perf_counter()
     h: Heuristic
+    region: PlanRegion | None = None
     if heuristic == "costtogo":
-        h = CostToGoPlanner(robot, CostToGoConfig(body_radius_m=body_radius_m)).compute(heightmap, goal_xy)
+        costtogo = CostToGoPlanner(robot, CostToGoConfig(body_radius_m=body_radius_m))
+        h = costtogo.compute(heightmap, goal_xy)
+        if corridor:
+            from_start = costtogo.compute(heightmap, (float(world.start.position_xy[0]),
+                                                      float(world.start.position_xy[1])))
+            region = corridor_region(h, from_start, heightmap.frame)
     else:
         h = EuclideanHeuristic(goal_xy)
     t1 = time.perf_counter()
     (x, y), yaw = world.start.position_xy, world.start.yaw_rad
     start = Stance.initial(x, y, yaw, robot.stance_width_m, heightmap)
-    plan = planner.plan(heightmap, start, goal_xy, h, budget=SearchBudget.of_seconds(budget_s),
-                        heuristic_weight=weight, anytime_weight=anytime_weight)
+
+    def search(box: tuple[float, float, float, float] | None) -> FootstepPlan:
+        return planner.plan(heightmap, start, goal_xy, h, budget=SearchBudget.of_seconds(budget_s),
+                            heuristic_weight=weight, anytime_weight=anytime_weight, window_box_xy=box)
+
+    plan = search(None if region is None or region.whole else region.rect_xy)
+    discarded_s = 0.0
+    if region is not None and not plan_stays_inside(plan, region, heightmap.frame):
+        log.info("the plan in the region %s is %s or comes near its border: searching the whole map",
+                 region.rect_xy, plan.status.value)
+        discarded_s = time.perf_counter() - t1
+        region = whole_region(heightmap.frame)
+        plan = search(None)
     t2 = time.perf_counter()
-    return FullKnowledgePlan(plan, heuristic, weight, admissible, t1 - t0, t2 - t1, start)
+    return FullKnowledgePlan(plan, heuristic, weight, admissible, t1 - t0, t2 - t1 - discarded_s, start, region,
+                             discarded_s)

@@ -1,15 +1,15 @@
 """``bipedsim.plan``: one full-knowledge footstep plan from a world's start to its goal (what ``bipedsim plan`` does).
 
-The world's ground-truth height map is built from its geometry (unless one is given), by default only over the
-region the plan needs (:mod:`bipedsim.planning.plan_region`; when the plan made there is incomplete or comes near
-the region's border, it is made again on the whole map), the heuristic is either the straight line to the goal
-or the mid tier's cost-to-go grid on that map, and the low tier's A* plans once from the start stance, within a
-wall-clock budget and an expansion cap (the best partial plan when a cap is hit).
+The world's ground-truth height map is built from its geometry (unless one is given), the heuristic is either
+the straight line to the goal or the mid tier's cost-to-go grid on that map, and the low tier's A* plans once from
+the start stance, within a wall-clock budget and an expansion cap (the best partial plan when a cap is hit); with
+the cost-to-go, by default only over the region of the routes from start to goal
+(:mod:`bipedsim.planning.plan_region`; when the plan made there is incomplete or comes near the region's border,
+it is made again on the whole map).
 """
 
 from __future__ import annotations
 
-import logging
 import math
 import time
 from dataclasses import dataclass
@@ -17,15 +17,13 @@ from typing import Any, Literal
 
 from bipedsim.errors import OptionsError
 from bipedsim.planning.footsteps import FootstepConfig, FootstepPlan, Stance, check_search_weight, footing
-from bipedsim.planning.full_knowledge import FullKnowledgePlan, plan_with_full_knowledge
-from bipedsim.planning.plan_region import PlanRegion, plan_region, plan_stays_inside, whole_region
+from bipedsim.planning.full_knowledge import plan_with_full_knowledge
+from bipedsim.planning.plan_region import PlanRegion
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
 
 PlanHeuristic = Literal["euclidean", "costtogo"]
-
-log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True, eq=False)
@@ -43,7 +41,7 @@ class WorldPlan:
         map_s: time to build the ground-truth height map [s] (0 when it was given).
         load_s: time to load the world, as the caller measured it [s] (0: not measured).
         robot: the robot planned for.
-        region: the part of the world the map covers (None: the map was given).
+        region: the part of the map the footstep search used (None: all of it).
         discarded_s: time of a plan in the region that was discarded for one on the whole map [s] (0: none).
     """
 
@@ -77,8 +75,7 @@ class WorldPlan:
             "planning_s": round(self.load_s + self.map_s + self.heuristic_s + p.elapsed_s + self.discarded_s, 4),
             "load_s": round(self.load_s, 4),
             "map_s": round(self.map_s, 4),
-            "map_region_xy": None if self.region is None else [round(v, 4) for v in self.region.rect_xy],
-            "map_cells": int(self.heightmap.heights_m.size),
+            "search_region_xy": None if self.region is None else [round(v, 4) for v in self.region.rect_xy],
             "discarded_s": round(self.discarded_s, 4),
             "heuristic_s": round(self.heuristic_s, 4),
             "search_s": round(p.elapsed_s, 4),
@@ -124,11 +121,10 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
         max_expansions: expansion cap of the search.
         heuristic_weight: A* weight of the heuristic (finite, >= 0); None: ``FootstepConfig``'s (1).
         robot: the robot (default: the bundled biped).
-        heightmap: the ground-truth map to plan on; None: built from the world's geometry, over the region the
-            plan needs (module notes).
+        heightmap: the ground-truth map to plan on; None: built from the world's geometry.
         anytime_weight: the anytime search's first weight (None: plain A*; see ``FootstepConfig``).
         load_s: the caller's time to load the world [s], reported as ``load_s`` (in ``planning_s``).
-        whole_map: build the map over the whole world, not only the region the plan needs (module notes).
+        whole_map: let the footstep search use the whole map, not only the region of the routes (module notes).
 
     Returns:
         The plan (complete, or the best partial one when a cap was hit) with its start, map and timings.
@@ -149,33 +145,15 @@ def plan(world: World, *, heuristic: PlanHeuristic = "costtogo", budget_s: float
     else:
         heuristic_weight = check_search_weight(heuristic_weight)
 
-    def search(hm: HeightMap) -> FullKnowledgePlan:
-        return plan_with_full_knowledge(world, hm, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
-                                        budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
-                                        anytime_weight=anytime_weight)
-
-    region: PlanRegion | None = None
-    discarded_s = 0.0
     t_map = time.perf_counter()
     if heightmap is None:
-        from bipedsim.robot.spec import load_robot
-        from bipedsim.sensing.geometry_truth import DEFAULT_CELL_SIZE_M, geometric_heightmap
+        from bipedsim.sensing.geometry_truth import geometric_heightmap
 
-        robot = robot or load_robot("biped")
-        cell = DEFAULT_CELL_SIZE_M
-        region = whole_region(world, cell) if whole_map else plan_region(world, robot, cell)
-        heightmap = geometric_heightmap(world, cell, None if region.whole else region.box)
+        heightmap = geometric_heightmap(world)
     map_s = time.perf_counter() - t_map
-    fk = search(heightmap)
-    if region is not None and not plan_stays_inside(fk.plan, region, world):
-        log.info("the plan in the region %s is %s or comes near its border: planning on the whole map",
-                 region.rect_xy, fk.plan.status.value)
-        discarded_s = fk.total_s
-        t_map = time.perf_counter()
-        region = whole_region(world, region.cell_size_m)
-        heightmap = geometric_heightmap(world, region.cell_size_m)
-        map_s += time.perf_counter() - t_map
-        fk = search(heightmap)
+    fk = plan_with_full_knowledge(world, heightmap, robot, heuristic=heuristic, heuristic_weight=heuristic_weight,
+                                  budget_s=budget_s, max_expansions=max_expansions, check_start_feasible=True,
+                                  anytime_weight=anytime_weight, corridor=not whole_map)
     goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
     return WorldPlan(world, heuristic, fk.plan, fk.start, goal_xy, heightmap, fk.heuristic_s, map_s, load_s, robot,
-                     region, discarded_s)
+                     fk.region, fk.discarded_s)

@@ -4,7 +4,8 @@ A *footprint* is a convex polygon (counter-clockwise vertices) carrying a planar
 *heightfield* is a rotated rectangle carrying a triangulated grid of heights. Each kernel visits only the cells
 whose centres lie in an element's bounding box and keeps, per cell, the highest surface within
 ``[z_low, z_high]`` (what a vertical ray cast from ``z_high`` down to ``z_low`` would hit first). Cell centres on
-a footprint's boundary count as inside.
+a footprint's boundary count as inside. Height grids may be float32 (the comparisons round the same way the
+stored heights do) or float64.
 
 Grids are indexed ``[iy, ix]``: a window whose cell ``(0, 0)`` is cell ``(ix0, iy0)`` of a whole grid with outer
 corner ``(x0, y0)``; window cell ``(ix, iy)`` has its centre at ``(x0 + (ix0 + ix + 0.5) c, y0 + (iy0 + iy + 0.5) c)``,
@@ -143,3 +144,27 @@ def mark_near_edges(mask: np.ndarray, x0: float, y0: float, cell: float, ix_off:
                     qx, qy = ax + t * ex - px, ay + t * ey - py
                     if qx * qx + qy * qy <= tol * tol:
                         mask[iy, ix] = True
+
+
+@numba.njit(cache=True, nogil=True)
+def finish_heights(top: np.ndarray, floor_z: float, heights: np.ndarray, state: np.ndarray,
+                   surface: int) -> None:
+    """The height map of a topmost-surface grid: ``heights = max(top, floor_z)`` and ``state = surface`` where
+    something lies (``top > -inf``), ``heights = 0`` and ``state = 0`` elsewhere.
+
+    Args:
+        top: (ny, nx) topmost heights [m], ``-inf`` where nothing lies.
+        floor_z: the lowest height a surface may have [m] (the deepest pit's bottom, or 0).
+        heights: (ny, nx) float32 output [m]; state: (ny, nx) uint8 output.
+        surface: the state value of a cell something lies in.
+    """
+    ny, nx = top.shape
+    for iy in range(ny):
+        for ix in range(nx):
+            z = top[iy, ix]
+            if z == -np.inf:
+                heights[iy, ix] = 0.0
+                state[iy, ix] = 0
+            else:
+                heights[iy, ix] = max(z, floor_z)
+                state[iy, ix] = surface

@@ -20,7 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from bipedsim.grid import GridFrame
-from bipedsim.sensing.footprint_raster import mark_near_edges, rasterise_heightfield, rasterise_polygons
+from bipedsim.sensing.footprint_raster import (
+    finish_heights,
+    mark_near_edges,
+    rasterise_heightfield,
+    rasterise_polygons,
+)
 from bipedsim.sensing.heightmap import SURFACE, HeightMap
 from bipedsim.world.model import Obstacle, Stairs, World
 
@@ -248,15 +253,19 @@ def topmost_surface(world: World, frame: GridFrame, obstacles: Sequence[Obstacle
         obstacles: the obstacles standing now (None: the world's own).
 
     Returns:
-        (ny, nx) float64 heights [m] in the range of a truth ray (:func:`ray_range_m`); ``-inf`` where nothing
+        (ny, nx) float32 heights [m] in the range of a truth ray (:func:`ray_range_m`); ``-inf`` where nothing
         lies there (outside the floor).
     """
     z_low, z_high = ray_range_m(world)
     place = _placement(world, frame)
-    floor = np.full(frame.shape, -np.inf)
-    _raster(_floor(world), floor, place, z_low, z_high)
+    x0, y0, c, ix0, iy0 = place
+    # the floor rectangle, as rasterise_polygons would fill it (centres on its edges count)
+    xs = x0 + (ix0 + np.arange(frame.nx) + 0.5) * c
+    ys = y0 + (iy0 + np.arange(frame.ny) + 0.5) * c
+    floor = np.full(frame.shape, -np.inf, np.float32)
+    floor[np.ix_((ys >= 0) & (ys <= world.size_xy[1]), (xs >= 0) & (xs <= world.size_xy[0]))] = 0.0
     if world.pits:
-        pit_bottom = np.full(frame.shape, -np.inf)
+        pit_bottom = np.full(frame.shape, -np.inf, np.float32)
         _raster(_pits(world), pit_bottom, place, z_low, z_high)
         in_pit = np.isfinite(pit_bottom) & np.isfinite(floor)
         floor[in_pit] = pit_bottom[in_pit]
@@ -286,10 +295,10 @@ def geometric_heightmap(world: World, cell_size_m: float = DEFAULT_CELL_SIZE_M, 
     """
     frame = truth_frame(world, cell_size_m, box)
     top = topmost_surface(world, frame, obstacles)
-    hit = np.isfinite(top)
-    floor_z = ray_range_m(world)[0] + RAY_BOTTOM_MARGIN_M
-    heights = np.where(hit, np.maximum(top, floor_z), max(0.0, floor_z)).astype(np.float32)
-    hm = HeightMap(frame, heights, np.where(hit, SURFACE, 0).astype(np.uint8))
+    heights = np.empty(frame.shape, np.float32)
+    state = np.empty(frame.shape, np.uint8)
+    finish_heights(top, ray_range_m(world)[0] + RAY_BOTTOM_MARGIN_M, heights, state, int(SURFACE))
+    hm = HeightMap(frame, heights, state)
     hm.version = 1
     hm.changed_box = (0, 0, hm.shape[1], hm.shape[0])
     return hm

@@ -99,6 +99,14 @@ class HeightMap(FramedRaster):
         return HeightMap(self.frame, self.heights_m.copy(), self.state.copy(), self.version, self.changed_box,
                          self.variance_m2.copy())
 
+    def window(self, box: tuple[int, int, int, int]) -> HeightMap:
+        """A copy of the half-open cell box ``(ix0, iy0, ix1, iy1)`` (clipped to the map), on its own frame."""
+        ix0, iy0 = max(0, box[0]), max(0, box[1])
+        ix1, iy1 = min(self.shape[1], box[2]), min(self.shape[0], box[3])
+        cut = (slice(iy0, iy1), slice(ix0, ix1))
+        return HeightMap(self.frame.window((ix0, iy0, ix1, iy1)), self.heights_m[cut].copy(), self.state[cut].copy(),
+                         self.version, None, self.variance_m2[cut].copy())
+
     def save_npz(self, path: str | Path) -> None:
         """Write the map as a compressed NumPy archive (``sensed.npz`` of a run), atomically.
 
