@@ -63,7 +63,7 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
         SpecError: of class ``error``, one line naming ``path`` (and the line where YAML knows it).
     """
     if "&" not in text:  # without an anchor there is no alias
-        with _translated_errors(path, error), _no_collection():
+        with _translated_errors(path, error), paused_collection():
             try:
                 return None, _build_from_events(text)
             except _NotPlain:
@@ -72,7 +72,7 @@ def load_yaml(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml
 
 
 @contextmanager
-def _no_collection() -> Iterator[None]:
+def paused_collection() -> Iterator[None]:
     """Pause the cyclic garbage collector: building many containers (none in a cycle) would trigger collections
     that rescan all of them again and again."""
     collecting = gc.isenabled()
@@ -87,7 +87,7 @@ def _no_collection() -> Iterator[None]:
 def _load_through_nodes(text: str, path: str | Path, error: type[SpecError]) -> tuple[yaml.Node | None, Any]:
     loader = _MemoLoader(text)
     try:
-        with _translated_errors(path, error), _no_collection():
+        with _translated_errors(path, error), paused_collection():
             node = loader.get_single_node()
             if node is None:
                 return None, None

@@ -36,7 +36,7 @@ def write_world(path: Path, count: int) -> None:
 def stages(path: Path) -> dict[str, float]:
     from bipedsim.errors import WorldSpecError
     from bipedsim.specio import SpecReader
-    from bipedsim.world.parse import parse_world
+    from bipedsim.world.parse import load_world, parse_world
 
     t0 = time.perf_counter()
     reader = SpecReader.from_file(path, WorldSpecError)
@@ -44,7 +44,11 @@ def stages(path: Path) -> dict[str, float]:
     world = parse_world(reader)
     t2 = time.perf_counter()
     assert world.obstacles, "no obstacles parsed"
-    return {"yaml_s": t1 - t0, "validate_s": t2 - t1}
+    del reader, world
+    t3 = time.perf_counter()
+    world = load_world(path)  # both, as every command loads a world
+    t4 = time.perf_counter()
+    return {"yaml_s": t1 - t0, "validate_s": t2 - t1, "load_world_s": t4 - t3}
 
 
 def main() -> int:

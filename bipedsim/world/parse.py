@@ -13,7 +13,7 @@ from typing import Any
 
 from bipedsim import limits
 from bipedsim.errors import OptionsError, WorldSpecError
-from bipedsim.specio import SpecReader, join
+from bipedsim.specio import SpecReader, join, paused_collection
 from bipedsim.world.element_parse import (
     parse_floorplan,
     parse_graph,
@@ -43,7 +43,9 @@ def load_world(path: str | Path) -> World:
     """
     from bipedsim.resources import resolve_world
 
-    return parse_world(SpecReader.from_file(resolve_world(path), WorldSpecError))
+    reader = SpecReader.from_file(resolve_world(path), WorldSpecError)
+    with paused_collection():  # large worlds: one model object per element, none in a cycle
+        return parse_world(reader)
 
 
 def _check_inside(r: SpecReader, key: str, points_xy: tuple[tuple[float, float], ...], size: tuple[float, ...],
