@@ -72,3 +72,24 @@ def test_the_run_ends_at_step_0_as_goal_invalid_with_the_width_in_the_report() -
     assert report.failure == "goal_invalid" and report.steps == 0 and not report.reached_goal
     (entry,) = [e for e in report.escalations if e["kind"] == "goal_invalid"]
     assert entry["step"] == 0 and abs(entry["width_m"] - 0.3) <= 0.1 + 1e-9 and "0." in entry["message"]
+
+
+def test_line_of_sight_links_keep_to_where_the_body_gets() -> None:
+    """A vertex seen through a slot narrower than the body is not linked; the door the body fits is."""
+    from bipedsim.planning.route import RouteConfig
+
+    sx, sy = 10.0, 8.0
+    segs = [((0, 0), (sx, 0)), ((sx, 0), (sx, sy)), ((sx, sy), (0, sy)), ((0, sy), (0, 0)),
+            ((6, 0), (6, 1.85)), ((6, 2.15), (6, 6.5)), ((6, 7.5), (6, sy))]  # a 0.3 m slot, a 1 m door
+    walls = tuple(Wall((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), 0.1, 2.5, extend_ends=False)
+                  for a, b in segs)
+    world = World(name="slot", size_xy=(sx, sy), wall_height_m=2.5, wall_thickness_m=0.1, walls=walls,
+                  obstacles=(), stairs=(), graph=GraphSpec(vertices={"far": (8.5, 2.0), "door": (6.0, 7.0)},
+                                                           edges=(("door", "far"),)),
+                  start=Pose2D((2.0, 2.0)), goal=Pose2D((8.5, 3.0)))
+    config = RouteConfig(linking="los", direct_link=False)
+    assert {link.vertex for link in RoutePlanner(world, config).linking.links((2.0, 2.0), [])} == {"far", "door"}
+    body = RoutePlanner(world, config, body_radius_m=0.25)
+    assert [link.vertex for link in body.linking.links((2.0, 2.0), [])] == ["door"]
+    route = body.plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(route, Route) and route.vertices[1] == "door"

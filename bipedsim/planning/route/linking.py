@@ -21,7 +21,7 @@ from __future__ import annotations
 import logging
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -36,6 +36,9 @@ from bipedsim.planning.route.visibility import WallVisibility
 from bipedsim.world import World
 
 log = logging.getLogger(__name__)
+
+#: ``passes(a_xy, b_xy)``: whether the robot's body gets from one floor point to another [m].
+BodyPasses = Callable[[tuple[float, float], tuple[float, float]], bool]
 
 #: Upper bound on the cells of the floor raster geodesic links are searched on.
 MAX_LINK_CELLS = 1_000_000
@@ -134,20 +137,25 @@ class LineOfSightLinking(LinkingStrategy):
 
     The nearest vertex regardless of walls is the fallback only when no vertex at all is in sight: when some
     are, but every link to them is blocked, the point has no links (a link through a wall would let the route
-    forget the blocks).
+    forget the blocks). With a body check (``passes``), a vertex counts as in sight only where the body also
+    gets there (a slot in a wall may be in sight but narrower than the body).
 
     Args:
         graph: the route graph.
         visibility: line of sight on the floor plan.
         k_link: how many vertices to link to at most.
+        passes: ``passes(a_xy, b_xy)``: whether the robot's body gets from one point to the other (None: no
+            body check).
     """
 
     option = "los"
 
-    def __init__(self, graph: RouteGraph, visibility: WallVisibility, k_link: int) -> None:
+    def __init__(self, graph: RouteGraph, visibility: WallVisibility, k_link: int,
+                 passes: BodyPasses | None = None) -> None:
         super().__init__(graph)
         self.visibility = visibility
         self.k_link = k_link
+        self.passes = passes
 
     @classmethod
     def create(cls, world: World, graph: RouteGraph, visibility: WallVisibility, k_link: int
@@ -163,6 +171,8 @@ class LineOfSightLinking(LinkingStrategy):
         any_visible = False
         for i in order:
             if not self.visibility.visible(xy, pts[i]):
+                continue
+            if self.passes is not None and not self.passes(xy, (float(pts[i, 0]), float(pts[i, 1]))):
                 continue
             any_visible = True
             if not crosses(xy, (pts[i, 0], pts[i, 1]), regions):
@@ -228,10 +238,12 @@ LINKING_RULES: dict[str, type[LinkingStrategy]] = {
 
 
 def linking_strategy(option: str, world: World, graph: RouteGraph, visibility: WallVisibility,
-                     k_link: int, body_radius_m: float = 0.0) -> LinkingStrategy:
+                     k_link: int, body_radius_m: float = 0.0, passes: BodyPasses | None = None) -> LinkingStrategy:
     """The linking rule named ``option`` (``route.linking``) for routes over ``graph`` in ``world``.
 
-    Floor paths (``geodesic``) keep to floor where a body of ``body_radius_m`` passes.
+    Floor paths (``geodesic``) keep to floor where a body of ``body_radius_m`` passes; line-of-sight links (the
+    ``los`` rule and the floor paths' fallback) keep to vertices the body reaches by ``passes`` (see
+    :class:`LineOfSightLinking`).
 
     Raises:
         OptionsError: no rule has that name.
@@ -244,4 +256,7 @@ def linking_strategy(option: str, world: World, graph: RouteGraph, visibility: W
     strategy = rule.create(world, graph, visibility, k_link)
     if isinstance(strategy, FloorPathLinking):
         strategy.body_radius_m = body_radius_m
+        strategy.fallback.passes = passes
+    elif isinstance(strategy, LineOfSightLinking):
+        strategy.passes = passes
     return strategy

@@ -69,8 +69,9 @@ class RoutePlanner:
             graph, self.narrow_edges = self._without_narrow_edges(graph)
         self.graph = graph
         self.visibility = WallVisibility.from_world(world)
-        self.linking: LinkingStrategy = linking_strategy(self.config.linking, world, self.graph, self.visibility,
-                                                         self.config.k_link, self.body_radius_m)
+        self.linking: LinkingStrategy = linking_strategy(
+            self.config.linking, world, self.graph, self.visibility, self.config.k_link, self.body_radius_m,
+            self._body_passes if self.body_radius_m > 0 else None)
         self.blocks = EdgeBlocks(self.config.expiry_s)
         self._last_start_xy: tuple[float, float] | None = None
         self._last_goal_xy: tuple[float, float] | None = None
@@ -92,6 +93,9 @@ class RoutePlanner:
         if self._clearance is None:
             self._clearance = FloorClearance(self.world, floor_cell_size_m(self.world))
         return self._clearance
+
+    def _body_passes(self, a_xy: tuple[float, float], b_xy: tuple[float, float]) -> bool:
+        return self.clearance.passes(a_xy, b_xy, self.body_radius_m)
 
     def _without_narrow_edges(self, graph: RouteGraph) -> tuple[RouteGraph, tuple[tuple[str, str, float], ...]]:
         narrow = []
