@@ -186,6 +186,25 @@ def test_disconnected_graph_gives_no_route() -> None:
     assert r.blocked_edges == ()
 
 
+def test_a_start_link_is_blockable_only_where_a_stretch_of_floor_fits_ahead() -> None:
+    world = paper_failure_world()
+    start, goal = world.start.position_xy, world.goal.position_xy
+    edge_only = RoutePlanner(world, RouteConfig(linking="nearest", block_stretch_m=0.01))
+    r = edge_only.plan(start, goal)
+    assert isinstance(r, Route) and r.vertices[:3] == (START, "n_w", "n_e")
+    n_w = world.graph.vertices["n_w"]
+    assert math.dist(start, n_w) > 1.0   # far from n_w: a 1 cm stretch ends before the gap left ahead of the robot
+    assert not edge_only.can_block(START, "n_w", start) and edge_only.can_block("n_w", "n_e", start)
+    with pytest.raises(ValueError, match="none fits in the 1.56 m to 'n_w'"):
+        edge_only.block_edge(START, "n_w", 1.0, at_xy=start)
+    assert edge_only.blocked_edges(1.0) == []
+    default = RoutePlanner(world, RouteConfig(linking="nearest"))
+    assert isinstance(default.plan(start, goal), Route)
+    assert default.can_block(START, "n_w", start) and not default.can_block(START, "n_w", n_w)   # at n_w already
+    default.block_edge(START, "n_w", 1.0, at_xy=start)
+    assert len(default.blocked_edges(1.0)) == 1
+
+
 def test_bad_blocks_and_bad_config_are_refused() -> None:
     world = load_world("blocked_hallway")
     planner = RoutePlanner(world)

@@ -201,6 +201,39 @@ def test_the_loop_applies_block_and_replan_intents_and_drops_those_after_the_end
         ex.close()
 
 
+def test_no_progress_on_a_start_link_too_short_to_block_blocks_the_next_edge_and_with_none_left_ends_the_run(
+        ) -> None:
+    # The paper's rule blocks only the edge (a 1 cm stretch): a link to the start or goal, which only a stretch of
+    # floor can close, is escalated to the next edge of the route, and at the goal's end to no_progress.
+    from test_look_around import room_world
+
+    paper_rule = {"footsteps.budget_expansions": 3000, "seed": 1, "route.linking": "nearest",
+                  "route.direct_link": False, "route.block_stretch_m": 0.01}
+    ex = Executive(room_world(), RunOptions().with_overrides(paper_rule))
+    try:
+        ex.start()
+        assert ex.route is not None and ex.route.vertices == ("start", "room", "door", "out", "goal")
+        assert ex.route.edge_at(ex.midpoint_xy) == ("start", "room")
+        assert not ex.routes.can_block("start", "room", ex.midpoint_xy) and ex.routes.can_block("room", "door")
+        ex.apply([BlockEdge("start", "room", ex.midpoint_xy), Replan("no progress")])
+        r = ex.report
+        assert r.blocked_edges == [["room", "door"]]
+        assert r.escalations == [{"step": 0, "sim_time_s": 0.0, "kind": "block_edge", "edge": ["room", "door"],
+                                  "instead_of": ["start", "room"]}]
+        assert ex.done and r.failure == "no_route"   # the room's only way out is closed
+    finally:
+        ex.close()
+    ex = Executive(room_world(), RunOptions().with_overrides(paper_rule))
+    try:
+        ex.start()
+        at_goal = ex.goal_xy   # standing at the end of the last edge: nothing ahead to block
+        ex.apply([BlockEdge("out", "goal", at_goal), Replan("no progress")])
+        assert ex.done and ex.report.failure == "no_progress" and ex.report.blocked_edges == []
+        assert ex.report.escalations == []
+    finally:
+        ex.close()
+
+
 def test_a_world_event_intent_is_applied_at_the_start_of_the_cycle() -> None:
     ex = room_executive()
     try:

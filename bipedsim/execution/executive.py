@@ -183,9 +183,7 @@ class Executive:
                     self.goal_xy = goal_xy
                     self.recorder.goal(goal_xy)
                 case BlockEdge(u=u, v=v, at_xy=at_xy, reason=reason):
-                    self.routes.block_edge(u, v, self.sim_time_s, reason=reason, at_xy=at_xy)
-                    self.recorder.blocked_edge(u, v)
-                    self.recorder.escalation("block_edge", {"edge": [u, v]}, self.step, self.sim_time_s)
+                    self._block(u, v, at_xy, reason)
                 case Replan(why=why):
                     self._replan(why)
                 case LookAround():
@@ -197,6 +195,39 @@ class Executive:
                     self._done = True
                 case Fail(reason=reason):
                     self._fail(reason)
+
+    def _block(self, u: str, v: str, at_xy: tuple[float, float] | None, reason: str) -> None:
+        """Block the route edge ``u -> v`` the robot made no progress along, or, where the route planner cannot
+        block it (an edge to a pseudo-vertex leaves nothing to block when the robot already stands at its end or
+        the block's stretch is too short to reach past the robot), the first later edge of the route it can
+        block, so that the replan still changes the route. With none left the run ends ``no_progress``."""
+        edge = self._blockable_edge(u, v, at_xy)
+        if edge is None:
+            log.info("no progress along (%s, %s) and no edge of the route left to block", u, v)
+            self._fail("no_progress")
+            return
+        a, b, where = edge
+        self.routes.block_edge(a, b, self.sim_time_s, reason=reason, at_xy=where)
+        self.recorder.blocked_edge(a, b)
+        data: dict[str, object] = {"edge": [a, b]}
+        if (a, b) != (u, v):
+            data["instead_of"] = [u, v]
+            log.info("edge (%s, %s) cannot be blocked from where the robot stands: blocked (%s, %s) instead", u, v,
+                     a, b)
+        self.recorder.escalation("block_edge", data, self.step, self.sim_time_s)
+
+    def _blockable_edge(self, u: str, v: str, at_xy: tuple[float, float] | None
+                        ) -> tuple[str, str, tuple[float, float] | None] | None:
+        """The edge to block for no progress along ``u -> v`` (see :meth:`_block`) and the robot position to
+        block it with (None for a later edge: only that edge, or the floor from its first vertex on)."""
+        if self.routes.can_block(u, v, at_xy):
+            return u, v, at_xy
+        verts = list(self.route.vertices) if self.route is not None else []
+        later = [i + 1 for i in range(len(verts) - 1) if (verts[i], verts[i + 1]) == (u, v)]
+        for j in range(later[0] if later else len(verts), len(verts) - 1):
+            if self.routes.can_block(verts[j], verts[j + 1]):
+                return verts[j], verts[j + 1], None
+        return None
 
     def _plan_route(self) -> Route | NoRoute:
         result = self.routes.plan(self.midpoint_xy, self.goal_xy, self.sim_time_s)

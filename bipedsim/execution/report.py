@@ -158,7 +158,8 @@ class EscalationRecord:
         step: the step it was made at.
         sim_time_s: simulated time then [s].
         kind: ``look_around``, ``longer_search``, ``block_edge``, ``replan``, ``goal_change``, ``block_expired``.
-        data: the kind's own fields (``edge``, ``route``, ``why``, ``budget_factor``, ...).
+        data: the kind's own fields (``edge``, ``instead_of`` (the edge a block could not close), ``route``, ``why``,
+            ``budget_factor``, ...).
     """
 
     step: int

@@ -25,7 +25,7 @@ import numpy as np
 
 from bipedsim.experiments import world_variants as wv
 from bipedsim.experiments.sweep import load_records, run_sweep
-from bipedsim.experiments.sweep_engines import LocalEngine
+from bipedsim.experiments.sweep_engines import LocalEngine, execute_run
 from bipedsim.experiments.sweep_spec import RunSpec, SweepSpec, run_id
 from bipedsim.resources import resolve_world
 from bipedsim.world import World, load_world
@@ -155,6 +155,15 @@ class PaperRuns:
         return tuple(specs.values())
 
 
+def execute_timed_run(spec: RunSpec) -> Report:
+    """Run one sweep run (:func:`~bipedsim.experiments.sweep_engines.execute_run`) and add the processor time it
+    took in its worker, ``cpu_time_s`` [s]: unlike the wall time, it does not grow with the machine's load."""
+    t0 = time.process_time()
+    report = execute_run(spec)
+    report["cpu_time_s"] = time.process_time() - t0
+    return report
+
+
 def run_executed(runs: PaperRuns, jobs: int) -> tuple[Reports, float]:
     """Run every distinct run through the sweep engine on ``jobs`` local workers.
 
@@ -166,10 +175,11 @@ def run_executed(runs: PaperRuns, jobs: int) -> tuple[Reports, float]:
 
     def progress(rec: dict[str, Any], done: int, total: int) -> None:
         rep = rec.get("report") or {}
-        log.info("  [%d/%d] %s: %s, reached %s, %s steps, %s s", done, total, rec["world"], rec["status"],
-                 rep.get("reached_goal"), rep.get("steps"), rep.get("wall_time_s"))
+        log.info("  [%d/%d] %s: %s, reached %s, %s steps, %s s wall, %.1f s processor", done, total, rec["world"],
+                 rec["status"], rep.get("reached_goal"), rep.get("steps"), rep.get("wall_time_s"),
+                 rep.get("cpu_time_s", math.nan))
 
-    result = run_sweep(sweep, runs.work / "sweep", LocalEngine(jobs), observer=progress)
+    result = run_sweep(sweep, runs.work / "sweep", LocalEngine(jobs, runner=execute_timed_run), observer=progress)
     wall_s = time.perf_counter() - t0
     log.info("executed runs: %d done, %d errors, %d reused, %.0f s", result.done, result.errors, result.skipped,
              wall_s)

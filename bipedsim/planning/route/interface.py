@@ -50,6 +50,11 @@ class RoutePlannerInterface(Protocol):
         """
         ...
 
+    def can_block(self, u: str, v: str, at_xy: Sequence[float] | np.ndarray | None = None) -> bool:
+        """Whether :meth:`block_edge` with these arguments blocks something (an edge to a pseudo-vertex is
+        closed only by the floor ahead of the robot, so not when none is left between it and ``v``)."""
+        ...
+
     def blocked_edges(self, now_s: float) -> list[BlockedEdge]:
         """The blocks that hold at ``now_s``, in the order they were made."""
         ...

@@ -21,7 +21,7 @@ import networkx as nx
 import numpy as np
 import shapely
 
-from bipedsim.planning.route.blocks import BlockedEdge, EdgeBlocks, EdgeRetry, crosses, stretch_ahead
+from bipedsim.planning.route.blocks import BlockedEdge, EdgeBlocks, EdgeRetry, Stretch, crosses, stretch_ahead
 from bipedsim.planning.route.clearance import EndpointProblem, FloorClearance
 from bipedsim.planning.route.config import RouteConfig
 from bipedsim.planning.route.floor_geodesic import FloorGeodesics
@@ -137,12 +137,37 @@ class RoutePlanner:
         of it along the edge (``config.block_stretch_m``) is blocked too: later start/goal links and graph
         edges across it are not used. An edge to a pseudo-vertex (``start``/``goal``) is blocked only that
         way; without ``at_xy`` it is taken from the last plan's start. So is an edge to a link waypoint of the
-        last plan (``start.1``). Blocking again refreshes the block.
+        last plan (``start.1``). Blocking again refreshes the block. :meth:`can_block` tells beforehand
+        whether such a stretch fits.
 
         Raises:
-            ValueError: the edge is neither a graph edge nor an edge to a pseudo-vertex, or a pseudo-vertex
-                edge is blocked before any plan.
+            ValueError: the edge is neither a graph edge nor an edge to a pseudo-vertex, a pseudo-vertex
+                edge is blocked before any plan, or no stretch of floor fits between the robot and ``v``.
         """
+        pseudo, stretch, ahead_m = self._block_stretch(u, v, at_xy)
+        if pseudo and stretch is None:
+            raise ValueError(f"cannot block ({u}, {v}): an edge to a pseudo-vertex is blocked by the floor ahead "
+                             f"of the robot, and none fits in the {ahead_m:.2f} m to {v!r} (route.block_stretch_m "
+                             f"{self.config.block_stretch_m:g}, block_width_m {self.config.block_width_m:g})")
+        self.blocks.add(u, v, now_s, reason, stretch)
+        log.info("blocked edge (%s, %s) at %.1f s%s", u, v, now_s, f": {reason}" if reason else "")
+
+    def can_block(self, u: str, v: str, at_xy: Sequence[float] | np.ndarray | None = None) -> bool:
+        """Whether :meth:`block_edge` with these arguments blocks something: a graph edge always; an edge to a
+        pseudo-vertex or link waypoint only when a stretch of floor fits between the robot and ``v`` (not when
+        the robot already stands at ``v``, nor when ``config.block_stretch_m`` is shorter than the gap the
+        stretch leaves in front of the robot).
+
+        Raises:
+            ValueError: as :meth:`block_edge`, for an edge that is not one or a pseudo-vertex edge before any plan.
+        """
+        pseudo, stretch, _ = self._block_stretch(u, v, at_xy)
+        return not pseudo or stretch is not None
+
+    def _block_stretch(self, u: str, v: str, at_xy: Sequence[float] | np.ndarray | None
+                       ) -> tuple[bool, Stretch | None, float]:
+        """Whether ``(u, v)`` is a pseudo-vertex edge, the stretch its block closes (None: none), and how far
+        ``v`` lies ahead of the robot [m] (NaN when unknown); raises as :meth:`block_edge`."""
         pseudo = link_owner(u) is not None or link_owner(v) is not None
         for name in (u, v):
             if name in self._link_xy:
@@ -157,13 +182,10 @@ class RoutePlanner:
             here = (float(at_xy[0]), float(at_xy[1]))
         if pseudo and (here is None or head is None):
             raise ValueError(f"cannot block ({u}, {v}) before any route was planned")
-        stretch = None
-        if here is not None and head is not None:
-            stretch = stretch_ahead(here, head, self.config.block_width_m, self.config.block_stretch_m)
-        if pseudo and stretch is None:
-            raise ValueError(f"cannot block ({u}, {v}): the robot is already at {v!r}")
-        self.blocks.add(u, v, now_s, reason, stretch)
-        log.info("blocked edge (%s, %s) at %.1f s%s", u, v, now_s, f": {reason}" if reason else "")
+        if here is None or head is None:
+            return pseudo, None, math.nan
+        stretch = stretch_ahead(here, head, self.config.block_width_m, self.config.block_stretch_m)
+        return pseudo, stretch, math.dist(here, head)
 
     def blocked_edges(self, now_s: float) -> list[BlockedEdge]:
         """The blocks that hold at ``now_s``, in the order they were made."""
