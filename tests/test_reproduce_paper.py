@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -134,6 +135,115 @@ def check_quick_results(out: Path) -> None:
     assert len(tables["9. Sensing"]) == 6                                  # 1 world x 3 settings x 2 values
     for r in headline:                                                     # no fixed narrative left
         assert "here the carrot run too" not in r[3] and r[3] != "robust"
+    check_verdicts_from_the_per_seed_values(doc, verdicts, headline)
+    check_every_ratio_divides_by_the_admissible_optimum(doc, readme)
+    assert "### Where the time goes" in readme and "processor time per run [s]" in readme
+
+
+def _paired(candidate: list, reference: list) -> list[float]:
+    """The finite paired differences candidate - reference (as the verdicts pair seeds)."""
+    return [c - r for c, r in zip(candidate, reference, strict=True)
+            if c is not None and r is not None and math.isfinite(c) and math.isfinite(r)]
+
+
+def check_verdicts_from_the_per_seed_values(doc: dict, verdicts: list[list[str]], headline: list[list[str]]) -> None:
+    """Every row of the verdicts table recomputed from the per-seed values in ``measures.json``: its n, median
+    difference and interval, and so its verdict; and each headline verdict is the one of its rows."""
+    import statistics
+
+    from bipedsim.experiments.paper import sensing
+    from bipedsim.experiments.paper.stats import median_interval
+
+    sec = doc["sections"]
+    fig7, fig8 = sec["2. Dense graph: optimal vs executed (Fig. 7)"], sec["3. Sparse graph: linking (Fig. 8)"]
+    fig10, fig11 = sec["5. Blocked hallway (Fig. 10)"], sec["6. Backtracking (Fig. 11)"]
+    sub, scale, sens = (sec["7. Subgoal methods: vertex vs carrot (section 3.2)"], sec["8. Scale"],
+                        sec["9. Sensing"])
+    pooled = {m: [q for p in fig8["pairs"].values() for q in p[m]] for m in ("nearest", "los", "geodesic")}
+    pairs: dict[str, tuple[list, list]] = {
+        "Fig. 7: executed (vertex) / optimal length": (fig7["vertex_ratio"], [1.0] * len(fig7["vertex_ratio"])),
+        "Fig. 7: executed (vertex) hall-centre offset vs the optimal plan's":
+            (fig7["vertex_offset_m"], [fig7["optimal_offset_m"]] * len(fig7["vertex_offset_m"])),
+        "Fig. 8: nearest-vertex (paper) vs floor-path, same pair and seed": (pooled["nearest"], pooled["geodesic"]),
+        "Fig. 8: line-of-sight vs floor-path, same pair and seed": (pooled["los"], pooled["geodesic"]),
+        "Fig. 8: floor-path / optimal length": (pooled["geodesic"], [1.0] * len(pooled["geodesic"])),
+        "Fig. 10: walked, blockage unknown vs known": (fig10["blind_m"], fig10["known_m"]),
+        "Fig. 11: backtracks per run vs the paper's 2": (fig11["backtracks"], [2.0] * len(fig11["backtracks"])),
+    }
+    for label, key, v0, values in sensing.SENSOR_VARIANTS:
+        for v in values:
+            d = sens[f"office_dense/{key}={v:g}"]
+            pairs[f"Sensing office_dense: {label} = {v:g} vs {v0:g}"] = (d["ratio"], d["base_ratio"])
+    checked = set()
+    for row in verdicts:
+        name, measure = row[0], row[1]
+        if name.startswith("Subgoals"):
+            field = "ratio" if measure == "length ratio" else "ms"
+            cand, ref = sub["carrot"][field], sub["vertex"][field]
+        elif name.startswith("Scale"):
+            cand, ref = scale["growth"], [1.0] * len(scale["growth"])
+        else:
+            cand, ref = pairs[name]
+        diffs = _paired(cand, ref)
+        assert int(row[2]) == len(diffs), row
+        checked.add(name)
+        if not diffs:
+            assert row[9] == "no data", row
+            continue
+        lo, hi = median_interval(diffs)
+        assert abs(float(row[3]) - statistics.median(diffs)) < 1e-4, row
+        assert abs(float(row[4]) - lo) < 1e-4 and abs(float(row[5]) - hi) < 1e-4, row
+        expected = _verdict(lo, hi, float(row[6]), row[7] == "lower")
+        if name.startswith("Fig. 11"):
+            expected = "differs" if expected in ("better", "worse") else expected
+        assert row[9] == expected, row
+    assert checked >= set(pairs), set(pairs) - checked
+    by_name = {(r[0], r[1]): r[9] for r in verdicts}
+    heads = {r[0]: r[3] for r in headline}
+    assert heads["Fig. 7 office, dense corner"] == by_name[("Fig. 7: executed (vertex) / optimal length",
+                                                            "length ratio")]
+    nearest = by_name[("Fig. 8: nearest-vertex (paper) vs floor-path, same pair and seed", "length ratio")]
+    assert heads["Fig. 8 office, sparse corner"] == (
+        f"floor-path vs optimal: {by_name[('Fig. 8: floor-path / optimal length', 'length ratio')]}; nearest (paper) "
+        f"vs floor-path: {nearest}")
+    assert heads["Subgoals vertex vs carrot"] == (
+        "carrot vs vertex length: "
+        + by_name[("Subgoals: carrot vs vertex, same setup and seed", "length ratio")])
+    scale_row = next(v for (n, _), v in by_name.items() if n.startswith("Scale"))
+    assert heads["Scale (section 5)"].startswith(f"per-cycle time {scale_row} of 1x")
+    assert heads["Sensing (range, resolution, noise)"] == "; ".join(sorted(
+        {v for (n, _), v in by_name.items() if n.startswith("Sensing")}))
+    # Fig. 10's and 11's verdicts are counts of the runs that behaved like the paper's
+    ok10 = fig10["replanned_and_reached"]
+    assert heads["Fig. 10 blocked hallway"] == (f"same behaviour in {ok10} of {fig10['runs']}" if ok10 == fig10["runs"]
+                                                else f"worse: {fig10['runs'] - ok10} of {fig10['runs']} runs did "
+                                                     "not replan and arrive")
+
+
+def check_every_ratio_divides_by_the_admissible_optimum(doc: dict, readme: str) -> None:
+    """The ratios of Figs. 7 and 8, the subgoal and the sensing sections are walked length / the optimum of the
+    admissible search, seed by seed, and the sections share the yardsticks of the setups they share."""
+    sec = doc["sections"]
+    fig7, fig8 = sec["2. Dense graph: optimal vs executed (Fig. 7)"], sec["3. Sparse graph: linking (Fig. 8)"]
+    fig9 = sec["4. Obstacles on the route (Fig. 9)"]
+    sub, sens = sec["7. Subgoal methods: vertex vs carrot (section 3.2)"], sec["9. Sensing"]
+    for label, pair in fig8["pairs"].items():
+        y = pair["yardstick"]
+        assert y["admissible"] and y["complete"] and y["optimum_m"] == y["length_m"], label
+        assert f"| {label} |" in readme and f"{y['optimum_m']:.2f} ({y['expansions']} exp." in readme
+        for method in ("nearest", "los", "geodesic"):
+            for q, walked in zip(pair[method], pair[f"{method}_walked_m"], strict=True):
+                assert (q is None) == (walked is None), label
+                if q is not None:
+                    assert abs(q - walked / y["optimum_m"]) < 1e-9, label
+    assert sub["yardsticks"]["office dense"] == fig7["yardstick"] == sens["yardsticks"]["office_dense"]
+    assert sub["yardsticks"]["cluttered"] == fig9["yardstick"]
+    n7 = len(fig7["vertex_ratio"])
+    assert sub["vertex"]["ratio"][:n7] == fig7["vertex_ratio"] and sub["carrot"]["ratio"][:n7] == fig7["carrot_ratio"]
+    assert sub["vertex"]["ratio"][n7:] == fig9["vertex"]["ratio"]
+    for key, d in sens.items():
+        if "=" in key:    # the sensing runs' defaults are the Fig. 7 runs, ratios to the same optimum
+            assert d["base_ratio"] == fig7["vertex_ratio"], key
 
 
 def test_quick_runs_are_planned_once_per_seed_with_the_deterministic_budget(tmp_path: Path) -> None:
@@ -219,7 +329,7 @@ def test_a_capped_admissible_search_is_no_optimum_and_only_complete_ones_are_cac
     world = wv.write_world(low_bar_world(), tmp_path / "bar.yaml")
     walked = [{"reached_goal": True, "path_length_m": 2.0}, {"reached_goal": False, "path_length_m": 1.0}]
     capped = FullKnowledge(True, tmp_path / "cache")
-    capped.budget_s = 1e-4                      # the search stops at once: a partial plan
+    capped.max_expansions = 50                  # the search stops at once: a partial plan
     fk = capped.yardstick(world, "bar")
     assert not fk.plan.reached_goal and fk.admissible
     assert optimum_m(fk) is None and yardstick_record(fk)["optimum_m"] is None

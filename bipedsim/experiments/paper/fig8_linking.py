@@ -25,7 +25,16 @@ from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
 from bipedsim.experiments.paper.runs import PaperRuns, Report, Reports  # noqa: E402
 from bipedsim.experiments.paper.stats import against, compare  # noqa: E402
-from bipedsim.experiments.paper.tables import Section, edges_text, outcomes, ratios, spread_text, table  # noqa: E402
+from bipedsim.experiments.paper.tables import (  # noqa: E402
+    Section,
+    edges_text,
+    length_if_reached,
+    outcomes,
+    per_seed,
+    ratios,
+    spread_text,
+    table,
+)
 from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_label, yardstick_record  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
 from bipedsim.planning.route import WallVisibility  # noqa: E402
@@ -140,6 +149,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
             q = ratios(rs, optimum_m(fk))
             all_ratios[method] += q
             data["pairs"][label][method] = q
+            data["pairs"][label][f"{method}_walked_m"] = per_seed(rs, length_if_reached)
             row += [outcomes(rs), spread_text(q, 3)]
             for seed, r in zip(runs.seeds, rs, strict=True):
                 if r is None or not r["reached_goal"]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +17,7 @@ from bipedsim.experiments.paper.runs import (
     QUICK_SETUP_MAX_STEPS,
     YAW_JITTER_RAD,
 )
-from bipedsim.experiments.paper.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, VERDICT_HEADER
+from bipedsim.experiments.paper.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, VERDICT_HEADER, spread
 from bipedsim.experiments.paper.tables import Section, table
 
 #: The command that writes the README, as the README names it.
@@ -43,6 +43,9 @@ class MachineInfo:
         seeds: the seeds of every executed run.
         yardsticks_searched: optimal plans searched in this reproduction.
         yardsticks_reused: optimal plans read from the yardstick cache.
+        run_cpu_s: experiment -> processor time of each of its executed runs [s] (see ``processor_times``).
+        main_cpu_s: processor time of the script's own process [s]: Fig. 6, ground truth, full-knowledge plans,
+            figures and tables (the executed runs run in the workers).
     """
 
     quick: bool
@@ -59,6 +62,28 @@ class MachineInfo:
     seeds: tuple[int, ...] = ()
     yardsticks_searched: int = 0
     yardsticks_reused: int = 0
+    run_cpu_s: dict[str, list[float]] = field(default_factory=dict)
+    main_cpu_s: float = 0.0
+
+    @property
+    def estimate_s(self) -> float:
+        """The wall time the reproduction would take on an idle machine [s]: the executed runs' processor time
+        shared by the workers, plus the script's own (which runs before and after them)."""
+        return sum(map(sum, self.run_cpu_s.values())) / max(self.jobs, 1) + self.main_cpu_s
+
+
+def time_lines(info: MachineInfo) -> list[str]:
+    """Where the processor time went, per experiment, and the estimate of the idle-machine wall time."""
+    rows: list[list[object]] = []
+    for name, ts in info.run_cpu_s.items():
+        rows.append([name, len(ts), spread(ts).text(1), f"{sum(ts):.0f}"])
+    total = sum(map(sum, info.run_cpu_s.values()))
+    rows.append(["(script: Fig. 6, ground truth, full-knowledge plans, figures)", 1, "-", f"{info.main_cpu_s:.0f}"])
+    lines = ["Processor time (not wall time, which grows with the load of a shared machine): the executed runs "
+             f"took {total:.0f} s in all, the script's own process {info.main_cpu_s:.0f} s; on an idle machine "
+             f"with {info.jobs} worker(s) the reproduction takes about {total:.0f} / {info.jobs} + "
+             f"{info.main_cpu_s:.0f} = {info.estimate_s:.0f} s ({info.estimate_s / 60:.1f} min).", ""]
+    return lines + table(["experiment", "runs", "processor time per run [s]", "sum [s]"], rows)
 
 
 def readme_text(sections: list[Section], info: MachineInfo) -> str:
@@ -94,6 +119,7 @@ def readme_text(sections: list[Section], info: MachineInfo) -> str:
              f"bootstrap interval of their median ({BOOTSTRAP_RESAMPLES} resamples, seed 0) and a two-sided sign "
              "test; `same within X` when the whole interval lies within +-X, `better`/`worse` when it lies beyond "
              "the tolerance on one side, else `inconclusive`; `differs` marks a behaviour unlike the paper's", "",
+             "", "### Where the time goes", "", *time_lines(info),
              "## Headline", ""]
     lines += table(["experiment", "paper", "ours", "verdict"], [s.headline for s in sections if s.headline])
     lines += ["## Verdicts", ""]

@@ -23,7 +23,7 @@ from bipedsim.experiments.paper import (
     subgoal_methods,
 )
 from bipedsim.experiments.paper.readme import MachineInfo, write_readme
-from bipedsim.experiments.paper.runs import PaperRuns, run_executed, seeds
+from bipedsim.experiments.paper.runs import PaperRuns, processor_times, run_executed, seeds
 from bipedsim.experiments.paper.truth import FullKnowledge
 
 log = logging.getLogger(__name__)
@@ -54,7 +54,7 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
     Returns:
         The path of the README.
     """
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     load_start = os.getloadavg()[0]
     out.mkdir(parents=True, exist_ok=True)
     runs = plan_runs(quick, work)
@@ -79,7 +79,9 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
                        date=datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
                        python=platform.python_version(), runs=n_runs, jobs=jobs, sweep_s=sweep_s,
                        total_s=time.perf_counter() - t0, load_start=load_start, load_end=os.getloadavg()[0],
-                       seeds=runs.seeds, yardsticks_searched=truth.searched, yardsticks_reused=truth.reused)
+                       seeds=runs.seeds, yardsticks_searched=truth.searched, yardsticks_reused=truth.reused,
+                       run_cpu_s=processor_times(runs, reps), main_cpu_s=time.process_time() - c0)
     path = write_readme(out, [s0, s1, s1b, s2, s3, s4, s5, s6, s7, s8, s9], info)
-    log.info("wrote %s and its figures in %.0f s", path, info.total_s)
+    log.info("wrote %s and its figures in %.0f s (estimate on an idle machine: %.0f s)", path, info.total_s,
+             info.estimate_s)
     return path

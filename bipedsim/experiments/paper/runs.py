@@ -191,3 +191,20 @@ def run_executed(runs: PaperRuns, jobs: int) -> tuple[Reports, float]:
             rec = records.get(spec.run_id)
             out[key].append(rec["report"] if rec is not None and rec["status"] == "done" else None)
     return out, wall_s
+
+
+def processor_times(runs: PaperRuns, reps: Reports) -> dict[str, list[float]]:
+    """Experiment -> the processor time of each of its distinct runs that finished [s] (``cpu_time_s`` of the
+    report; a run shared by two experiments counts once, under the first that added it). The experiment is the
+    first part of the run key (``fig7``, ``scale``, ``blocked_hallway``, ...)."""
+    seen: set[str] = set()
+    out: dict[str, list[float]] = {}
+    for key, specs in runs.runs.items():
+        for spec, rep in zip(specs, reps.get(key, []), strict=False):
+            if spec.run_id in seen:
+                continue
+            seen.add(spec.run_id)
+            t = None if rep is None else rep.get("cpu_time_s")
+            if t is not None:
+                out.setdefault(key.split("/")[0], []).append(float(t))
+    return out

@@ -32,11 +32,14 @@ from bipedsim.world.scene import BuildingScene
 
 log = logging.getLogger(__name__)
 
-#: Wall-clock cap of a full-knowledge search [s]: full reproduction and quick version.
-BUDGET_S = 600.0
-QUICK_BUDGET_S = 60.0
+#: Expansion cap of a full-knowledge search: full reproduction and quick version. A cap in expansions, not
+#: seconds, so whether a search completes does not depend on the machine or its load.
+MAX_EXPANSIONS = 5_000_000
+QUICK_MAX_EXPANSIONS = 1_000_000
+#: Wall-clock cap of a full-knowledge search [s], a safety net far beyond what the expansion cap takes.
+BUDGET_S = 3600.0
 #: Bumped whenever a change to the planners makes cached yardsticks stale.
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 
 
 def optimum_m(fk: FullKnowledgePlan) -> float | None:
@@ -76,7 +79,7 @@ class FullKnowledge:
     overestimates; full knowledge; a generous budget).
 
     Args:
-        quick: cap every plan at :data:`QUICK_BUDGET_S` instead of :data:`BUDGET_S`.
+        quick: cap every plan at :data:`QUICK_MAX_EXPANSIONS` instead of :data:`MAX_EXPANSIONS`.
         cache: folder of the yardstick cache (module notes); None: no cache.
     """
 
@@ -84,11 +87,15 @@ class FullKnowledge:
         self.quick = quick
         self.cache = cache
         self.robot = load_robot("biped")
-        self.budget_s = QUICK_BUDGET_S if quick else BUDGET_S
+        self.max_expansions = QUICK_MAX_EXPANSIONS if quick else MAX_EXPANSIONS
+        self.budget_s = BUDGET_S
         self._maps: dict[str, HeightMap] = {}
         self._yardsticks: dict[tuple[str, str], FullKnowledgePlan] = {}
         #: Geometry -> seconds its ground-truth map took.
         self.map_s: dict[str, float] = {}
+        #: Processor time of the ground-truth maps and of the full-knowledge searches made so far [s].
+        self.map_cpu_s = 0.0
+        self.plan_cpu_s = 0.0
         #: Yardsticks searched and reused from the cache in this reproduction.
         self.searched = 0
         self.reused = 0
@@ -96,18 +103,21 @@ class FullKnowledge:
     def heightmap(self, world: World, geometry: str) -> HeightMap:
         """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
         if geometry not in self._maps:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             with BuildingScene.create(world) as scene:
                 self._maps[geometry] = ground_truth_heightmap(scene)
             self.map_s[geometry] = time.perf_counter() - t0
+            self.map_cpu_s += time.process_time() - c0
         return self._maps[geometry]
 
     def plan(self, world: World, geometry: str, weight: float | str = 1.0,
              body_radius_m: float | None = None) -> FullKnowledgePlan:
         """Plan from the world's start to its goal knowing the whole map (see ``plan_with_full_knowledge``)."""
         hm = self.heightmap(world, geometry)
+        t0 = time.process_time()
         fk = plan_with_full_knowledge(world, hm, self.robot, heuristic_weight=weight, body_radius_m=body_radius_m,
-                                      budget_s=self.budget_s)
+                                      budget_s=self.budget_s, max_expansions=self.max_expansions)
+        self.plan_cpu_s += time.process_time() - t0
         log.info("  full knowledge %s (weight %.3g): %s, %d steps, %.2f m, %d expansions, %.2f s", world.name,
                  fk.heuristic_weight, fk.plan.status.value, fk.plan.steps, fk.plan.path_length_m, fk.plan.expansions,
                  fk.total_s)
@@ -117,7 +127,7 @@ class FullKnowledge:
         """The yardstick cache key of ``world``: a hash of its geometry, start and goal and the search settings."""
         bare = dataclasses.replace(world, name="", description="", source=None)
         settings = (CACHE_VERSION, repr(bare), repr(self.robot), repr(full_knowledge_config()), ADMISSIBLE, 0.0,
-                    self.budget_s, DEFAULT_CELL_SIZE_M)
+                    self.max_expansions, self.budget_s, DEFAULT_CELL_SIZE_M)
         return hashlib.sha256(repr(settings).encode()).hexdigest()[:24]
 
     def yardstick(self, world: World, geometry: str) -> FullKnowledgePlan:
