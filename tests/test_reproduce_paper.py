@@ -151,7 +151,7 @@ def check_verdicts_from_the_per_seed_values(doc: dict, verdicts: list[list[str]]
     difference and interval, and so its verdict; and each headline verdict is the one of its rows."""
     import statistics
 
-    from bipedsim.experiments.paper import sensing
+    from bipedsim.experiments.paper import fig4_heuristic, sensing
     from bipedsim.experiments.paper.stats import median_interval
 
     sec = doc["sections"]
@@ -170,6 +170,20 @@ def check_verdicts_from_the_per_seed_values(doc: dict, verdicts: list[list[str]]
         "Fig. 10: walked, blockage unknown vs known": (fig10["blind_m"], fig10["known_m"]),
         "Fig. 11: backtracks per run vs the paper's 2": (fig11["backtracks"], [2.0] * len(fig11["backtracks"])),
     }
+    for weight, w in sec["1. Local minimum: heuristic vs none (Fig. 6)"]["weights"].items():
+        unguided, guided = w["runs"][:2]
+        both = unguided["status"] == guided["status"] == "complete"
+        pairs[f"Fig. 6 weight {weight}: guided / unguided plan cost (same path?)"] = (
+            [guided["cost"] / unguided["cost"] if both else None], [1.0])
+    for key, d in sec["1b. The cost-to-go grid as a heuristic (Fig. 4)"].items():
+        example, grid = key.split("/")
+        ok = math.isfinite(d["estimate_m"]) and d["true_m"] is not None and math.isfinite(d["true_m"])
+        pairs[f"Fig. 4 {example}: {grid} estimate / true footstep cost-to-go"] = (
+            [d["estimate_m"] / d["true_m"] if ok else None], [1.0])
+    for key, d in sec["1b. The cost-to-go grid as a heuristic (Fig. 4)"].items():   # over/under from the numbers
+        e, true_m, tol = d["estimate_m"], d["true_m"], fig4_heuristic.TOLERANCE
+        assert d["kind"] == ("overestimate" if e > true_m * (1 + tol) else "underestimate"
+                             if e < true_m * (1 - tol) else f"same within {tol:.0%}"), key
     for label, key, v0, values in sensing.SENSOR_VARIANTS:
         for v in values:
             d = sens[f"office_dense/{key}={v:g}"]
