@@ -16,7 +16,7 @@ from bipedsim.experiments.paper.drawing import save  # noqa: E402
 from bipedsim.experiments.paper.fig6_heuristic import draw_plan  # noqa: E402
 from bipedsim.experiments.paper.tables import Section, table, xy_text  # noqa: E402
 from bipedsim.experiments.paper.truth import FullKnowledge, yardstick_label, yardstick_record  # noqa: E402
-from bipedsim.world import load_world  # noqa: E402
+from bipedsim.world import World, load_world  # noqa: E402
 
 PAPER_CLAIM = "a complete footstep plan over a small but complex terrain, seconds to minutes to plan"
 WORLD = "terrain"
@@ -25,16 +25,20 @@ WORLD = "terrain"
 QUICK_SETUP = ((4.5, 0.0), (10.2, 4.0), (5.0, 2.0), (8.0, 2.0))
 
 
+def terrain_world(work: Path, quick: bool) -> World:
+    """The world of Fig. 1: ``terrain``, or in the quick version its crop (written under ``work/worlds``)."""
+    if quick:
+        lo, hi, a, b = QUICK_SETUP
+        name = f"{WORLD}_cropped"
+        return wv.write_world(wv.cropped(wv.world_document(WORLD), name, lo, hi, a, b),
+                              work / "worlds" / f"{name}.yaml")
+    return load_world(WORLD)
+
+
 def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
     """Section of Fig. 1 and ``fig1_terrain.png``: the optimal (admissible) plan over ``terrain`` (cropped in the
     quick version, the world written under ``work/worlds``)."""
-    if truth.quick:
-        lo, hi, a, b = QUICK_SETUP
-        name = f"{WORLD}_cropped"
-        world = wv.write_world(wv.cropped(wv.world_document(WORLD), name, lo, hi, a, b),
-                               work / "worlds" / f"{name}.yaml")
-    else:
-        world = load_world(WORLD)
+    world = terrain_world(work, truth.quick)
     fk = truth.yardstick(world, world.name)
     hm = truth.heightmap(world, world.name)
     robot = truth.robot

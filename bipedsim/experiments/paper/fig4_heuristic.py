@@ -30,6 +30,7 @@ from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_t
 from bipedsim.planning.costtogo import CostToGoConfig, CostToGoPlanner  # noqa: E402
 from bipedsim.planning.footsteps import FootstepPlanner  # noqa: E402
 from bipedsim.planning.full_knowledge import full_knowledge_config  # noqa: E402
+from bipedsim.world import World  # noqa: E402
 
 PAPER_CLAIM = "overestimates behind a long low thin obstacle; underestimates through a one-foot passage"
 #: An estimate within this fraction of the true cost-to-go is "the same".
@@ -68,6 +69,13 @@ def slot_world(compact: bool = False) -> dict[str, Any]:
             "start": {"position": [2.5, 2.4], "yaw": 0.0}, "goal": {"position": [4.5, 2.4]}}
 
 
+def examples(work: Path, quick: bool) -> list[tuple[str, World, str]]:
+    """The two examples: label, world (written under ``work/worlds``) and the paper's error (``over``/``under``)."""
+    return [(label, wv.write_world(doc, work / "worlds" / f"{doc['name']}.yaml"), expect)
+            for label, doc, expect in (("long low thin bar", low_bar_world(), "over"),
+                                       ("one-foot slot", slot_world(quick), "under"))]
+
+
 def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
     """Section of Fig. 4 and ``fig4.png``."""
     robot = truth.robot
@@ -76,11 +84,9 @@ def section(out: Path, work: Path, truth: FullKnowledge) -> Section:
     verdicts = []
     data: dict[str, Any] = {}
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), dpi=100)
-    for ax, (label, doc, expect) in zip(axes, (("long low thin bar", low_bar_world(), "over"),
-                                               ("one-foot slot", slot_world(truth.quick), "under")), strict=True):
-        world = wv.write_world(doc, work / "worlds" / f"{doc['name']}.yaml")
-        hm = truth.heightmap(world, doc["name"])
-        fk = truth.yardstick(world, doc["name"])
+    for ax, (label, world, expect) in zip(axes, examples(work, truth.quick), strict=True):
+        hm = truth.heightmap(world, world.name)
+        fk = truth.yardstick(world, world.name)
         true_m = fk.plan.cost / cost_per_m if optimum_m(fk) is not None else math.nan
         sx, sy = fk.start.midpoint_xy
         goal = world.goal.position_xy

@@ -46,6 +46,7 @@ class MachineInfo:
         run_cpu_s: experiment -> processor time of each of its executed runs [s] (see ``processor_times``).
         main_cpu_s: processor time of the script's own process [s]: Fig. 6, ground truth, full-knowledge plans,
             figures and tables (the executed runs run in the workers).
+        workers_cpu_s: processor time of the sweep's worker processes [s]: the runs and the workers' start-up.
     """
 
     quick: bool
@@ -64,12 +65,18 @@ class MachineInfo:
     yardsticks_reused: int = 0
     run_cpu_s: dict[str, list[float]] = field(default_factory=dict)
     main_cpu_s: float = 0.0
+    workers_cpu_s: float = 0.0
 
     @property
     def estimate_s(self) -> float:
-        """The wall time the reproduction would take on an idle machine [s]: the executed runs' processor time
-        shared by the workers, plus the script's own (which runs before and after them)."""
-        return sum(map(sum, self.run_cpu_s.values())) / max(self.jobs, 1) + self.main_cpu_s
+        """The wall time the reproduction would take on an idle machine [s]: the workers' processor time shared
+        by the workers, plus the script's own (which runs before and after them)."""
+        return max(self.workers_cpu_s, self.runs_cpu_s) / max(self.jobs, 1) + self.main_cpu_s
+
+    @property
+    def runs_cpu_s(self) -> float:
+        """The executed runs' processor time, summed [s]."""
+        return sum(map(sum, self.run_cpu_s.values()))
 
 
 def time_lines(info: MachineInfo) -> list[str]:
@@ -77,12 +84,13 @@ def time_lines(info: MachineInfo) -> list[str]:
     rows: list[list[object]] = []
     for name, ts in info.run_cpu_s.items():
         rows.append([name, len(ts), spread(ts).text(1), f"{sum(ts):.0f}"])
-    total = sum(map(sum, info.run_cpu_s.values()))
+    workers = max(info.workers_cpu_s, info.runs_cpu_s)
     rows.append(["(script: Fig. 6, ground truth, full-knowledge plans, figures)", 1, "-", f"{info.main_cpu_s:.0f}"])
     lines = ["Processor time (not wall time, which grows with the load of a shared machine): the executed runs "
-             f"took {total:.0f} s in all, the script's own process {info.main_cpu_s:.0f} s; on an idle machine "
-             f"with {info.jobs} worker(s) the reproduction takes about {total:.0f} / {info.jobs} + "
-             f"{info.main_cpu_s:.0f} = {info.estimate_s:.0f} s ({info.estimate_s / 60:.1f} min).", ""]
+             f"took {info.runs_cpu_s:.0f} s in all ({workers:.0f} s with the workers' start-up), the script's own "
+             f"process {info.main_cpu_s:.0f} s; on an idle machine with {info.jobs} worker(s) the reproduction "
+             f"takes about {workers:.0f} / {info.jobs} + {info.main_cpu_s:.0f} = {info.estimate_s:.0f} s "
+             f"({info.estimate_s / 60:.1f} min).", ""]
     return lines + table(["experiment", "runs", "processor time per run [s]", "sum [s]"], rows)
 
 

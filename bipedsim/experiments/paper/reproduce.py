@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import datetime
 import logging
+import multiprocessing as mp
 import os
 import platform
+import resource
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from bipedsim.experiments.paper import (
@@ -24,9 +27,17 @@ from bipedsim.experiments.paper import (
 )
 from bipedsim.experiments.paper.readme import MachineInfo, write_readme
 from bipedsim.experiments.paper.runs import PaperRuns, processor_times, run_executed, seeds
-from bipedsim.experiments.paper.truth import FullKnowledge
+from bipedsim.experiments.paper.truth import FullKnowledge, search_yardsticks
+from bipedsim.world import World
 
 log = logging.getLogger(__name__)
+
+
+def processor_s(who: int) -> float:
+    """User + system processor time of this process (``resource.RUSAGE_SELF``) or of its finished children
+    (``RUSAGE_CHILDREN``: the sweep's workers once they have exited) [s]."""
+    ru = resource.getrusage(who)
+    return ru.ru_utime + ru.ru_stime
 
 
 def plan_runs(quick: bool, work: Path) -> PaperRuns:
@@ -42,6 +53,20 @@ def plan_runs(quick: bool, work: Path) -> PaperRuns:
     return runs
 
 
+def yardstick_worlds(runs: PaperRuns, work: Path) -> list[tuple[World, str, Path]]:
+    """Every world the write-up divides by an optimal plan: world, geometry label and file (Figs. 1, 4, 7, 8, 9;
+    the subgoal and sensing sections reuse those of Figs. 7 and 9)."""
+    out: list[tuple[World, str, Path]] = []
+    t = fig1_terrain.terrain_world(work, runs.quick)
+    out.append((t, t.name, Path(t.source or "")))
+    for _, w, _ in fig4_heuristic.examples(work, runs.quick):
+        out.append((w, w.name, work / "worlds" / f"{w.name}.yaml"))
+    labels = [fig7_office.WORLD, *(fig8_linking.world_label(i) for i in range(len(fig8_linking.sparse_pairs(
+        runs.quick)))), fig9_cluttered.WORLD]
+    out += [(runs.worlds[label], runs.geometries[label], runs.paths[label]) for label in labels]
+    return out
+
+
 def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path:
     """Reproduce the paper's results and write them up.
 
@@ -54,17 +79,25 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
     Returns:
         The path of the README.
     """
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0, w0 = time.perf_counter(), processor_s(resource.RUSAGE_SELF), processor_s(resource.RUSAGE_CHILDREN)
     load_start = os.getloadavg()[0]
     out.mkdir(parents=True, exist_ok=True)
     runs = plan_runs(quick, work)
     log.info("experiment 1 (Fig. 6) on trap ...")
     s1 = fig6_heuristic.section(out, quick)
     n_runs = len(runs.unique())
-    log.info("%d executed runs on %d worker(s) ...", n_runs, jobs)
-    reps, sweep_s = run_executed(runs, jobs)
+    yards = yardstick_worlds(runs, work)
+    log.info("%d executed runs on %d worker(s), and %d optimal plans in a process of their own ...", n_runs, jobs,
+             len(yards))
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        searching = pool.submit(search_yardsticks, quick, work / "yardsticks",
+                                [(str(path), geometry) for _, geometry, path in yards])
+        reps, sweep_s = run_executed(runs, jobs)
+        plans, searched = searching.result()
     log.info("full-knowledge plans and write-up ...")
     truth = FullKnowledge(quick, work / "yardsticks")
+    for (world, geometry, _), fk in zip(yards, plans, strict=True):
+        truth.adopt(world, geometry, fk)
     s0 = fig1_terrain.section(out, work, truth)
     s1b = fig4_heuristic.section(out, work, truth)
     s2, opt2 = fig7_office.section(out, runs, reps, truth)
@@ -79,8 +112,10 @@ def reproduce(out: Path, work: Path, quick: bool = False, jobs: int = 2) -> Path
                        date=datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M"),
                        python=platform.python_version(), runs=n_runs, jobs=jobs, sweep_s=sweep_s,
                        total_s=time.perf_counter() - t0, load_start=load_start, load_end=os.getloadavg()[0],
-                       seeds=runs.seeds, yardsticks_searched=truth.searched, yardsticks_reused=truth.reused,
-                       run_cpu_s=processor_times(runs, reps), main_cpu_s=time.process_time() - c0)
+                       seeds=runs.seeds, yardsticks_searched=searched + truth.searched,
+                       yardsticks_reused=len(yards) - searched + truth.reused,
+                       run_cpu_s=processor_times(runs, reps), main_cpu_s=processor_s(resource.RUSAGE_SELF) - c0,
+                       workers_cpu_s=processor_s(resource.RUSAGE_CHILDREN) - w0)
     path = write_readme(out, [s0, s1, s1b, s2, s3, s4, s5, s6, s7, s8, s9], info)
     log.info("wrote %s and its figures in %.0f s (estimate on an idle machine: %.0f s)", path, info.total_s,
              info.estimate_s)

@@ -27,7 +27,7 @@ from bipedsim.planning.full_knowledge import (
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.ground_truth import DEFAULT_CELL_SIZE_M, ground_truth_heightmap
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world import World
+from bipedsim.world import World, load_world
 from bipedsim.world.scene import BuildingScene
 
 log = logging.getLogger(__name__)
@@ -130,6 +130,11 @@ class FullKnowledge:
                     self.max_expansions, self.budget_s, DEFAULT_CELL_SIZE_M)
         return hashlib.sha256(repr(settings).encode()).hexdigest()[:24]
 
+    def adopt(self, world: World, geometry: str, fk: FullKnowledgePlan) -> None:
+        """Take ``fk`` as the yardstick of ``world`` (one searched in another process, see
+        :func:`search_yardsticks`)."""
+        self._yardsticks[(world.name, geometry)] = fk
+
     def yardstick(self, world: World, geometry: str) -> FullKnowledgePlan:
         """The optimal plan from the world's (nominal) start to its goal: the admissible search (class notes),
         planned once per world and geometry, or read from the cache."""
@@ -158,3 +163,16 @@ class FullKnowledge:
                     tmp.write_bytes(pickle.dumps(fk))
         self._yardsticks[key] = fk
         return fk
+
+
+def search_yardsticks(quick: bool, cache: Path, worlds: list[tuple[str, str]]
+                      ) -> tuple[list[FullKnowledgePlan], int]:
+    """The yardsticks of ``worlds`` (world file and geometry label each), searched or read from the cache folder
+    ``cache``: a whole reproduction's, in a process of their own while the executed runs go on.
+
+    Returns:
+        The plans, in the order of ``worlds``, and how many were searched (not read from the cache).
+    """
+    truth = FullKnowledge(quick, cache)
+    plans = [truth.yardstick(load_world(path), geometry) for path, geometry in worlds]
+    return plans, truth.searched
