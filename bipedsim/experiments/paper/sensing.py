@@ -1,6 +1,6 @@
 """Raycast sensing (no figure in the paper): range, angular resolution and range noise, one at a time.
 
-Run on the setups of Figs. 7 and 9; every other setting stays at its default.
+Run on the setup of Fig. 7 (:data:`N_SETUPS`); every other setting stays at its default.
 """
 
 from __future__ import annotations
@@ -57,9 +57,16 @@ def _variant(world: str, key: str, value: float) -> str:
     return f"sensing/{world}/{key}={value:g}"
 
 
+#: How many of :data:`SETUPS` the experiment runs: the dense corner only (its office walk senses walls, doors
+#: and a low box; the cluttered walk would add 30 runs of about 30 s of processor time each to the
+#: reproduction, about 7 of the 30 minutes on 2 cores that the reproduction may take).
+N_SETUPS = 1
+
+
 def setups(quick: bool) -> dict[str, str]:
-    """The setups of the experiment: :data:`SETUPS`, or its first (the dense corner) in the quick version."""
-    return dict(list(SETUPS.items())[:1]) if quick else dict(SETUPS)
+    """The setups of the experiment: the first :data:`N_SETUPS` of :data:`SETUPS` (the same in the quick
+    version)."""
+    return dict(list(SETUPS.items())[:N_SETUPS])
 
 
 def add_runs(runs: PaperRuns) -> None:
@@ -107,12 +114,13 @@ def section(out: Path, runs: PaperRuns, reps: Reports, fks: dict[str, FullKnowle
                        widths=0.3)
             ax.set_xticks(range(len(pts)), [f"{x:g}" for x in pos])
             ax.set_xlabel(label)
-            ax.set_ylabel("length ratio (left office, right cluttered)", fontsize=7)
+            ax.set_ylabel("length ratio" + (" (left office, right cluttered)" if len(setups(runs.quick)) > 1 else
+                                            ", office"), fontsize=7)
     fig.suptitle("Sensing: one setting degraded at a time, length ratio to the optimal plan over seeds", fontsize=9)
     save(fig, out / "fig_sensing.png", dpi=85)
     lines = ["Raycast sensing (no figure in the paper): one sensor setting degraded at a time from the paper runs' "
              f"(4 m range, 1 degree between rays, range noise std {NOISE_STD_M:g} m); setups of "
-             f"{'section 2' if runs.quick else 'sections 2 and 4'}, "
+             f"{' and '.join('section 2' if w == fig7_office.WORLD else 'section 4' for w in setups(runs.quick))}, "
              f"{len(runs.seeds)} seeds; the verdict compares each degraded setting with the paper runs, seed by seed.",
              ""]
     lines += table(["world", "setting", "value", "outcome", "length ratio", "replans", "planning [ms/cycle]",

@@ -33,8 +33,10 @@ from bipedsim.world.scene import BuildingScene
 log = logging.getLogger(__name__)
 
 #: Expansion cap of a full-knowledge search: full reproduction and quick version. A cap in expansions, not
-#: seconds, so whether a search completes does not depend on the machine or its load.
-MAX_EXPANSIONS = 5_000_000
+#: seconds, so whether a search completes does not depend on the machine or its load (the admissible search
+#: of Fig. 7's office walk takes 3.7 million, about 40 s of processor time; those of Fig. 8's sparse corner more
+#: than 5 million).
+MAX_EXPANSIONS = 25_000_000
 QUICK_MAX_EXPANSIONS = 1_000_000
 #: Wall-clock cap of a full-knowledge search [s], a safety net far beyond what the expansion cap takes.
 BUDGET_S = 3600.0
