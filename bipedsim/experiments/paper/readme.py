@@ -87,7 +87,8 @@ def time_lines(info: MachineInfo) -> list[str]:
     workers = max(info.workers_cpu_s, info.runs_cpu_s)
     rows.append(["(script: Fig. 6, ground truth, full-knowledge plans, figures)", 1, "-", f"{info.main_cpu_s:.0f}"])
     lines = ["Processor time (not wall time, which grows with the load of a shared machine): the executed runs "
-             f"took {info.runs_cpu_s:.0f} s in all ({workers:.0f} s with the workers' start-up), the script's own "
+             f"took {info.runs_cpu_s:.0f} s in all, the worker processes {workers:.0f} s (their start-up and the "
+             "optimal plans' searches included), the script's own "
              f"process {info.main_cpu_s:.0f} s; on an idle machine with {info.jobs} worker(s) the reproduction "
              f"takes about {workers:.0f} / {info.jobs} + {info.main_cpu_s:.0f} = {info.estimate_s:.0f} s "
              f"({info.estimate_s / 60:.1f} min).", ""]
