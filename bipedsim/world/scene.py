@@ -11,6 +11,7 @@ import hashlib
 import logging
 import os
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -93,10 +94,11 @@ class BuildingScene:
     Attributes:
         world: the world it was built from.
         client: the PyBullet physics client id; pass it to every PyBullet call.
-        static_bodies: body ids of floor, walls, stairs, ramps, terrain (heightfields) and pit bottoms, by part
-            name (a part may have several bodies).
-        obstacle_bodies: body id of each obstacle, in world order; obstacles with an ``id`` are also in
-            ``obstacle_ids``.
+        static_bodies: body ids of floor, walls, stairs, the obstacles that stay put (merged), ramps, terrain
+            (heightfields) and pit bottoms, by part name (a part may have several bodies).
+        obstacle_bodies: body id of each movable obstacle (those named in ``movable``) and of each obstacle
+            added later, in order; those with an ``id`` are also in ``obstacle_ids``.
+        visuals: whether bodies have visual meshes (False: collision shapes only, nothing to render).
     """
 
     world: World
@@ -106,13 +108,24 @@ class BuildingScene:
     static_bodies: dict[str, list[int]] = field(default_factory=dict)
     obstacle_bodies: list[int] = field(default_factory=list)
     obstacle_ids: dict[str, int] = field(default_factory=dict)
+    visuals: bool = True
 
     @classmethod
-    def create(cls, world: World, client: int | None = None) -> BuildingScene:
-        """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns."""
+    def create(cls, world: World, client: int | None = None, movable: Iterable[str] | None = None,
+               visuals: bool = True) -> BuildingScene:
+        """Build ``world`` in ``client``, or in a new DIRECT-mode client that the scene then owns.
+
+        With ``visuals=False`` the bodies have collision shapes only: rays see the same, but nothing renders
+        (exporting the visual meshes of a large building takes seconds).
+
+        Obstacles named in ``movable`` (default: those the world's events move or remove) get a body each, so
+        that :meth:`move_body` can place them; all other obstacles are merged into static meshes (one PyBullet
+        body per obstacle takes about 1 ms to create, and worlds may hold 100k).
+        """
         owns = client is None
         cid = connect(p.DIRECT) if client is None else client
-        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world))
+        scene = cls(world=world, client=cid, owns_client=owns, meshes=build_meshes(world, movable),
+                    visuals=visuals)
         scene._load()
         return scene
 
@@ -121,9 +134,9 @@ class BuildingScene:
             if mesh is None:
                 continue
             self.static_bodies[name] = [self._add_body(piece, COLORS[name]) for piece in split_mesh(mesh)]
-        for obstacle, mesh in zip(self.world.obstacles, self.meshes.obstacles, strict=True):
+        for obstacle, mesh in self.meshes.movable:
             self.add_obstacle(obstacle, mesh)
-        log.debug("scene %s: %d static bodies, %d obstacles", self.world.name,
+        log.debug("scene %s: %d static bodies, %d movable obstacles", self.world.name,
                   sum(len(b) for b in self.static_bodies.values()), len(self.obstacle_bodies))
 
     def _add_body(self, mesh: trimesh.Trimesh, rgba: tuple[float, float, float, float],
@@ -131,8 +144,10 @@ class BuildingScene:
         col = p.createCollisionShape(
             p.GEOM_MESH, vertices=np.asarray(mesh.vertices, dtype=np.float64),
             indices=np.asarray(mesh.faces, dtype=np.int32).ravel(), physicsClientId=self.client)
-        vis = p.createVisualShape(p.GEOM_MESH, fileName=str(write_obj(mesh)), rgbaColor=rgba,
-                                  physicsClientId=self.client)
+        vis = -1
+        if self.visuals:
+            vis = p.createVisualShape(p.GEOM_MESH, fileName=str(write_obj(mesh)), rgbaColor=rgba,
+                                      physicsClientId=self.client)
         return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
                                  basePosition=position, baseOrientation=_quat_yaw(yaw_rad),
                                  physicsClientId=self.client)

@@ -106,7 +106,7 @@ class FullKnowledge:
         """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
         if geometry not in self._maps:
             t0, c0 = time.perf_counter(), time.process_time()
-            with BuildingScene.create(world) as scene:
+            with BuildingScene.create(world, visuals=False) as scene:
                 self._maps[geometry] = ground_truth_heightmap(scene)
             self.map_s[geometry] = time.perf_counter() - t0
             self.map_cpu_s += time.process_time() - c0
