@@ -334,6 +334,26 @@ def test_readme_has_the_headline_of_every_section() -> None:
     assert "## 1. One\n\nbody\n## 2. Two\n\nx\n" in text
 
 
+def test_the_time_estimate_shares_the_workers_time_among_the_jobs_and_adds_the_script_s() -> None:
+    from bipedsim.experiments.paper import MachineInfo
+    from bipedsim.experiments.paper.readme import time_lines
+    from bipedsim.experiments.paper.runs import PaperRuns, processor_times
+    from bipedsim.experiments.sweep_spec import RunSpec
+
+    info = MachineInfo(quick=False, platform="p", cpus=2, date="d", python="3.11", runs=3, jobs=2, sweep_s=9.0,
+                       total_s=20.0, load_start=0.0, load_end=0.0, run_cpu_s={"fig7": [10.0, 20.0], "scale": [30.0]},
+                       main_cpu_s=5.0, workers_cpu_s=70.0)
+    assert info.runs_cpu_s == 60.0 and info.estimate_s == 70.0 / 2 + 5.0
+    text = "\n".join(time_lines(info))
+    assert "70 / 2 + 5 = 40 s" in text and "| fig7 | 2 | 15.0 [12.5-17.5] (10.0-20.0, n=2) | 30 |" in text
+    # a run shared by two experiments counts once, under the first; failed runs (no report) not at all
+    runs = PaperRuns(False, Path("."), (1, 2))
+    a, b = (RunSpec(i, "w", "w.yaml", s, (), ()) for i, s in (("a", 1), ("b", 2)))
+    runs.runs = {"fig7/vertex": (a, b), "sensing/w/base": (a, b)}
+    reps = {"fig7/vertex": [{"cpu_time_s": 1.5}, None], "sensing/w/base": [{"cpu_time_s": 1.5}, None]}
+    assert processor_times(runs, reps) == {"fig7": [1.5]}
+
+
 def test_a_capped_admissible_search_is_no_optimum_and_only_complete_ones_are_cached(tmp_path: Path) -> None:
     from bipedsim.experiments import world_variants as wv
     from bipedsim.experiments.paper.fig4_heuristic import low_bar_world
