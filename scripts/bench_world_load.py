@@ -46,7 +46,7 @@ def stages(path: Path) -> dict[str, float]:
     assert world.obstacles, "no obstacles parsed"
     del reader, world
     t3 = time.perf_counter()
-    world = load_world(path)  # both, as every command loads a world
+    assert load_world(path).obstacles  # both, as every command loads a world
     t4 = time.perf_counter()
     return {"yaml_s": t1 - t0, "validate_s": t2 - t1, "load_world_s": t4 - t3}
 
