@@ -229,3 +229,17 @@ def test_progress_line() -> None:
     bar({"reached_goal": "true"}, 1, 4)
     bar({"reached_goal": "false"}, 2, 4)
     assert bar.line().startswith("scenarios: 2/4 runs, 1 reached (")
+
+
+def test_ray_scenarios_give_the_local_rows(files: tuple[Path, Path], tmp_path: Path,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    """``--ray`` runs the same deterministic scenarios as Ray tasks (a local Ray here): the same table."""
+    pytest.importorskip("ray")
+    scen, amap = files
+    common = ["scenarios", str(scen), "--map", str(amap), "--min-optimal", "2", "--budget-expansions", "5000"]
+    assert main([*common, "--out", str(tmp_path / "local")]) == 0
+    assert main([*common, "--ray", "--jobs", "2", "--out", str(tmp_path / "ray")]) == 0
+    assert "run with Ray tasks" in capsys.readouterr().out
+    keys = ("line", "status", "reached_goal", "steps", "path_m", "ratio")
+    local, ray = read_rows(tmp_path / "local"), read_rows(tmp_path / "ray")
+    assert [[r[k] for k in keys if k in r] for r in local] == [[r[k] for k in keys if k in r] for r in ray]

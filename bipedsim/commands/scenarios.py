@@ -27,7 +27,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--limit", type=positive_int, default=None, metavar="N", help="run only the first N selected")
     p.add_argument("--min-optimal", type=nonneg_float, default=0.0, metavar="M",
                    help="only scenarios whose optimal length (cells x cell size) is at least M metres")
-    p.add_argument("--jobs", type=positive_int, default=1, metavar="J", help="worker processes")
+    p.add_argument("--jobs", type=positive_int, default=None, metavar="J",
+                   help="local worker processes (default 1); with --ray the CPUs of a local Ray")
+    p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
+                   help="run the scenarios as Ray tasks: on the cluster at ADDRESS, or on a local Ray without one")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default runs/scenarios-<scen stem>)")
     add_run_options(p)
@@ -48,7 +51,8 @@ class ScenarioProgress(Progress):
 def main(args: argparse.Namespace) -> int:
     from bipedsim.experiments import scenario_results
     from bipedsim.experiments.scenarios import execute_scenario, run_scenarios, select_scenarios
-    from bipedsim.experiments.sweep_engines import LocalEngine
+    from bipedsim.experiments.sweep import Engine
+    from bipedsim.experiments.sweep_engines import LocalEngine, RayEngine
 
     options = options_from_args(args)
     runs = select_scenarios(args.scen, args.map, args.cell_size, args.limit, args.min_optimal, options)
@@ -59,7 +63,8 @@ def main(args: argparse.Namespace) -> int:
                             "seed": options.seed, "deterministic": options.deterministic,
                             "options": dict(runs[0].overrides)}
     progress = ScenarioProgress(len(runs))
-    engine = LocalEngine(args.jobs, runner=execute_scenario)
+    engine: Engine = (RayEngine(args.ray or None, args.jobs, runner=execute_scenario) if args.ray is not None
+                      else LocalEngine(args.jobs or 1, runner=execute_scenario))
     try:
         result = run_scenarios(runs, out, engine, info, progress)
     except KeyboardInterrupt:
@@ -70,7 +75,8 @@ def main(args: argparse.Namespace) -> int:
         return interrupt.exit_status()  # 130 after Ctrl-C, 143 after SIGTERM
     progress.close()
     s = result.summary
-    print(f"{len(runs)} scenarios ({result.kept} already done, {result.ran} run with {args.jobs} jobs) in "
+    where = f"Ray tasks{' on ' + args.ray if args.ray else ''}" if args.ray is not None else f"{args.jobs or 1} jobs"
+    print(f"{len(runs)} scenarios ({result.kept} already done, {result.ran} run with {where}) in "
           f"{result.wall_time_s:.1f} s; outputs: {out / 'results.csv'}, {out / 'summary.json'}")
     print(scenario_results.summary_line(s))
     return 0 if s["reached"] == s["scenarios"] else 1
