@@ -13,7 +13,7 @@ import numba
 import numpy as np
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def body_bin(b0: int, b1: int, yaw_bins: int, body_bins: int) -> int:
     """The body grid's yaw bin of a stance whose feet stand at yaw bins ``b0`` and ``b1`` (0 for a disc)."""
     if body_bins <= 1:
@@ -23,7 +23,7 @@ def body_bin(b0: int, b1: int, yaw_bins: int, body_bins: int) -> int:
     return (b0 + d // 2) % yaw_bins
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def body_clear(body: np.ndarray, x0: float, y0: float, z0: float, b0: int, x1: float, y1: float, z1: float,
                b1: int, yaw_bins: int) -> bool:
     """Whether the stance of feet ``(x0, y0, z0, b0)`` and ``(x1, y1, z1, b1)`` keeps its body clear.

@@ -56,12 +56,12 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
     zmax = -1.0e30
     known = 0
     unknown = 0
-    s1 = 0.0
-    sx = 0.0
-    sy = 0.0
-    sxx = 0.0
-    sxy = 0.0
-    syy = 0.0
+    # the sums of the (integer) offsets are exact in integers: the same values as float sums in any order
+    isx = 0
+    isy = 0
+    isxx = 0
+    isxy = 0
+    isyy = 0
     sz = 0.0
     sxz = 0.0
     syz = 0.0
@@ -78,12 +78,11 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
             known += 1
             if h > zmax:
                 zmax = h
-            s1 += 1.0
-            sx += ox
-            sy += oy
-            sxx += ox * ox
-            sxy += ox * oy
-            syy += oy * oy
+            isx += ox
+            isy += oy
+            isxx += ox * ox
+            isxy += ox * oy
+            isyy += oy * oy
             sz += h
             sxz += ox * h
             syz += oy * h
@@ -91,8 +90,15 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
             return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         else:
             unknown += 1
-    if known == 0 or unknown > max_unknown * n:
+    # neither footing can support more cells than are known
+    if known == 0 or unknown > max_unknown * n or known < min_support * n:
         return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    s1 = float(known)
+    sx = float(isx)
+    sy = float(isy)
+    sxx = float(isxx)
+    sxy = float(isxy)
+    syy = float(isyy)
     # best-fit plane z = a + gx * ox + gy * oy (Cramer's rule on the normal equations)
     a = sz / s1
     gx = 0.0
@@ -116,19 +122,21 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
                 rmax = r
     # below a micrometre the residual is rounding of the fit (flat ground costs exactly nothing)
     bump = rmax if rmax > BUMP_EPS_M else 0.0
-    sup = 0
-    gap = 0.0
-    for m in range(n):
-        x = cx + fp_off[b, m, 0]
-        y = cy + fp_off[b, m, 1]
-        if state[y, x] == 1:
-            d = a + gx * fp_off[b, m, 0] + gy * fp_off[b, m, 1] + rmax - float(heights[y, x])
-            gap += d
-            if d <= support_tol:
-                sup += 1
     slope = math.atan(math.sqrt(gx * gx + gy * gy) / cell_size)
-    if sup > sup_flat and sup >= min_support * n and slope <= max_slope:
-        return True, a + rmax, sup / n, slope, gap / known, bump, gx / cell_size, gy / cell_size
+    # the tilted footing needs more support than the flat one (at most every known cell) and a slope within limits
+    if sup_flat < known and slope <= max_slope:
+        sup = 0
+        gap = 0.0
+        for m in range(n):
+            x = cx + fp_off[b, m, 0]
+            y = cy + fp_off[b, m, 1]
+            if state[y, x] == 1:
+                d = a + gx * fp_off[b, m, 0] + gy * fp_off[b, m, 1] + rmax - float(heights[y, x])
+                gap += d
+                if d <= support_tol:
+                    sup += 1
+        if sup > sup_flat and sup >= min_support * n:
+            return True, a + rmax, sup / n, slope, gap / known, bump, gx / cell_size, gy / cell_size
     if sup_flat >= min_support * n:
         return True, zmax, sup_flat / n, 0.0, zmax - sz / known, bump, 0.0, 0.0
     return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
@@ -161,7 +169,7 @@ def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: i
     return True, z, cost
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def swing_clear(swing: np.ndarray, ax: float, ay: float, bx: float, by: float, limit: float) -> bool:
     """True when the swing grid stays at or below ``limit`` along the segment A->B.
 

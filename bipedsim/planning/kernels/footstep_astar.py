@@ -150,7 +150,7 @@ def _reserve_nodes(nf: np.ndarray, ni: np.ndarray, nc: np.ndarray, count: int,
     return f2, i2, c2
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def heuristic(mx: float, my: float, p: SearchParams, hgrid: np.ndarray, use_grid: bool) -> float:
     """Heuristic in cost units at feet midpoint ``(mx, my)`` (window cells).
 
@@ -178,12 +178,32 @@ def heuristic(mx: float, my: float, p: SearchParams, hgrid: np.ndarray, use_grid
 
 
 @numba.njit(cache=True)
+def fill_foothold(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int) -> np.int8:
+    """Evaluate the foothold at lattice ``(li, lj, b)`` (in the lattice, ``b`` in range) into the foothold grids.
+
+    Returns:
+        its state, :data:`FH_OK` or :data:`FH_BAD`.
+    """
+    ok, z, c = eval_foothold(w.heights, w.state, w.k * li, w.k * lj, b, w.fp_off, w.fp_n, p.support_tol_m,
+                             p.min_support, p.max_unknown, p.support_weight, p.roughness_weight, p.cell_size_m,
+                             p.max_slope_rad, p.slope_weight, p.bump_weight)
+    if ok:
+        w.fh_status[b, lj, li] = FH_OK
+        w.fh_z[b, lj, li] = z
+        w.fh_cost[b, lj, li] = c
+        return FH_OK
+    w.fh_status[b, lj, li] = FH_BAD
+    return FH_BAD
+
+
+@numba.njit(cache=True)
 def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stance_z: float, from_x: float,
                from_y: float, from_z: float, check_swing: bool, t: int) -> tuple[bool, float, float]:
     """Foothold evaluation: place a foot at lattice ``(li, lj, b)`` by transition ``t`` (its step limits).
 
     The stance foot stands at height ``stance_z``; the swing foot comes from ``(from_x, from_y, from_z)``
-    (swing check only when ``check_swing``). The foothold grids are filled on first use.
+    (swing check only when ``check_swing``). The foothold grids are filled on first use. (:func:`expand` applies
+    the same rules inline, with the swing check after the body check.)
 
     Returns:
         (ok, z_m, cost): cost is the location cost plus the height change's, without the transition's own.
@@ -194,17 +214,7 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
     b = b % nb
     st = w.fh_status[b, lj, li]
     if st == FH_UNSEEN:
-        ok, z, c = eval_foothold(w.heights, w.state, w.k * li, w.k * lj, b, w.fp_off, w.fp_n, p.support_tol_m,
-                                 p.min_support, p.max_unknown, p.support_weight, p.roughness_weight, p.cell_size_m,
-                                 p.max_slope_rad, p.slope_weight, p.bump_weight)
-        if ok:
-            w.fh_status[b, lj, li] = FH_OK
-            w.fh_z[b, lj, li] = z
-            w.fh_cost[b, lj, li] = c
-            st = FH_OK
-        else:
-            w.fh_status[b, lj, li] = FH_BAD
-            st = FH_BAD
+        st = fill_foothold(w, p, li, lj, b)
     if st == FH_BAD:
         return False, 0.0, 0.0
     z = float(w.fh_z[b, lj, li])
@@ -218,7 +228,7 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
     return True, z, float(w.fh_cost[b, lj, li]) + p.height_change_weight * abs(dz)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def successor(trans: np.ndarray, root_succ: np.ndarray, nbins: int, node: int, side: int, b0: int, li0: int,
               lj0: int, t: int) -> tuple[int, int, int]:
     """Successor generation: the lattice pose ``(i, j, bin)`` transition ``t`` leads to from ``node``.
@@ -318,6 +328,11 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
     nbins = w.fh_status.shape[0]
     ntrans = trans_cost.shape[0]
     k = w.k
+    # the arrays of the loop as locals (an array read from the tuples in the loop costs reference counting)
+    fh_status, fh_z, fh_cost, body, swing = w.fh_status, w.fh_z, w.fh_cost, w.body, w.swing
+    step_limits = p.step_limits
+    hcw = p.height_change_weight
+    nli, nlj = index.shape[3], index.shape[2]
     par = ni[node, I_PARENT]
     x, y, z = nf[node, F_X], nf[node, F_Y], nf[node, F_Z]
     g = nf[node, F_G]
@@ -329,27 +344,35 @@ def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc:
     has_successor = False
     for t in range(ntrans):
         li, lj, b = successor(trans, root_succ, nbins, node, side, b0, li0, lj0, t)
-        if li < 0 or lj < 0 or lj >= index.shape[2] or li >= index.shape[3]:
+        if li < 0 or lj < 0 or lj >= nlj or li >= nli:
             continue
         idx = index[side, b, lj, li]
         xn = k * li + 0.5
         yn = k * lj + 0.5
         closed = idx >= 0 and (nc[idx] == _CLOSED or nc[idx] == _INCONS)
         if closed and not anytime:
-            has_successor = has_successor or body_clear(w.body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
+            has_successor = has_successor or body_clear(body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
             continue
-        ok, zn, c = place_foot(w, p, li, lj, b, z, fx, fy, fz, False, t)
-        if not ok:
+        # the foothold (:func:`place_foot` without the swing check, which comes last)
+        st = fh_status[b, lj, li]
+        if st == FH_UNSEEN:
+            st = fill_foothold(w, p, li, lj, b)
+        if st == FH_BAD:
             continue
+        zn = float(fh_z[b, lj, li])
+        dz = zn - z
+        if dz > step_limits[t, 0] + 1e-9 or -dz > step_limits[t, 1] + 1e-9:
+            continue
+        c = float(fh_cost[b, lj, li]) + hcw * abs(dz)
         # the body of the new stance (feet at the node and the new foothold) clear of walls and tall obstacles
-        if not body_clear(w.body, x, y, z, b0, xn, yn, zn, b, nbins):
+        if not body_clear(body, x, y, z, b0, xn, yn, zn, b, nbins):
             continue
         gn = g + trans_cost[t] + c
         if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
             has_successor = True
             continue
         # the swing check last: it is the dearest test and depends on the parent, not on the cost
-        if not swing_clear(w.swing, fx, fy, k * li + 0.5, k * lj + 0.5, max(fz, zn) + p.step_limits[t, 2]):
+        if not swing_clear(swing, fx, fy, xn, yn, max(fz, zn) + step_limits[t, 2]):
             continue
         has_successor = True
         # the midpoint (and so the heuristic) changes with the parent
@@ -500,8 +523,10 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
             if clocked and expansions % check_every == 0 and _now() - t0 > p.budget_s:
                 timed_out = True
                 break
-            nf, ni, nc = _reserve_nodes(nf, ni, nc, count, ntrans)
-            keys, items = heap_reserve(keys, items, hsize, ntrans)
+            if count + ntrans > nf.shape[0]:
+                nf, ni, nc = _reserve_nodes(nf, ni, nc, count, ntrans)
+            if hsize + ntrans > keys.shape[0]:
+                keys, items = heap_reserve(keys, items, hsize, ntrans)
             count, hsize, has_successor = expand(w, p, nf, ni, nc, count, keys, items, hsize, trans, trans_cost,
                                                  root_succ, hgrid, use_grid, index, node, eps, anytime)
             # the best partial plan never ends in a dead end (a stance from which no step is feasible): the

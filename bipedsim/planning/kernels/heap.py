@@ -44,7 +44,7 @@ def heap_reserve(keys: np.ndarray, items: np.ndarray, size: int, room: int) -> t
     return nk, ni
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def heap_push(keys: np.ndarray, items: np.ndarray, size: int, key: float, item: int) -> int:
     """Insert ``item`` with ``key`` (the arrays must have room: :func:`heap_reserve`).
 
