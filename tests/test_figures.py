@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -80,6 +81,42 @@ def test_topdown_shows_obstacles_blocks_colorbar_and_an_outside_legend(trap_run:
     assert len(feet) == sum(1 for f in report.foothold_records() if f.side == "left")
     w, h = png_size(fig, tmp_path / "topdown.png")
     assert 500 <= w <= 1600 and 350 <= h <= 1300
+
+
+def test_topdown_draws_ramps_pits_and_uneven_ground_with_legend_entries(trap_run: Path) -> None:
+    from bipedsim.render.terrain_features import HEIGHTFIELD_LABEL, PIT_LABEL, RAMP_LABEL, ramp_arrow_xy
+
+    world = bipedsim.load_world("rough_terrain")  # two ramps (up and down), a trench, a rubble field
+    fig = topdown_figure(RunReport.load(trap_run), world, None, 0.2, 0.1)
+    patches = fig.axes[0].patches
+    by_gid = {gid: [p for p in patches if p.get_gid() == gid] for gid in ("pit", "ramp", "ramp-arrow", "heightfield")}
+    assert [len(by_gid[g]) for g in ("pit", "ramp", "ramp-arrow", "heightfield")] == [1, 2, 2, 1]
+    pit = world.pits[0]
+    assert np.allclose(by_gid["pit"][0].get_xy()[:4].mean(axis=0), pit.center_xy)  # a closed rectangle
+    assert sum(by_gid["pit"][0].get_facecolor()[:3]) < 1.0, "pits are dark"
+    assert by_gid["heightfield"][0].get_hatch()
+    # each arrow points from the ramp's low end towards its high end
+    for ramp in world.ramps:
+        tail, head = ramp_arrow_xy(ramp)
+        low = ramp.start_xy if ramp.rise_m >= 0 else ramp.end_xy
+        assert math.dist(tail, low) < math.dist(head, low)
+    texts = legend_texts(fig)
+    for label in (PIT_LABEL, RAMP_LABEL, HEIGHTFIELD_LABEL):
+        assert label in texts
+    plt.close(fig)
+    trap = topdown_figure(RunReport.load(trap_run), bipedsim.load_world("trap"), None, 0.2, 0.1)
+    assert not [p for p in trap.axes[0].patches if p.get_gid() in by_gid]
+    assert not {PIT_LABEL, RAMP_LABEL, HEIGHTFIELD_LABEL} & set(legend_texts(trap))
+
+
+def test_video_legend_names_the_terrain_features_of_the_world() -> None:
+    from bipedsim.render.hud import LEGEND
+    from bipedsim.render.terrain_features import video_legend
+
+    labels = [label for label, _ in video_legend(bipedsim.load_world("rough_terrain"))]
+    assert labels[:len(LEGEND)] == [label for label, _ in LEGEND]
+    assert labels[len(LEGEND):] == ["pit", "ramp", "uneven ground"]
+    assert video_legend(bipedsim.load_world("trap")) == LEGEND
 
 
 def test_plan_colours_are_scaled_to_the_terrain(terrain_world: World, terrain_truth: HeightMap,

@@ -27,6 +27,7 @@ def main(args: argparse.Namespace) -> int:
     from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import Renderer, disconnect
     from bipedsim.render.replay import RecordedRun, RunReplay
+    from bipedsim.render.terrain_features import video_legend
     from bipedsim.render.video import VideoConfig, VideoRecorder, write_video_info
 
     width, height = parse_frame_size(args.size)
@@ -41,7 +42,8 @@ def main(args: argparse.Namespace) -> int:
     try:
         renderer = Renderer.open(client, config.renderer)  # before any body: EGL sees only later ones
         bounds = ((0.0, 0.0), (run.world.size_xy[0], run.world.size_xy[1]))
-        recorder = VideoRecorder(client, config, out, bounds_xy=bounds, renderer=renderer)
+        recorder = VideoRecorder(client, config, out, bounds_xy=bounds, renderer=renderer,
+                                 legend=video_legend(run.world))
         recorder.check()
         replay = RunReplay(run.world, run.report, client, str(run.path))
         with Progress(total=len(run.cycles), label=f"render {run.world.name}", unit="cycles") as progress:

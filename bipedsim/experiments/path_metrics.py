@@ -20,8 +20,9 @@ from bipedsim.execution.report import RunReport, foothold_of, polyline_length_m
 from bipedsim.planning.footsteps import Foothold
 from bipedsim.world import Obstacle, World
 
-__all__ = ["ON_TOP_TOLERANCE_M", "ObstacleUse", "backtracked_m", "midpoints_xy", "obstacle_footprint",
-           "obstacle_use", "polyline_length_m", "replan_steps", "route_polyline_xy", "walk_obstacle_use"]
+__all__ = ["ON_TOP_TOLERANCE_M", "ObstacleContacts", "ObstacleUse", "backtracked_m", "midpoints_xy",
+           "obstacle_footprint", "obstacle_use", "polyline_length_m", "replan_steps", "route_polyline_xy",
+           "walk_contacts", "walk_obstacle_use"]
 
 #: Tolerance for "standing on top of an obstacle": foothold height within this of the obstacle's top [m].
 ON_TOP_TOLERANCE_M = 0.02
@@ -109,6 +110,64 @@ def obstacle_use(world: World, report: Report, max_step_up_m: float, step_over_h
                              max_step_up_m, step_over_height_m, clearance_m)
 
 
+@dataclass(frozen=True)
+class ObstacleContacts:
+    """Where a walk met each obstacle of the world (:func:`walk_contacts`), obstacles in world order.
+
+    Attributes:
+        onto_steps: footholds on top of each obstacle.
+        over_steps: swings that stepped over each obstacle (no higher than the step-over limit) without landing on it.
+        on_top: indices into the walk's footholds of those on top of an obstacle, in order.
+        inside_tall: footholds inside the footprint of an obstacle too high to stand on.
+        through_tall: swings crossing the footprint of an obstacle too high to step over.
+    """
+
+    onto_steps: tuple[int, ...]
+    over_steps: tuple[int, ...]
+    on_top: tuple[int, ...]
+    inside_tall: int
+    through_tall: int
+
+
+def walk_contacts(world: World, start: Sequence[Foothold | Sequence[Any]],
+                  footholds: Sequence[Foothold | Sequence[Any]], max_step_up_m: float,
+                  step_over_height_m: float) -> ObstacleContacts:
+    """The footholds on top of and the swings over each obstacle of a walk (a run's, or a plan's).
+
+    Args:
+        world: the world (its obstacles).
+        start: the start stance, left foot then right foot.
+        footholds: the footholds stepped to, in order.
+        max_step_up_m: highest obstacle top the robot may step onto [m].
+        step_over_height_m: highest obstacle the robot may step over [m].
+    """
+    left, right = (foothold_of(f) for f in start)
+    feet = {"left": left, "right": right}
+    shapes = [obstacle_footprint(o) for o in world.obstacles]
+    onto_steps = [0] * len(shapes)
+    over_steps = [0] * len(shapes)
+    on_top: list[int] = []
+    inside_tall = through_tall = 0
+    for k, f in enumerate(foothold_of(row) for row in footholds):
+        prev = feet[f.side]
+        feet[f.side] = f
+        here, swing = Point(f.x_m, f.y_m), LineString([(prev.x_m, prev.y_m), (f.x_m, f.y_m)])
+        for i, (o, shape) in enumerate(zip(world.obstacles, shapes, strict=True)):
+            if shape.contains(here):
+                if abs(f.z_m - o.top_z_m) <= ON_TOP_TOLERANCE_M:
+                    onto_steps[i] += 1
+                    if not on_top or on_top[-1] != k:
+                        on_top.append(k)
+                elif o.top_z_m > max_step_up_m:
+                    inside_tall += 1
+            elif swing.intersects(shape) and not shape.contains(Point(prev.x_m, prev.y_m)):
+                if o.top_z_m <= step_over_height_m + ON_TOP_TOLERANCE_M:
+                    over_steps[i] += 1
+                else:
+                    through_tall += 1
+    return ObstacleContacts(tuple(onto_steps), tuple(over_steps), tuple(on_top), inside_tall, through_tall)
+
+
 def walk_obstacle_use(world: World, start: Sequence[Foothold | Sequence[Any]],
                       footholds: Sequence[Foothold | Sequence[Any]], route_xy: np.ndarray, max_step_up_m: float,
                       step_over_height_m: float, clearance_m: float = 0.25) -> ObstacleUse:
@@ -122,36 +181,17 @@ def walk_obstacle_use(world: World, start: Sequence[Foothold | Sequence[Any]],
         max_step_up_m, step_over_height_m, clearance_m: as for :func:`obstacle_use`.
     """
     route = LineString(np.asarray(route_xy, dtype=np.float64).reshape(-1, 2))
-    left, right = (foothold_of(f) for f in start)
-    feet = {"left": left, "right": right}
+    c = walk_contacts(world, start, footholds, max_step_up_m, step_over_height_m)
     shapes = [obstacle_footprint(o) for o in world.obstacles]
-    onto_steps = [0] * len(shapes)
-    over_steps = [0] * len(shapes)
-    inside_tall = through_tall = 0
-    for f in (foothold_of(row) for row in footholds):
-        prev = feet[f.side]
-        feet[f.side] = f
-        here, swing = Point(f.x_m, f.y_m), LineString([(prev.x_m, prev.y_m), (f.x_m, f.y_m)])
-        for i, (o, shape) in enumerate(zip(world.obstacles, shapes, strict=True)):
-            if shape.contains(here):
-                if abs(f.z_m - o.top_z_m) <= ON_TOP_TOLERANCE_M:
-                    onto_steps[i] += 1
-                elif o.top_z_m > max_step_up_m:
-                    inside_tall += 1
-            elif swing.intersects(shape) and not shape.contains(Point(prev.x_m, prev.y_m)):
-                if o.top_z_m <= step_over_height_m + ON_TOP_TOLERANCE_M:
-                    over_steps[i] += 1
-                else:
-                    through_tall += 1
     on_route = [i for i, s in enumerate(shapes) if shapely.distance(route, s) <= clearance_m]
     too_high = [i for i in on_route
                 if world.obstacles[i].top_z_m > max(max_step_up_m, step_over_height_m)]
-    around = [i for i in on_route if onto_steps[i] == 0 and over_steps[i] == 0]
+    around = [i for i in on_route if c.onto_steps[i] == 0 and c.over_steps[i] == 0]
     return ObstacleUse(on_route=len(on_route), on_route_too_high=len(too_high),
-                       stepped_onto=sum(1 for n in onto_steps if n), steps_onto=sum(onto_steps),
-                       stepped_over=sum(1 for n in over_steps if n), steps_over=sum(over_steps),
-                       walked_around=len(around), footholds_inside_tall=inside_tall,
-                       swings_through_tall=through_tall)
+                       stepped_onto=sum(1 for n in c.onto_steps if n), steps_onto=sum(c.onto_steps),
+                       stepped_over=sum(1 for n in c.over_steps if n), steps_over=sum(c.over_steps),
+                       walked_around=len(around), footholds_inside_tall=c.inside_tall,
+                       swings_through_tall=c.through_tall)
 
 
 def replan_steps(report: Report) -> list[int]:

@@ -57,6 +57,7 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
     from bipedsim.pbclient import connect
     from bipedsim.render.renderer import Renderer, disconnect
     from bipedsim.render.replay import RunReplay
+    from bipedsim.render.terrain_features import video_legend
     from bipedsim.render.video import VideoRecorder
 
     parent = os.getppid()
@@ -65,7 +66,8 @@ def _render_process(world: World, header: RunReport, config: VideoConfig, path: 
     try:
         try:
             renderer = Renderer.open(client, config.renderer)
-            recorder = VideoRecorder(client, config, path, bounds_xy=bounds_xy, renderer=renderer)
+            recorder = VideoRecorder(client, config, path, bounds_xy=bounds_xy, renderer=renderer,
+                                     legend=video_legend(world))
             recorder.check()
         except RendererError as exc:
             outbox.put(("error", str(exc)))

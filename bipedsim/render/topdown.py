@@ -1,10 +1,12 @@
-"""The run's top-down picture: floor plan, sensed map, obstacles, route graph, routes, blocks, footholds.
+"""The run's top-down picture: floor plan, sensed map, terrain features, obstacles, route graph, routes, blocks,
+footholds.
 
 Drawn in the shared style (:mod:`bipedsim.render.style`): the sensed map in the terrain colour map with a height
-colour bar; walls dark grey; the world's obstacles as outlines (those appearing later, from events, dashed);
-the graph grey and dotted; the first route green and dashed, the last (after replans) dark green; blocked edges
-red, with the stretch of floor found blocked as a thick red bar; executed footholds in the dark left/right
-shades; start and goal. The legend sits below the axes, outside the map.
+colour bar; walls dark grey; pits, ramps (an arrow up the slope) and uneven ground as
+:mod:`bipedsim.render.terrain_features` draws them; the world's obstacles as outlines (those appearing later,
+from events, dashed); the graph grey and dotted; the first route green and dashed, the last (after replans) dark
+green; blocked edges red, with the stretch of floor found blocked as a thick red bar; executed footholds in the
+dark left/right shades; start and goal. The legend sits below the axes, outside the map.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from bipedsim.render.figures import (
     plt,
     save_png,
 )
+from bipedsim.render.terrain_features import draw_terrain_features
 from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.world import World
 from bipedsim.world.model import AddObstacle, Obstacle
@@ -87,6 +90,7 @@ def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightma
         handles += map_legend_handles(heightmap, top)
     draw_walls(ax, world)
     handles.append(marker_handle("none", style.WALL, "wall", ls="-", lw=1.4))
+    handles += draw_terrain_features(ax, world)
     handles += draw_obstacles(ax, world)
     graph = report.route_graph()
     vertices = graph.vertices_xy

@@ -40,7 +40,7 @@ from bipedsim.render.camera import (
     ray_clearance,
 )
 from bipedsim.render.cards import CardStyle, draw_card
-from bipedsim.render.hud import HudStyle, draw_hud, draw_legend
+from bipedsim.render.hud import LEGEND, HudStyle, draw_hud, draw_legend
 from bipedsim.render.overlays import PARK_XYZ, Overlays, OverlayState, OverlayStyle
 from bipedsim.render.renderer import RENDERER_CHOICES, Renderer
 
@@ -224,6 +224,8 @@ class VideoRecorder:
         renderer: a renderer opened on ``client`` before the building was loaded (needed for EGL, which does
             not see bodies created before it); None: :meth:`check` opens one (EGL then only when the client
             already has the plugin, else TinyRenderer in ``auto``).
+        legend: the legend's (label, RGB in 0..1) entries (the world's terrain features:
+            :func:`bipedsim.render.terrain_features.video_legend`).
 
     Attributes:
         frames_written: frames appended to the video so far.
@@ -237,8 +239,10 @@ class VideoRecorder:
 
     def __init__(self, client: int, config: VideoConfig, path: str | Path, bounds_xy: BoundsXY | None = None,
                  overlay_style: OverlayStyle | None = None, hud_style: HudStyle | None = None,
-                 renderer: Renderer | None = None, card_style: CardStyle | None = None) -> None:
+                 renderer: Renderer | None = None, card_style: CardStyle | None = None,
+                 legend: tuple[tuple[str, tuple[float, float, float]], ...] = LEGEND) -> None:
         self.client = client
+        self.legend = legend
         self.config = config
         self.path = Path(path)
         self.bounds_xy = bounds_xy if bounds_xy is not None else client_bounds_xy(client)
@@ -323,7 +327,7 @@ class VideoRecorder:
                 b = 2
                 frame[max(0, y - b):y + vp.height_px + b, max(0, x - b):x + vp.width_px + b] = 255
             frame[y:y + vp.height_px, x:x + vp.width_px] = img
-        frame = draw_hud(draw_legend(frame), state.hud_text, self.hud_style)
+        frame = draw_hud(draw_legend(frame, self.legend), state.hud_text, self.hud_style)
         self.render_time_s += time.perf_counter() - t0
         return frame
 

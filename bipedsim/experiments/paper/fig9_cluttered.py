@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from bipedsim.execution.report import RunReport, foothold_of  # noqa: E402
 from bipedsim.experiments import path_metrics as pm  # noqa: E402
 from bipedsim.experiments import world_variants as wv  # noqa: E402
 from bipedsim.experiments.paper.drawing import draw_path, draw_world, endpoints, plan_xy, run_xy, save  # noqa: E402
@@ -38,8 +39,6 @@ CARROT_RUN = "fig9/carrot"
 #: The quick version's setup: ``cluttered`` cropped to a short walk along its south hall over a low box, whose
 #: optimal plan is quick to find: crop (lower and upper corner), start and goal [m] in the ``cluttered`` coordinates.
 QUICK_SETUP = ((2.0, 0.0), (7.2, 3.0), (3.0, 1.5), (6.3, 1.2))
-#: Footholds higher than this are on an obstacle [m].
-ON_OBSTACLE_Z_M = 0.02
 
 
 def add_runs(runs: PaperRuns) -> None:
@@ -99,6 +98,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
 
         q = ratios(rs, optimum_m(fk))
         data[label] = {"ratio": q, "stepped_onto": [None if u is None else u.stepped_onto for u in us],
+                       "footholds_on_obstacles": [None if u is None else u.steps_onto for u in us],
                        "stepped_over": [None if u is None else u.stepped_over for u in us]}
         rows.append([label, outcomes(rs), spread_text(per_seed(rs, lambda r: float(r["route_lengths_m"][0]))),
                      spread_text(per_seed(rs, length_if_reached)), spread_text(q, 3),
@@ -122,22 +122,7 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
                     "obstacles on graph route", "of which too high", "stepped onto", "stepped over", "walked around",
                     "footholds inside tall obstacles", "swings through tall obstacles"], rows)
     lines += ["![Fig. 9](fig9_cluttered.png)", ""]
-    fig, ax = plt.subplots(figsize=(10, 7))
-    draw_world(ax, world, r["graph"] if r else None)
-    if r:
-        route_xy = pm.route_polyline_xy(r, 0, tuple(pm.midpoints_xy(r)[0]))
-        draw_path(ax, route_xy, "tab:green", "graph route", lw=2.5)
-        draw_path(ax, run_xy(r), "tab:red", "executed (vertex, first seed)")
-        onto = [f for f in r["footholds"] if f[2] > ON_OBSTACLE_Z_M]
-        if onto:
-            xy = np.array([f[:2] for f in onto])
-            ax.plot(xy[:, 0], xy[:, 1], "s", color="black", ms=3, label="footholds on obstacles", zorder=5)
-    draw_path(ax, plan_xy(fk), "tab:blue", yardstick_label(fk), ls=":")
-    endpoints(ax, world)
-    ax.legend(loc="upper left", fontsize=8)
-    ax.set_title("cluttered: graph route through obstacles vs executed path (paper Fig. 9); low obstacles yellow, "
-                 "tall brown", fontsize=9)
-    save(fig, out / "fig9_cluttered.png")
+    draw_figure(out / "fig9_cluttered.png", world, r, fk, robot)
     done = [u for u in uses["vertex"] if u is not None]
     n_runs = len(reps[VERTEX_RUN])
     n_reached = reached(reps[VERTEX_RUN])
@@ -157,8 +142,53 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
               f"obstacle, {n_safe} never put a foot in or swung through a tall obstacle; the optimal plan steps onto "
               f"{fk_use.stepped_onto} and over {fk_use.stepped_over}.", ""]
     data.update(reached=n_reached, runs=n_runs, onto_or_over=n_onto, safe=n_safe)
+    data["yardstick_use"] = {"footholds_on_obstacles": fk_use.steps_onto, "stepped_onto": fk_use.stepped_onto,
+                             "stepped_over": fk_use.stepped_over}
+    vertex = data["vertex"]
     head = ["Fig. 9 cluttered", "steps around and onto obstacles",
-            f"{outcomes(reps[VERTEX_RUN])}; stepped onto {spread_text(data['vertex']['stepped_onto'], 0)}, over "
-            f"{spread_text(data['vertex']['stepped_over'], 0)}; ratio {spread_text(data['vertex']['ratio'], 3)}",
+            f"{outcomes(reps[VERTEX_RUN])}; footholds on obstacles {spread_text(vertex['footholds_on_obstacles'], 0)}, "
+            f"obstacles stepped over {spread_text(vertex['stepped_over'], 0)} (optimal plan: {fk_use.steps_onto} and "
+            f"{fk_use.stepped_over}); ratio {spread_text(vertex['ratio'], 3)}",
             verdict]
     return Section("4. Obstacles on the route (Fig. 9)", lines, head, [], data), fk
+
+
+def _draw_contacts(ax: Any, world: Any, start: Any, footholds: Any, robot: Any, who: str, marker: dict[str, Any],
+                   over_colour: str | None) -> None:
+    """Mark a walk's footholds on top of obstacles (``marker``: ``plot`` keywords) and, with ``over_colour``, outline
+    the obstacles it stepped over; the legend labels carry the counts."""
+    c = pm.walk_contacts(world, start, footholds, robot.max_step_up_m, robot.step_over_height_m)
+    rows = [foothold_of(footholds[k]) for k in c.on_top]
+    if rows:
+        ax.plot([f.x_m for f in rows], [f.y_m for f in rows], zorder=5,
+                label=f"footholds on obstacles, {who} ({len(rows)})", **marker)
+    over = [o for o, n in zip(world.obstacles, c.over_steps, strict=True) if n]
+    if over_colour is not None and over:
+        for i, o in enumerate(over):
+            xy = np.array(pm.obstacle_footprint(o).exterior.coords)
+            ax.plot(xy[:, 0], xy[:, 1], "-", color=over_colour, lw=1.2, zorder=4,
+                    label=f"obstacles stepped over, {who} ({len(over)})" if i == 0 else None)
+
+
+def draw_figure(path: Path, world: Any, r: Report | None, fk: FullKnowledgePlan, robot: Any) -> None:
+    """``fig9_cluttered.png``: the world, the first vertex run ``r`` (graph route, path, its footholds on obstacles and
+    the obstacles it stepped over) and the optimal plan ``fk`` (path, its footholds on obstacles)."""
+    fig, ax = plt.subplots(figsize=(10, 7))
+    draw_world(ax, world, r["graph"] if r else None)
+    if r:
+        route_xy = pm.route_polyline_xy(r, 0, tuple(pm.midpoints_xy(r)[0]))
+        draw_path(ax, route_xy, "tab:green", "graph route", lw=2.5)
+        draw_path(ax, run_xy(r), "tab:red", "executed (vertex, first seed)")
+        rr = RunReport.coerce(r)
+        _draw_contacts(ax, world, rr.start_foothold_records(), rr.foothold_records(), robot, "executed",
+                       dict(marker="s", color="black", ms=3.5, ls="none"), "tab:red")
+    draw_path(ax, plan_xy(fk), "tab:blue", yardstick_label(fk), ls=":")
+    start = fk.plan.start
+    assert start is not None
+    _draw_contacts(ax, world, (start.left, start.right), fk.plan.footholds, robot, "optimal plan",
+                   dict(marker="s", mfc="none", mec="tab:blue", ms=5, ls="none"), None)
+    endpoints(ax, world)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("cluttered: graph route through obstacles vs executed path (paper Fig. 9); low obstacles yellow, "
+                 "tall brown; footholds on obstacles marked", fontsize=9)
+    save(fig, path)
