@@ -4,8 +4,10 @@ Usage: ``python scripts/bench_footsteps.py [--worlds terrain office] [--budget 6
 (``--page``: also write the results as the ``footsteps`` section of ``docs/benchmarks.md``, see ``benchpage.py``)
 
 Prints medians over ``--repeat`` runs (the machine is shared and noisy), the peak resident memory of the
-process, and a per-cycle-like replanning loop: a local window around the robot, a subgoal a few metres
-ahead, a small budget, the previous plan's remainder as seed, one executed step per cycle.
+process, expansions per second of wall-clock time (terrain preparation included) and per second of the thread's
+CPU time (the whole full-knowledge plan, heuristic included: on a loaded machine the wall clock also counts the
+time spent waiting for a CPU), and a per-cycle-like replanning loop: a local window around the robot, a subgoal a
+few metres ahead, a small budget, the previous plan's remainder as seed, one executed step per cycle.
 Targets (issue 3): >= 200,000 expansions/s; a complete `terrain` plan in < 1 s. Issue 16: >= 200,000
 expansions/s on `rough_terrain` (slope, roughness and bump terms included).
 """
@@ -44,15 +46,18 @@ def peak_rss_mb() -> float:
 def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget_s: float,
               repeat: int, weight: float | None) -> dict[str, Any]:
     w = BENCH_WEIGHT if weight is None else weight
-    times, rates, ctg_times = [], [], []
+    times, rates, cpu_rates, ctg_times = [], [], [], []
     plan = None
     for r in range(repeat):  # a fresh planner each time: its terrain model is built every time
+        cpu0 = time.thread_time()
         fk = plan_with_full_knowledge(world, hm, robot, heuristic=heuristic_name, heuristic_weight=w,
                                       budget_s=budget_s)
+        cpu_s = time.thread_time() - cpu0
         plan = fk.plan
         ctg_times.append(fk.heuristic_s)
         times.append(fk.total_s)
         rates.append(plan.expansions / max(plan.elapsed_s, 1e-9))
+        cpu_rates.append(plan.expansions / max(cpu_s, 1e-9))
         if r == 0 and not plan.reached_goal:
             break
     assert plan is not None
@@ -60,7 +65,8 @@ def full_plan(hm: HeightMap, world: Any, robot: Any, heuristic_name: str, budget
             "steps": plan.steps, "expansions": plan.expansions, "path_length_m": round(plan.path_length_m, 2),
             "cost": round(plan.cost, 3), "median_total_s": round(statistics.median(times), 4),
             "median_heuristic_s": round(statistics.median(ctg_times), 4),
-            "median_expansions_per_s": round(statistics.median(rates)), "runs": len(times)}
+            "median_expansions_per_s": round(statistics.median(rates)),
+            "median_expansions_per_cpu_s": round(statistics.median(cpu_rates)), "runs": len(times)}
 
 
 def cycle_loop(hm: HeightMap, world: Any, robot: Any, cycles: int, budget_s: float, window_m: float,
