@@ -51,12 +51,17 @@ def ramp_outline_xy(ramp: Ramp) -> np.ndarray:
     return np.array([(x0 - nx, y0 - ny), (x1 - nx, y1 - ny), (x1 + nx, y1 + ny), (x0 + nx, y0 + ny)])
 
 
-def ramp_arrow_xy(ramp: Ramp, margin: float = 0.15) -> tuple[tuple[float, float], tuple[float, float]]:
-    """The up-slope arrow of a ramp: (tail, head) on its centre line [m], from the low end towards the high end,
-    ``margin`` of the length short of either end."""
+def ramp_arrow_xy(ramp: Ramp, margin: float = 0.15,
+                  side: float = 0.3) -> tuple[tuple[float, float], tuple[float, float]]:
+    """The up-slope arrow of a ramp: (tail, head) [m], parallel to its centre line from the low end towards the
+    high end, ``margin`` of the length short of either end and ``side`` of the width off the centre line (where
+    routes and footholds run)."""
     low, high = (ramp.start_xy, ramp.end_xy) if ramp.rise_m >= 0 else (ramp.end_xy, ramp.start_xy)
-    tail = (low[0] + margin * (high[0] - low[0]), low[1] + margin * (high[1] - low[1]))
-    head = (high[0] - margin * (high[0] - low[0]), high[1] - margin * (high[1] - low[1]))
+    dx, dy = high[0] - low[0], high[1] - low[1]
+    length = max(math.hypot(dx, dy), 1e-9)
+    ox, oy = -dy / length * side * ramp.width_m, dx / length * side * ramp.width_m
+    tail = (low[0] + margin * dx + ox, low[1] + margin * dy + oy)
+    head = (high[0] - margin * dx + ox, high[1] - margin * dy + oy)
     return tail, head
 
 
@@ -70,7 +75,7 @@ def draw_ramp(ax: Any, ramp: Ramp) -> None:
     ax.add_patch(Polygon(ramp_outline_xy(ramp), closed=True, facecolor=_rgb("ramps"), edgecolor="#2f5e44", lw=0.8,
                          alpha=0.75, zorder=FEATURE_ZORDER, gid="ramp"))
     tail, head = ramp_arrow_xy(ramp)
-    ax.add_patch(FancyArrowPatch(tail, head, arrowstyle="-|>", mutation_scale=12, color="#1b3a29", lw=1.4,
+    ax.add_patch(FancyArrowPatch(tail, head, arrowstyle="-|>", mutation_scale=16, color="#1b3a29", lw=2.0,
                                  zorder=FEATURE_ZORDER + 0.1, gid="ramp-arrow"))
 
 
