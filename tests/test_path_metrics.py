@@ -82,6 +82,11 @@ def test_obstacles_stepped_onto_over_and_around_are_counted() -> None:
     walk = _walk(xs, lambda x: 0.08 if 4.7 < x < 5.3 else 0.0)  # any walk along a route, e.g. a plan's
     assert pm.walk_obstacle_use(world, walk.start_foothold_records(), walk.foothold_records(),
                                 np.array([[1.0, 2.0], [19.0, 2.0]]), 0.1, 0.12) == use
+    # per obstacle (what the Fig. 9 picture marks): which footholds stand on top, which obstacles were stepped over
+    contacts = pm.walk_contacts(world, walk.start_foothold_records(), walk.foothold_records(), 0.1, 0.12)
+    assert contacts.onto_steps == (2, 0, 0, 0) and contacts.over_steps == (0, 2, 0, 0)
+    on_top = [walk.foothold_records()[k] for k in contacts.on_top]
+    assert len(on_top) == 2 and all(4.7 < f.x_m < 5.3 and f.z_m == 0.08 for f in on_top)
 
 
 def test_backtracked_distance_counts_the_walk_back_along_the_way_in() -> None:

@@ -132,6 +132,9 @@ def check_quick_results(out: Path) -> None:
     assert len(tables["7. Subgoal methods: vertex vs carrot (section 3.2)"]) == 4   # 2 setups x 2 methods
     assert [r[0] for r in tables["8. Scale"]] == ["10", "20"]
     assert len(tables["9. Sensing"]) == 6                                  # 1 world x 3 settings x 2 values
+    fig9 = next(r for r in headline if r[0] == "Fig. 9 cluttered")        # the counts beside the paper's words
+    assert fig9[1] == "steps around and onto obstacles"
+    assert "footholds on obstacles" in fig9[2] and "obstacles stepped over" in fig9[2] and "optimal plan" in fig9[2]
     for r in headline:                                                     # no fixed narrative left
         assert "here the carrot run too" not in r[3] and r[3] != "robust"
 

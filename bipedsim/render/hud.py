@@ -92,7 +92,7 @@ def draw_legend(frame: np.ndarray, entries: tuple[tuple[str, tuple[float, float,
     for i, (label, rgb) in enumerate(entries):
         y = pad + i * row
         colour = tuple(int(round(255 * c)) for c in rgb)
-        draw.rectangle((pad, y + 2, pad + size - 2, y + size - 2), fill=colour)
+        draw.rectangle((pad, y + 2, pad + size - 2, y + size - 2), fill=colour, outline=(190, 190, 190))
         draw.text((2 * pad + size, y), label, font=face, fill=(255, 255, 255))
     return np.asarray(img)
 
