@@ -29,6 +29,7 @@ from bipedsim.experiments.paper.tables import (  # noqa: E402
 )
 from bipedsim.experiments.paper.truth import FullKnowledge, optimum_m, optimum_text, yardstick_label, yardstick_record  # noqa: E402
 from bipedsim.planning.full_knowledge import FullKnowledgePlan  # noqa: E402
+from bipedsim.render.figures import legend_below  # noqa: E402
 
 PAPER_CLAIM = "the high-level path ignores the obstacles; the robot steps around and onto them"
 #: The bundled world of the experiment (also used by the subgoal and sensing experiments).
@@ -147,33 +148,32 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge) -> 
     vertex = data["vertex"]
     head = ["Fig. 9 cluttered", "steps around and onto obstacles",
             f"{outcomes(reps[VERTEX_RUN])}; footholds on obstacles {spread_text(vertex['footholds_on_obstacles'], 0)}, "
-            f"obstacles stepped over {spread_text(vertex['stepped_over'], 0)} (optimal plan: {fk_use.steps_onto} and "
-            f"{fk_use.stepped_over}); ratio {spread_text(vertex['ratio'], 3)}",
+            f"obstacles stepped over {spread_text(vertex['stepped_over'], 0)} (optimal plan: {fk_use.steps_onto} "
+            f"footholds on obstacles, {fk_use.stepped_over} stepped over); ratio {spread_text(vertex['ratio'], 3)}",
             verdict]
     return Section("4. Obstacles on the route (Fig. 9)", lines, head, [], data), fk
 
 
 def _draw_contacts(ax: Any, world: Any, start: Any, footholds: Any, robot: Any, who: str, marker: dict[str, Any],
-                   over_colour: str | None) -> None:
-    """Mark a walk's footholds on top of obstacles (``marker``: ``plot`` keywords) and, with ``over_colour``, outline
-    the obstacles it stepped over; the legend labels carry the counts."""
+                   outline: dict[str, Any]) -> None:
+    """Mark a walk's footholds on top of obstacles (``marker``: ``plot`` keywords) and outline the obstacles it
+    stepped over (``outline``: ``plot`` keywords); the legend labels carry the counts."""
     c = pm.walk_contacts(world, start, footholds, robot.max_step_up_m, robot.step_over_height_m)
     rows = [foothold_of(footholds[k]) for k in c.on_top]
     if rows:
         ax.plot([f.x_m for f in rows], [f.y_m for f in rows], zorder=5,
                 label=f"footholds on obstacles, {who} ({len(rows)})", **marker)
     over = [o for o, n in zip(world.obstacles, c.over_steps, strict=True) if n]
-    if over_colour is not None and over:
-        for i, o in enumerate(over):
-            xy = np.array(pm.obstacle_footprint(o).exterior.coords)
-            ax.plot(xy[:, 0], xy[:, 1], "-", color=over_colour, lw=1.2, zorder=4,
-                    label=f"obstacles stepped over, {who} ({len(over)})" if i == 0 else None)
+    for i, o in enumerate(over):
+        xy = np.array(pm.obstacle_footprint(o).exterior.coords)
+        ax.plot(xy[:, 0], xy[:, 1], zorder=4, label=f"obstacles stepped over, {who} ({len(over)})" if i == 0 else None,
+                **outline)
 
 
 def draw_figure(path: Path, world: Any, r: Report | None, fk: FullKnowledgePlan, robot: Any) -> None:
     """``fig9_cluttered.png``: the world, the first vertex run ``r`` (graph route, path, its footholds on obstacles and
     the obstacles it stepped over) and the optimal plan ``fk`` (path, its footholds on obstacles)."""
-    fig, ax = plt.subplots(figsize=(10, 7))
+    fig, ax = plt.subplots(figsize=(10, 7.6), layout="constrained")
     draw_world(ax, world, r["graph"] if r else None)
     if r:
         route_xy = pm.route_polyline_xy(r, 0, tuple(pm.midpoints_xy(r)[0]))
@@ -181,14 +181,15 @@ def draw_figure(path: Path, world: Any, r: Report | None, fk: FullKnowledgePlan,
         draw_path(ax, run_xy(r), "tab:red", "executed (vertex, first seed)")
         rr = RunReport.coerce(r)
         _draw_contacts(ax, world, rr.start_foothold_records(), rr.foothold_records(), robot, "executed",
-                       dict(marker="s", color="black", ms=3.5, ls="none"), "tab:red")
+                       dict(marker="s", color="black", ms=3.5, ls="none"), dict(color="tab:purple", lw=2.5))
     draw_path(ax, plan_xy(fk), "tab:blue", yardstick_label(fk), ls=":")
     start = fk.plan.start
     assert start is not None
     _draw_contacts(ax, world, (start.left, start.right), fk.plan.footholds, robot, "optimal plan",
-                   dict(marker="s", mfc="none", mec="tab:blue", ms=5, ls="none"), None)
+                   dict(marker="s", mfc="none", mec="tab:blue", ms=5, ls="none"),
+                   dict(color="tab:blue", lw=1.0, ls="--"))
     endpoints(ax, world)
-    ax.legend(loc="upper left", fontsize=8)
+    legend_below(fig, ax.get_legend_handles_labels()[0], ncol=3)
     ax.set_title("cluttered: graph route through obstacles vs executed path (paper Fig. 9); low obstacles yellow, "
                  "tall brown; footholds on obstacles marked", fontsize=9)
     save(fig, path)
