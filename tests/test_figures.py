@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgb
 from PIL import Image
 
@@ -75,7 +76,9 @@ def test_topdown_shows_obstacles_blocks_colorbar_and_an_outside_legend(trap_run:
     assert colorbar_top_m(fig) <= style.TERRAIN_CEILING_M
     assert len(lines_of(fig, style.BLOCKED)) == 2  # the edge and the stretch
     assert any(ln.get_linewidth() >= 6 for ln in lines_of(fig, style.BLOCKED))
-    assert len(lines_of(fig, (0, 0, 0))) >= len(world.obstacles)  # obstacle outlines
+    outlines = [c for c in fig.axes[0].collections if isinstance(c, LineCollection)
+                and np.allclose(c.get_edgecolor()[0][:3], (0, 0, 0))]
+    assert sum(len(c.get_segments()) for c in outlines) >= len(world.obstacles)  # obstacle outlines, one collection
     map_ax = fig.axes[0]
     feet = [p for p in map_ax.patches if np.allclose(p.get_facecolor()[:3], style.LEFT_EXECUTED)]
     assert len(feet) == sum(1 for f in report.foothold_records() if f.side == "left")
