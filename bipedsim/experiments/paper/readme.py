@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +17,7 @@ from bipedsim.experiments.paper.runs import (
     QUICK_SETUP_MAX_STEPS,
     YAW_JITTER_RAD,
 )
-from bipedsim.experiments.paper.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, VERDICT_HEADER
+from bipedsim.experiments.paper.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, VERDICT_HEADER, spread
 from bipedsim.experiments.paper.tables import Section, table
 
 #: The command that writes the README, as the README names it.
@@ -43,6 +43,10 @@ class MachineInfo:
         seeds: the seeds of every executed run.
         yardsticks_searched: optimal plans searched in this reproduction.
         yardsticks_reused: optimal plans read from the yardstick cache.
+        run_cpu_s: experiment -> processor time of each of its executed runs [s] (see ``processor_times``).
+        main_cpu_s: processor time of the script's own process [s]: Fig. 6, ground truth, full-knowledge plans,
+            figures and tables (the executed runs run in the workers).
+        workers_cpu_s: processor time of the sweep's worker processes [s]: the runs and the workers' start-up.
     """
 
     quick: bool
@@ -59,6 +63,36 @@ class MachineInfo:
     seeds: tuple[int, ...] = ()
     yardsticks_searched: int = 0
     yardsticks_reused: int = 0
+    run_cpu_s: dict[str, list[float]] = field(default_factory=dict)
+    main_cpu_s: float = 0.0
+    workers_cpu_s: float = 0.0
+
+    @property
+    def estimate_s(self) -> float:
+        """The wall time the reproduction would take on an idle machine [s]: the workers' processor time shared
+        by the workers, plus the script's own (which runs before and after them)."""
+        return max(self.workers_cpu_s, self.runs_cpu_s) / max(self.jobs, 1) + self.main_cpu_s
+
+    @property
+    def runs_cpu_s(self) -> float:
+        """The executed runs' processor time, summed [s]."""
+        return sum(map(sum, self.run_cpu_s.values()))
+
+
+def time_lines(info: MachineInfo) -> list[str]:
+    """Where the processor time went, per experiment, and the estimate of the idle-machine wall time."""
+    rows: list[list[object]] = []
+    for name, ts in info.run_cpu_s.items():
+        rows.append([name, len(ts), spread(ts).text(1), f"{sum(ts):.0f}"])
+    workers = max(info.workers_cpu_s, info.runs_cpu_s)
+    rows.append(["(script: Fig. 6, ground truth, full-knowledge plans, figures)", 1, "-", f"{info.main_cpu_s:.0f}"])
+    lines = ["Processor time (not wall time, which grows with the load of a shared machine): the executed runs "
+             f"took {info.runs_cpu_s:.0f} s in all, the worker processes {workers:.0f} s (their start-up and the "
+             "optimal plans' searches included), the script's own "
+             f"process {info.main_cpu_s:.0f} s; on an idle machine with {info.jobs} worker(s) the reproduction "
+             f"takes about {workers:.0f} / {info.jobs} + {info.main_cpu_s:.0f} = {info.estimate_s:.0f} s "
+             f"({info.estimate_s / 60:.1f} min).", ""]
+    return lines + table(["experiment", "runs", "processor time per run [s]", "sum [s]"], rows)
 
 
 def readme_text(sections: list[Section], info: MachineInfo) -> str:
@@ -94,6 +128,7 @@ def readme_text(sections: list[Section], info: MachineInfo) -> str:
              f"bootstrap interval of their median ({BOOTSTRAP_RESAMPLES} resamples, seed 0) and a two-sided sign "
              "test; `same within X` when the whole interval lies within +-X, `better`/`worse` when it lies beyond "
              "the tolerance on one side, else `inconclusive`; `differs` marks a behaviour unlike the paper's", "",
+             "", "### Where the time goes", "", *time_lines(info),
              "## Headline", ""]
     lines += table(["experiment", "paper", "ours", "verdict"], [s.headline for s in sections if s.headline])
     lines += ["## Verdicts", ""]

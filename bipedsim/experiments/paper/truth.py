@@ -27,15 +27,20 @@ from bipedsim.planning.full_knowledge import (
 from bipedsim.robot.spec import load_robot
 from bipedsim.sensing.geometry_truth import DEFAULT_CELL_SIZE_M, geometric_heightmap
 from bipedsim.sensing.heightmap import HeightMap
-from bipedsim.world import World
+from bipedsim.world import World, load_world
 
 log = logging.getLogger(__name__)
 
-#: Wall-clock cap of a full-knowledge search [s]: full reproduction and quick version.
-BUDGET_S = 600.0
-QUICK_BUDGET_S = 60.0
+#: Expansion cap of a full-knowledge search: full reproduction and quick version. A cap in expansions, not
+#: seconds, so whether a search completes does not depend on the machine or its load (the admissible search
+#: of Fig. 7's office walk takes 3.7 million, about 40 s of processor time; those of Fig. 8's sparse corner more
+#: than 5 million).
+MAX_EXPANSIONS = 25_000_000
+QUICK_MAX_EXPANSIONS = 1_000_000
+#: Wall-clock cap of a full-knowledge search [s], a safety net far beyond what the expansion cap takes.
+BUDGET_S = 3600.0
 #: Bumped whenever a change to the planners makes cached yardsticks stale.
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 
 
 def optimum_m(fk: FullKnowledgePlan) -> float | None:
@@ -75,7 +80,7 @@ class FullKnowledge:
     overestimates; full knowledge; a generous budget).
 
     Args:
-        quick: cap every plan at :data:`QUICK_BUDGET_S` instead of :data:`BUDGET_S`.
+        quick: cap every plan at :data:`QUICK_MAX_EXPANSIONS` instead of :data:`MAX_EXPANSIONS`.
         cache: folder of the yardstick cache (module notes); None: no cache.
     """
 
@@ -83,11 +88,15 @@ class FullKnowledge:
         self.quick = quick
         self.cache = cache
         self.robot = load_robot("biped")
-        self.budget_s = QUICK_BUDGET_S if quick else BUDGET_S
+        self.max_expansions = QUICK_MAX_EXPANSIONS if quick else MAX_EXPANSIONS
+        self.budget_s = BUDGET_S
         self._maps: dict[str, HeightMap] = {}
         self._yardsticks: dict[tuple[str, str], FullKnowledgePlan] = {}
         #: Geometry -> seconds its ground-truth map took.
         self.map_s: dict[str, float] = {}
+        #: Processor time of the ground-truth maps and of the full-knowledge searches made so far [s].
+        self.map_cpu_s = 0.0
+        self.plan_cpu_s = 0.0
         #: Yardsticks searched and reused from the cache in this reproduction.
         self.searched = 0
         self.reused = 0
@@ -95,17 +104,20 @@ class FullKnowledge:
     def heightmap(self, world: World, geometry: str) -> HeightMap:
         """The ground-truth map of ``world``, shared by every world of the same ``geometry`` label."""
         if geometry not in self._maps:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             self._maps[geometry] = geometric_heightmap(world)
             self.map_s[geometry] = time.perf_counter() - t0
+            self.map_cpu_s += time.process_time() - c0
         return self._maps[geometry]
 
     def plan(self, world: World, geometry: str, weight: float | str = 1.0,
              body_radius_m: float | None = None) -> FullKnowledgePlan:
         """Plan from the world's start to its goal knowing the whole map (see ``plan_with_full_knowledge``)."""
         hm = self.heightmap(world, geometry)
+        t0 = time.process_time()
         fk = plan_with_full_knowledge(world, hm, self.robot, heuristic_weight=weight, body_radius_m=body_radius_m,
-                                      budget_s=self.budget_s)
+                                      budget_s=self.budget_s, max_expansions=self.max_expansions)
+        self.plan_cpu_s += time.process_time() - t0
         log.info("  full knowledge %s (weight %.3g): %s, %d steps, %.2f m, %d expansions, %.2f s", world.name,
                  fk.heuristic_weight, fk.plan.status.value, fk.plan.steps, fk.plan.path_length_m, fk.plan.expansions,
                  fk.total_s)
@@ -115,8 +127,13 @@ class FullKnowledge:
         """The yardstick cache key of ``world``: a hash of its geometry, start and goal and the search settings."""
         bare = dataclasses.replace(world, name="", description="", source=None)
         settings = (CACHE_VERSION, repr(bare), repr(self.robot), repr(full_knowledge_config()), ADMISSIBLE, 0.0,
-                    self.budget_s, DEFAULT_CELL_SIZE_M)
+                    self.max_expansions, self.budget_s, DEFAULT_CELL_SIZE_M)
         return hashlib.sha256(repr(settings).encode()).hexdigest()[:24]
+
+    def adopt(self, world: World, geometry: str, fk: FullKnowledgePlan) -> None:
+        """Take ``fk`` as the yardstick of ``world`` (one searched in another process, see
+        :func:`search_yardsticks`)."""
+        self._yardsticks[(world.name, geometry)] = fk
 
     def yardstick(self, world: World, geometry: str) -> FullKnowledgePlan:
         """The optimal plan from the world's (nominal) start to its goal: the admissible search (class notes),
@@ -146,3 +163,16 @@ class FullKnowledge:
                     tmp.write_bytes(pickle.dumps(fk))
         self._yardsticks[key] = fk
         return fk
+
+
+def search_yardsticks(quick: bool, cache: Path, worlds: list[tuple[str, str]]
+                      ) -> tuple[list[FullKnowledgePlan], int]:
+    """The yardsticks of ``worlds`` (world file and geometry label each), searched or read from the cache folder
+    ``cache``: a whole reproduction's, in a process of their own while the executed runs go on.
+
+    Returns:
+        The plans, in the order of ``worlds``, and how many were searched (not read from the cache).
+    """
+    truth = FullKnowledge(quick, cache)
+    plans = [truth.yardstick(load_world(path), geometry) for path, geometry in worlds]
+    return plans, truth.searched
