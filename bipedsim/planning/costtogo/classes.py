@@ -156,30 +156,50 @@ class TerrainClassifier:
         Returns:
             impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
         """
-        ix0, iy0, ix1, iy1 = box
-        margin = self.margin_m
-        # Fine crop covering the coarse box plus the reach of the rules.
-        wx0, wy0, wx1, wy1 = frame.box_rect_xy(box)
-        crop = hm.frame.box_overlapping(wx0 - margin, wy0 - margin, wx1 + margin, wy1 + margin)
+        crop = self.fine_crop(hm, frame, box)
         fx0, fy0, fx1, fy1 = crop
-        fine = hm.frame.window(crop)
         heights = hm.heights_m[fy0:fy1, fx0:fx1]
         state = hm.state[fy0:fy1, fx0:fx1]
-        f = fine.cell_size_m
+        f = hm.frame.cell_size_m
         blocked, straddle, wide_gap = self.fine_rules(heights, state, f)
+        factor = self.surface_factor(heights, state, f)
+        return self.coarsen(hm.frame.window(crop), state == UNKNOWN, blocked, straddle, wide_gap, factor, frame,
+                            box)
+
+    def fine_crop(self, hm: HeightMap, frame: GridFrame, box: CellBox) -> CellBox:
+        """The fine cell box ``(fx0, fy0, fx1, fy1)`` of ``hm`` covering the coarse box ``box`` of ``frame``
+        plus the reach of the rules (:attr:`margin_m`), clipped to the map."""
+        margin = self.margin_m
+        wx0, wy0, wx1, wy1 = frame.box_rect_xy(box)
+        return hm.frame.box_overlapping(wx0 - margin, wy0 - margin, wx1 + margin, wy1 + margin)
+
+    def coarsen(self, fine: GridFrame, unknown_fine: np.ndarray, blocked: np.ndarray, straddle: np.ndarray,
+                wide_gap: np.ndarray, factor: np.ndarray, frame: GridFrame,
+                box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The coarse classes of the box ``box`` of ``frame`` from the fine rules over the fine crop ``fine``.
+
+        Args:
+            fine: the fine crop's frame (it covers the box plus the reach of the rules).
+            unknown_fine, blocked, straddle, wide_gap: (fy, fx) bool fine flags over ``fine``.
+            factor: (fy, fx) float64 surface cost factor over ``fine``.
+
+        Returns:
+            impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
+        """
+        ix0, iy0, ix1, iy1 = box
+        f = fine.cell_size_m
         cx0, cy0 = fine.origin_xy
         xs, ys = frame.cell_center_xy(np.arange(ix0, ix1), np.arange(iy0, iy1))
         impassable = clearance_blocked(blocked, cx0, cy0, f, xs, ys, float(self.clearance_m))
         coarse = frame.window(box)
         args = (cx0, cy0, f, coarse.origin_xy[0], coarse.origin_xy[1], coarse.cell_size_m, coarse.ny, coarse.nx)
-        frac, strad = coarsen_flags(state == UNKNOWN, straddle, *args)
+        frac, strad = coarsen_flags(unknown_fine, straddle, *args)
         if wide_gap.any():
             gap_frac, _ = coarsen_flags(wide_gap, straddle, *args)
             impassable |= gap_frac > 0.5
         unknown = (frac > 0.5) & ~impassable
         strad = strad & ~impassable
-        surface = self._coarse_surface(self.surface_factor(heights, state, f), cx0, cy0, f, xs, ys,
-                                       coarse.cell_size_m)
+        surface = self._coarse_surface(factor, cx0, cy0, f, xs, ys, coarse.cell_size_m)
         return impassable, unknown, strad, surface
 
     def surface_factor(self, heights: np.ndarray, state: np.ndarray, f: float) -> np.ndarray:

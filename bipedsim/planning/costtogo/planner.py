@@ -29,10 +29,13 @@ import weakref
 from collections import OrderedDict
 from dataclasses import dataclass
 
+import numpy as np
+
 from bipedsim.grid import GridFrame
 from bipedsim.planning.costtogo.classes import CellBox, TerrainClasses, TerrainClassifier
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.costtogo.costtogo import CostToGo
+from bipedsim.planning.costtogo.fine_layer import FineTerrainLayer
 from bipedsim.planning.costtogo.interface import Box, CostToGoRegionError
 from bipedsim.planning.kernels.grid_search import dijkstra_grid
 from bipedsim.robot.spec import RobotSpec
@@ -87,6 +90,7 @@ class CostToGoPlanner:
         self.config = config or CostToGoConfig()
         self.classifier = TerrainClassifier(robot, self.config)
         self._cache: _TerrainCache | None = None
+        self._layer: FineTerrainLayer | None = None
         self.last_window: CellBox | None = None
 
     def compute(self, heightmap: HeightMap, goal_xy: tuple[float, float],
@@ -119,27 +123,31 @@ class CostToGoPlanner:
                 cache.goals.move_to_end((gy, gx))
                 return hit
             terrain = cache.terrain
-        elif (cache is not None and same_map and heightmap.version == cache.version + 1
-              and heightmap.changed_box is not None):
-            terrain, self.last_window, changed = self.classifier.update(heightmap, cache.terrain,
-                                                                        heightmap.changed_box)
-            if not changed:
-                relabelled: OrderedDict[tuple[int, int], CostToGo] = OrderedDict(
-                    (k, v.with_version(heightmap.version, 0.0)) for k, v in cache.goals.items())
-                cache.goals = relabelled
-            else:
-                cache.goals = OrderedDict()
-            cache.version = heightmap.version
-            cache.terrain = terrain
-            hit = cache.goals.get((gy, gx))
-            if hit is not None:
-                out = hit.with_version(heightmap.version, time.perf_counter() - t0)
-                cache.goals[(gy, gx)] = out
-                return out
         else:
-            terrain = self.classifier.classify(heightmap, frame)
-            cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
-            self._cache = cache
+            layer = self._layer
+            if layer is None or not layer.serves(heightmap):
+                layer = FineTerrainLayer(self.classifier, heightmap)
+                self._layer = layer
+            changed_box = layer.refresh(heightmap)
+            terrain = layer.classes(heightmap, frame)
+            if cache is not None and same_map:
+                self.last_window = self._window(heightmap, frame, changed_box)
+                if same_classes(terrain, cache.terrain):
+                    cache.goals = OrderedDict(
+                        (k, v.with_version(heightmap.version, 0.0)) for k, v in cache.goals.items())
+                    terrain = cache.terrain
+                else:
+                    cache.goals = OrderedDict()
+                    cache.terrain = terrain
+                cache.version = heightmap.version
+                hit = cache.goals.get((gy, gx))
+                if hit is not None:
+                    out = hit.with_version(heightmap.version, time.perf_counter() - t0)
+                    cache.goals[(gy, gx)] = out
+                    return out
+            else:
+                cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
+                self._cache = cache
         values = dijkstra_grid(~terrain.impassable, terrain.weight, terrain.straddle,
                                float(self.config.step_over_penalty_m), float(frame.cell_size_m), gy, gx)
         if terrain.impassable[gy, gx]:
@@ -151,3 +159,24 @@ class CostToGoPlanner:
             cache.goals.popitem(last=False)
         log.debug("cost-to-go %dx%d for goal %s in %.1f ms", frame.nx, frame.ny, goal_xy, out.compute_s * 1e3)
         return out
+
+    def _window(self, heightmap: HeightMap, frame: GridFrame, changed_box: CellBox | None) -> CellBox:
+        """The coarse cells of ``frame`` within the reach of the rules of the changed fine cells."""
+        if changed_box is None:
+            return (0, 0, 0, 0)
+        margin = self.classifier.margin_m
+        bx0, by0, bx1, by1 = heightmap.frame.box_rect_xy(changed_box)
+        return frame.box_overlapping(bx0 - margin, by0 - margin, bx1 + margin, by1 + margin)
+
+
+def same_classes(a: TerrainClasses, b: TerrainClasses) -> bool:
+    """The two grids hold the same classes and weights, cell for cell."""
+    return (a.frame == b.frame and np.array_equal(a.impassable, b.impassable)
+            and np.array_equal(a.unknown, b.unknown) and np.array_equal(a.straddle, b.straddle)
+            and np.array_equal(a.weight, b.weight) and _same_surface(a, b))
+
+
+def _same_surface(a: TerrainClasses, b: TerrainClasses) -> bool:
+    if a.surface is None or b.surface is None:
+        return a.surface is None and b.surface is None
+    return np.array_equal(a.surface, b.surface)
