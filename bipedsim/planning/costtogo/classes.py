@@ -108,6 +108,12 @@ class TerrainClassifier:
         return self.config.floor_window_m + self.straddle_width_m + self.clearance_m + \
             2.0 * self.config.cell_size_m
 
+    @property
+    def fine_reach_m(self) -> float:
+        """Reach of the fine rules [m]: how far a height can change a fine cell's rules (the floor window, the
+        straddle width of the obstacle and gap widths, the 5-cell surface windows), plus two coarse cells."""
+        return self.config.floor_window_m + self.straddle_width_m + 2.0 * self.config.cell_size_m
+
     def classify(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
         """Coarse terrain classes of every cell of the coarse grid ``frame``."""
         ny, nx = frame.shape
@@ -216,8 +222,8 @@ class TerrainClassifier:
             return out
         gy, gx = np.gradient(h, f)
         slope = np.arctan(np.hypot(gx, gy))
-        mean = ndimage.uniform_filter(h, size=5, mode="nearest")
-        var = np.maximum(ndimage.uniform_filter(h * h, size=5, mode="nearest") - mean * mean, 0.0)
+        mean = box_mean5(h)
+        var = np.maximum(box_mean5(h * h) - mean * mean, 0.0)
         factor = 1.0 + cfg.slope_cost_per_rad * slope + cfg.roughness_cost_per_m * np.sqrt(var)
         out[even] = factor[even]
         return out
@@ -264,6 +270,23 @@ class TerrainClassifier:
             wide_gap = wide_region(gap, self.straddle_width_m / f)
             straddle |= gap & ~wide_gap
         return blocked, straddle, wide_gap
+
+
+def box_mean5(a: np.ndarray) -> np.ndarray:
+    """Mean over the 5 x 5 cells around each cell (edge cells repeated past the border), summed in a fixed
+    order per cell, so that a cell's value does not depend on where the array starts (a running sum's does).
+
+    Args:
+        a: (fy, fx) float64.
+
+    Returns:
+        (fy, fx) float64.
+    """
+    fy, fx = a.shape
+    p = np.pad(a, 2, mode="edge")
+    rows = (p[0:fy] + p[1:fy + 1] + p[2:fy + 2] + p[3:fy + 3] + p[4:fy + 4]) / 5.0
+    return np.asarray((rows[:, 0:fx] + rows[:, 1:fx + 1] + rows[:, 2:fx + 2] + rows[:, 3:fx + 3]
+                       + rows[:, 4:fx + 4]) / 5.0, np.float64)
 
 
 def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:

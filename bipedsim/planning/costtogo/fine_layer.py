@@ -1,8 +1,8 @@
 """The fine terrain rules of a whole height map, derived lazily per tile and refreshed where the map changed.
 
-The fine rules (blocked, straddle and wide-gap cells; see :mod:`bipedsim.planning.costtogo.classes`) are the
-costly part of the terrain classes. Their value at a fine
-cell depends only on the map within the reach of the rules (:attr:`TerrainClassifier.margin_m`), so a region's
+The fine rules (blocked, straddle and wide-gap cells, the surface cost factor; see
+:mod:`bipedsim.planning.costtogo.classes`) are the costly part of the terrain classes. Their value at a fine
+cell depends only on the map within the reach of the rules (:attr:`TerrainClassifier.fine_reach_m`), so a region's
 coarse classes can be coarsened from a crop of one map-wide layer instead of re-deriving the fine rules over
 every region the robot asks for.
 
@@ -39,6 +39,7 @@ class FineTerrainLayer:
     Attributes:
         frame: the map's frame when the layer was made (a layer serves only that frame).
         blocked, straddle, wide_gap: (ny, nx) bool fine flags, valid in derived tiles.
+        factor: (ny, nx) float64 surface cost factor, valid in derived tiles.
         derived: (tiles_y, tiles_x) bool, the tile is up to date.
         last_changed: fine cell box ``(ix0, iy0, ix1, iy1)`` of the cells changed since the previous refresh,
             or None when none changed.
@@ -52,13 +53,14 @@ class FineTerrainLayer:
         self.blocked = np.zeros(shape, bool)
         self.straddle = np.zeros(shape, bool)
         self.wide_gap = np.zeros(shape, bool)
+        self.factor = np.ones(shape, np.float64)
         ny, nx = shape
         self.derived = np.zeros((-(-ny // TILE_CELLS), -(-nx // TILE_CELLS)), bool)
         self._heights = heightmap.heights_m.copy()
         self._state = heightmap.state.copy()
         self.version = heightmap.version
         self.last_changed: CellBox | None = None
-        self.reach_cells = int(math.ceil(classifier.margin_m / heightmap.cell_size_m - 1e-9))
+        self.reach_cells = int(math.ceil(classifier.fine_reach_m / heightmap.cell_size_m - 1e-9))
 
     def serves(self, heightmap: HeightMap) -> bool:
         """The layer belongs to this map object, in the same frame."""
@@ -124,13 +126,10 @@ class FineTerrainLayer:
         self.ensure(heightmap, crop)
         fx0, fy0, fx1, fy1 = crop
         sl = (slice(fy0, fy1), slice(fx0, fx1))
-        heights, state = heightmap.heights_m[sl], heightmap.state[sl]
-        # The surface factor is derived over the region's own crop: its box means are running sums along the
-        # crop's rows and columns, whose rounding depends on where the crop starts.
-        factor = clf.surface_factor(heights, state, heightmap.cell_size_m)
         imp, unk, strad, surf = clf.coarsen(
-            heightmap.frame.window(crop), state == UNKNOWN, np.ascontiguousarray(self.blocked[sl]),
-            np.ascontiguousarray(self.straddle[sl]), np.ascontiguousarray(self.wide_gap[sl]), factor, frame, box)
+            heightmap.frame.window(crop), heightmap.state[sl] == UNKNOWN, np.ascontiguousarray(self.blocked[sl]),
+            np.ascontiguousarray(self.straddle[sl]), np.ascontiguousarray(self.wide_gap[sl]),
+            np.ascontiguousarray(self.factor[sl]), frame, box)
         return clf.terrain(frame, imp, unk, strad, surf)
 
     def _derive(self, heightmap: HeightMap, tiles: CellBox) -> int:
@@ -144,11 +143,13 @@ class FineTerrainLayer:
         state = heightmap.state[cy0:cy1, cx0:cx1]
         f = heightmap.cell_size_m
         blocked, straddle, wide_gap = self.classifier.fine_rules(heights, state, f)
+        factor = self.classifier.surface_factor(heights, state, f)
         inner = (slice(iy0 - cy0, iy1 - cy0), slice(ix0 - cx0, ix1 - cx0))
         out = (slice(iy0, iy1), slice(ix0, ix1))
         self.blocked[out] = blocked[inner]
         self.straddle[out] = straddle[inner]
         self.wide_gap[out] = wide_gap[inner]
+        self.factor[out] = factor[inner]
         self.derived[ty0:ty1, tx0:tx1] = True
         return (iy1 - iy0) * (ix1 - ix0)
 
