@@ -231,14 +231,25 @@ class TerrainClassifier:
     @staticmethod
     def _coarse_surface(factor: np.ndarray, x0: float, y0: float, f: float, xs: np.ndarray, ys: np.ndarray,
                         cell_m: float) -> np.ndarray:
-        """Mean of the fine factors around each coarse cell centre (a box of the coarse cell's size)."""
+        """Mean of the fine factors around each coarse cell centre (a box of the coarse cell's size, edge cells
+        repeated past the crop), summed in a fixed order: it does not depend on where the crop starts."""
         if np.all(factor == 1.0):
             return np.ones((len(ys), len(xs)), np.float64)
         size = max(1, int(round(cell_m / f)))
-        mean = ndimage.uniform_filter(factor, size=size, mode="nearest")
-        fx = np.clip(np.floor((xs - x0) / f).astype(np.int64), 0, factor.shape[1] - 1)
-        fy = np.clip(np.floor((ys - y0) / f).astype(np.int64), 0, factor.shape[0] - 1)
-        return np.asarray(mean[np.ix_(fy, fx)], np.float64)
+        offsets = np.arange(size) - size // 2
+        fy_n, fx_n = factor.shape
+        fx = np.clip(np.floor((xs - x0) / f).astype(np.int64), 0, fx_n - 1)
+        fy = np.clip(np.floor((ys - y0) / f).astype(np.int64), 0, fy_n - 1)
+        rows = np.clip(fy[:, None] + offsets, 0, fy_n - 1)
+        cols = np.clip(fx[:, None] + offsets, 0, fx_n - 1)
+        down = factor[rows[:, 0]]
+        for k in range(1, size):
+            down = down + factor[rows[:, k]]
+        down = down / size
+        across = down[:, cols[:, 0]]
+        for k in range(1, size):
+            across = across + down[:, cols[:, k]]
+        return np.asarray(across / size, np.float64)
 
     def fine_rules(self, heights: np.ndarray, state: np.ndarray,
                    f: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
