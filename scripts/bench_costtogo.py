@@ -5,7 +5,7 @@ Usage: python scripts/bench_costtogo.py [--world cluttered] [--cell 0.05] [--rep
 Measures, on the world's ground-truth height map (0.02 m) over the region (0, 0, 20, 20):
   * full: terrain classification at the map's resolution + coarsening + Dijkstra (a new map);
   * dijkstra: a new goal on an unchanged map (terrain classes reused; the usual step-cycle case);
-  * window: one small fuse (a 0.2 m box) then the same goal (window rule, then Dijkstra).
+  * window: one small fuse (a 0.2 m box) then the same goal (the fine layer re-derives near it, then Dijkstra).
 Medians of ``--repeats`` runs after one warm-up (numba compile excluded).
 """
 
@@ -77,7 +77,7 @@ def main() -> None:
           f"(fine map {hm.shape[1]} x {hm.shape[0]} at {hm.cell_size_m} m)")
     print(f"  full (classify + Dijkstra): median {out['full_ms_median']:.1f} ms")
     print(f"  new goal, same map (Dijkstra): median {out['dijkstra_ms_median']:.1f} ms")
-    print(f"  one fuse, window update + Dijkstra: median {out['window_ms_median']:.1f} ms")
+    print(f"  one fuse, layer update + Dijkstra: median {out['window_ms_median']:.1f} ms")
     print("  target: <= 30 ms")
 
 

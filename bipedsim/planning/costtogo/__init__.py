@@ -4,6 +4,7 @@ The public interface of the tier; everything outside ``planning/costtogo`` impor
 
 Modules: ``interface`` (the :class:`HeuristicProvider` protocol and its typed failure), ``config``
 (:class:`CostToGoConfig`), ``classes`` (the terrain rules: :class:`TerrainClasses`, :class:`TerrainClassifier`),
+``fine_layer`` (the map-wide fine rules that regions are coarsened from),
 ``costtogo`` (the result, :class:`CostToGo`), ``planner`` (:class:`CostToGoPlanner`, its cache and reuse rule).
 """
 

@@ -25,7 +25,8 @@ Terrain rules, at the height map's own resolution (fine cells):
 Uneven walkable ground (slopes, rubble) costs more per metre: where the heights within +-2 fine cells span at
 most ``raised_tolerance_m`` (no obstacle edge), a fine cell's factor is ``1 + slope_cost_per_rad * slope +
 roughness_cost_per_m * (standard deviation of those heights)``; a coarse cell's weight is at least the mean
-factor of its fine cells. Flat floor keeps factor 1.
+factor of its fine cells. Flat floor keeps factor 1. The means are summed in a fixed order per cell, so a
+cell's factor does not depend on where the crop it is derived in starts.
 
 Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * impassable: a blocked fine cell centre within the clearance radius
@@ -35,7 +36,8 @@ Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * straddle: the cell holds a straddle fine cell; costs ``straddle_cost_factor`` per metre, and crossing a
       straddle band costs ``step_over_penalty_m`` once (half on entering, half on leaving).
 
-The compiled parts are in :mod:`bipedsim.planning.kernels.cell_rules`.
+The compiled parts are in :mod:`bipedsim.planning.kernels.cell_rules`; the map-wide layer of the fine rules
+that regions are coarsened from is :mod:`bipedsim.planning.costtogo.fine_layer`.
 """
 
 from __future__ import annotations
@@ -119,32 +121,6 @@ class TerrainClassifier:
         ny, nx = frame.shape
         imp, unk, strad, surf = self.classify_box(heightmap, frame, (0, 0, nx, ny))
         return self.terrain(frame, imp, unk, strad, surf)
-
-    def update(self, heightmap: HeightMap, old: TerrainClasses,
-               changed_box: CellBox) -> tuple[TerrainClasses, CellBox, bool]:
-        """Recompute the coarse classes near the changed fine cells ``changed_box`` of ``heightmap``.
-
-        Returns:
-            The new classes (``old`` itself when nothing changed), the coarse cell box recomputed
-            (``(0, 0, 0, 0)`` when it misses the grid) and whether any class changed.
-        """
-        margin = self.margin_m
-        bx0, by0, bx1, by1 = heightmap.frame.box_rect_xy(changed_box)
-        window = old.frame.box_overlapping(bx0 - margin, by0 - margin, bx1 + margin, by1 + margin)
-        ix0, iy0, ix1, iy1 = window
-        if ix0 >= ix1 or iy0 >= iy1:
-            return old, (0, 0, 0, 0), False
-        imp, unk, strad, surf = self.classify_box(heightmap, old.frame, window)
-        sl = (slice(iy0, iy1), slice(ix0, ix1))
-        old_surf = old.surface if old.surface is not None else np.ones(old.impassable.shape)
-        changed = not (np.array_equal(imp, old.impassable[sl]) and np.array_equal(unk, old.unknown[sl])
-                       and np.array_equal(strad, old.straddle[sl]) and np.array_equal(surf, old_surf[sl]))
-        if not changed:
-            return old, window, False
-        new_imp, new_unk, new_strad = old.impassable.copy(), old.unknown.copy(), old.straddle.copy()
-        new_surf = old_surf.copy()
-        new_imp[sl], new_unk[sl], new_strad[sl], new_surf[sl] = imp, unk, strad, surf
-        return self.terrain(old.frame, new_imp, new_unk, new_strad, new_surf), window, True
 
     def terrain(self, frame: GridFrame, imp: np.ndarray, unk: np.ndarray, strad: np.ndarray,
                 surface: np.ndarray | None = None) -> TerrainClasses:

@@ -157,7 +157,7 @@ class FineTerrainLayer:
 def _runs(row: np.ndarray) -> list[tuple[int, int]]:
     """Half-open index ranges ``(i0, i1)`` of the runs of True in a 1-d bool array."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], row.astype(np.int8), [0]])))
-    return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2])]
+    return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
 def _bits(a: np.ndarray) -> np.ndarray:

@@ -13,12 +13,12 @@ impassable (a goal next to a wall still gets a field).
 Reuse rule:
     * Same heightmap object, same version, same region and the same goal cell: the cached
       :class:`CostToGo` is returned as it is.
-    * Same heightmap object one version on (a single ``fuse``) with ``changed_box`` set: the coarse terrain
-      classes are recomputed only in a window, the changed cells grown by the reach of the rules
-      (``floor_window_m + straddle_width_m + clearance radius + 2 cells``), from a fine crop grown by the
-      same margin again. If no coarse class changed, the cost grid of a cached goal is reused (re-labelled
-      with the new version); otherwise the Dijkstra is re-run over the whole region (it is the cheap part).
-    * Anything else (another map object, several versions on, another region or geometry): full recompute.
+    * Otherwise the region's terrain classes are coarsened from the map-wide fine layer
+      (:class:`bipedsim.planning.costtogo.fine_layer.FineTerrainLayer`, one per map object and frame), which
+      derives only the tiles it lacks and those within the reach of the cells changed since it last looked;
+      the classes equal ``TerrainClassifier.classify`` of the region. Over the same region, if no coarse class
+      changed, the cost grid of a cached goal is reused (re-labelled with the new version); otherwise the
+      Dijkstra is re-run over the whole region (it is the cheap part).
 """
 
 from __future__ import annotations
@@ -81,8 +81,9 @@ class CostToGoPlanner:
 
     Attributes:
         classifier: the terrain classifier (body radius, straddle width and clearance it derived).
-        last_window: the coarse cell box ``(ix0, iy0, ix1, iy1)`` the last call recomputed by the window
-            rule, or None when the last call did not use it.
+        last_window: the coarse cell box ``(ix0, iy0, ix1, iy1)`` of the region within the reach of the rules
+            of the fine cells changed since the previous call over the same region (``(0, 0, 0, 0)``: none
+            changed), or None when the last call was over another region or map, or a pure cache hit.
     """
 
     def __init__(self, robot: RobotSpec, config: CostToGoConfig | None = None) -> None:
