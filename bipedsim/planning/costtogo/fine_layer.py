@@ -9,9 +9,10 @@ every region the robot asks for.
 Layout and upkeep:
     * The map is split into square tiles of :data:`TILE_CELLS` fine cells. A tile is derived on first need,
       from a fine crop grown by the reach (clipped to the map), like a region's crop.
-    * The layer keeps a copy of the map it was derived from. When the map's version moves on, the heights and
-      states are compared with the copy bit for bit (every way of changing a map is seen, whatever it reports
-      in ``changed_box``); the tiles within the reach of the changed cells are derived again on next need.
+    * The layer keeps a copy of the map it was derived from, over the box the derived tiles read (their bounding
+      box grown by the reach). When the map's version moves on, the heights and states there are compared with
+      the copy bit for bit (every way of changing a map is seen, whatever it reports in ``changed_box``); the
+      tiles within the reach of the changed cells are derived again on next need.
 """
 
 from __future__ import annotations
@@ -56,10 +57,11 @@ class FineTerrainLayer:
         self.factor = np.ones(shape, np.float64)
         ny, nx = shape
         self.derived = np.zeros((-(-ny // TILE_CELLS), -(-nx // TILE_CELLS)), bool)
-        self._heights = heightmap.heights_m.copy()
-        self._state = heightmap.state.copy()
+        self._heights = np.empty_like(heightmap.heights_m)
+        self._state = np.empty_like(heightmap.state)
         self.version = heightmap.version
         self.last_changed: CellBox | None = None
+        self._watched: CellBox | None = None
         self.reach_cells = int(math.ceil(classifier.fine_reach_m / heightmap.cell_size_m - 1e-9))
 
     def serves(self, heightmap: HeightMap) -> bool:
@@ -76,13 +78,17 @@ class FineTerrainLayer:
         if heightmap.version == self.version:
             return None
         self.version = heightmap.version
-        changed = _bits(heightmap.heights_m) != _bits(self._heights)
-        changed |= heightmap.state != self._state
+        if self._watched is None:
+            return None
+        wx0, wy0, wx1, wy1 = self._watched
+        sl = (slice(wy0, wy1), slice(wx0, wx1))
+        changed = _bits(heightmap.heights_m[sl]) != _bits(self._heights[sl])
+        changed |= heightmap.state[sl] != self._state[sl]
         rows = np.flatnonzero(changed.any(axis=1))
         if len(rows) == 0:
             return None
         cols = np.flatnonzero(changed[rows[0]:rows[-1] + 1].any(axis=0))
-        box = (int(cols[0]), int(rows[0]), int(cols[-1]) + 1, int(rows[-1]) + 1)
+        box = (wx0 + int(cols[0]), wy0 + int(rows[0]), wx0 + int(cols[-1]) + 1, wy0 + int(rows[-1]) + 1)
         ix0, iy0, ix1, iy1 = box
         self._heights[iy0:iy1, ix0:ix1] = heightmap.heights_m[iy0:iy1, ix0:ix1]
         self._state[iy0:iy1, ix0:ix1] = heightmap.state[iy0:iy1, ix0:ix1]
@@ -94,7 +100,7 @@ class FineTerrainLayer:
     def ensure(self, heightmap: HeightMap, box: CellBox) -> int:
         """Derive the tiles overlapping the fine cell box ``box`` that are not up to date.
 
-        Call :meth:`refresh` first. Runs of missing tiles along a tile row are derived together, and equal
+        Call :meth:`refresh` first, after the map's last change. Runs of missing tiles along a tile row are derived together, and equal
         runs of consecutive tile rows merge into one box (a region moving along x or y needs one box per side).
 
         Returns:
@@ -117,10 +123,24 @@ class FineTerrainLayer:
                 open_runs.setdefault(run, ty)
         return done
 
+    def _watch(self, crop: CellBox, heightmap: HeightMap) -> None:
+        """Grow the watched box over a crop just derived from, taking the map's cells into the copy.
+
+        Inside the old watched box the copy already equals the map (refreshed since its last change); outside
+        it no derived tile read the map, so the copy may take the map's cells as they are now.
+        """
+        watched = _union(self._watched, crop)
+        if watched != self._watched:
+            ix0, iy0, ix1, iy1 = watched
+            self._heights[iy0:iy1, ix0:ix1] = heightmap.heights_m[iy0:iy1, ix0:ix1]
+            self._state[iy0:iy1, ix0:ix1] = heightmap.state[iy0:iy1, ix0:ix1]
+            self._watched = watched
+
     def classes(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
         """The coarse terrain classes of every cell of the coarse grid ``frame``, equal to
         ``classifier.classify(heightmap, frame)`` (the same fine crop, coarsened the same way)."""
         clf = self.classifier
+        self.refresh(heightmap)
         box = (0, 0, frame.nx, frame.ny)
         crop = clf.fine_crop(heightmap, frame, box)
         self.ensure(heightmap, crop)
@@ -151,7 +171,15 @@ class FineTerrainLayer:
         self.wide_gap[out] = wide_gap[inner]
         self.factor[out] = factor[inner]
         self.derived[ty0:ty1, tx0:tx1] = True
+        self._watch((cx0, cy0, cx1, cy1), heightmap)
         return (iy1 - iy0) * (ix1 - ix0)
+
+
+def _union(a: CellBox | None, b: CellBox) -> CellBox:
+    """The bounding box of two cell boxes (``a`` None: ``b``)."""
+    if a is None:
+        return b
+    return (min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3]))
 
 
 def _runs(row: np.ndarray) -> list[tuple[int, int]]:

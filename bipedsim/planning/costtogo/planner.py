@@ -129,8 +129,8 @@ class CostToGoPlanner:
             if layer is None or not layer.serves(heightmap):
                 layer = FineTerrainLayer(self.classifier, heightmap)
                 self._layer = layer
-            changed_box = layer.refresh(heightmap)
             terrain = layer.classes(heightmap, frame)
+            changed_box = layer.last_changed
             if cache is not None and same_map:
                 self.last_window = self._window(heightmap, frame, changed_box)
                 if same_classes(terrain, cache.terrain):
