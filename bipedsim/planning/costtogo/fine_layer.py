@@ -100,8 +100,9 @@ class FineTerrainLayer:
     def ensure(self, heightmap: HeightMap, box: CellBox) -> int:
         """Derive the tiles overlapping the fine cell box ``box`` that are not up to date.
 
-        Call :meth:`refresh` first, after the map's last change. Runs of missing tiles along a tile row are derived together, and equal
-        runs of consecutive tile rows merge into one box (a region moving along x or y needs one box per side).
+        Call :meth:`refresh` first, after the map's last change. Runs of missing tiles along a tile row are
+        derived together, and equal runs of consecutive tile rows merge into one box (a region moving along x
+        or y needs one box per side).
 
         Returns:
             number of fine cells derived.
