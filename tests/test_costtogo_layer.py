@@ -121,3 +121,18 @@ def test_each_cycle_of_a_run_equals_a_fresh_classification(name: str, regions: i
     finally:
         ex.close()
     assert len(checked) >= 5 and len(set(checked)) >= regions  # office: the region moves with the robot
+
+
+def test_a_change_outside_the_tiles_read_so_far_is_seen_later(robot: RobotSpec) -> None:
+    hm = rough_map()
+    planner = CostToGoPlanner(robot)
+    planner.compute(hm, (1.0, 1.0), (0.0, 0.0, 2.0, 2.0))
+    hm.heights_m[150:160, 230:290] = 0.12  # far from the first region's tiles
+    hm.version += 1
+    planner.compute(hm, (1.0, 1.0), (0.0, 0.0, 2.1, 2.0))
+    hm.heights_m[30:34, 250:290] = 0.5
+    hm.version += 1
+    region = (0.0, 0.0, 6.0, 4.0)
+    frame = region_frame(hm.frame, planner.config.cell_size_m, region)
+    assert frame is not None
+    assert_same(planner.compute(hm, (1.0, 1.0), region).terrain, planner.classifier.classify(hm, frame))

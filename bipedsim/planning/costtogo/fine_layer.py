@@ -54,7 +54,8 @@ class FineTerrainLayer:
         self.blocked = np.zeros(shape, bool)
         self.straddle = np.zeros(shape, bool)
         self.wide_gap = np.zeros(shape, bool)
-        self.factor = np.ones(shape, np.float64)
+        # zeros until derived: only the pages of the tiles derived are ever touched
+        self.factor = np.zeros(shape, np.float64)
         ny, nx = shape
         self.derived = np.zeros((-(-ny // TILE_CELLS), -(-nx // TILE_CELLS)), bool)
         self._heights = np.empty_like(heightmap.heights_m)
@@ -72,12 +73,13 @@ class FineTerrainLayer:
         """Compare the map with the copy the layer was derived from; forget tiles near the changed cells.
 
         Returns:
-            The fine cell box of the changed cells, or None when none changed (also kept in ``last_changed``).
+            The fine cell box of the changed cells, or None when none changed (also kept in ``last_changed``
+            until the map's version moves on again).
         """
-        self.last_changed = None
         if heightmap.version == self.version:
             return None
         self.version = heightmap.version
+        self.last_changed = None
         if self._watched is None:
             return None
         wx0, wy0, wx1, wy1 = self._watched

@@ -129,10 +129,11 @@ class CostToGoPlanner:
             if layer is None or not layer.serves(heightmap):
                 layer = FineTerrainLayer(self.classifier, heightmap)
                 self._layer = layer
-            terrain = layer.classes(heightmap, frame)
-            changed_box = layer.last_changed
+            changed_box = layer.refresh(heightmap)
             if cache is not None and same_map:
                 self.last_window = self._window(heightmap, frame, changed_box)
+                # no cell changed: the same classes
+                terrain = cache.terrain if changed_box is None else layer.classes(heightmap, frame)
                 if same_classes(terrain, cache.terrain):
                     cache.goals = OrderedDict(
                         (k, v.with_version(heightmap.version, 0.0)) for k, v in cache.goals.items())
@@ -147,6 +148,7 @@ class CostToGoPlanner:
                     cache.goals[(gy, gx)] = out
                     return out
             else:
+                terrain = layer.classes(heightmap, frame)
                 cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
                 self._cache = cache
         values = dijkstra_grid(~terrain.impassable, terrain.weight, terrain.straddle,
