@@ -25,7 +25,8 @@ Terrain rules, at the height map's own resolution (fine cells):
 Uneven walkable ground (slopes, rubble) costs more per metre: where the heights within +-2 fine cells span at
 most ``raised_tolerance_m`` (no obstacle edge), a fine cell's factor is ``1 + slope_cost_per_rad * slope +
 roughness_cost_per_m * (standard deviation of those heights)``; a coarse cell's weight is at least the mean
-factor of its fine cells. Flat floor keeps factor 1.
+factor of its fine cells. Flat floor keeps factor 1. The means are summed in a fixed order per cell, so a
+cell's factor does not depend on where the crop it is derived in starts.
 
 Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * impassable: a blocked fine cell centre within the clearance radius
@@ -35,7 +36,8 @@ Coarse grid (``cell_size_m``, 0.05-0.1 m), sampled at coarse cell centres:
     * straddle: the cell holds a straddle fine cell; costs ``straddle_cost_factor`` per metre, and crossing a
       straddle band costs ``step_over_penalty_m`` once (half on entering, half on leaving).
 
-The compiled parts are in :mod:`bipedsim.planning.kernels.cell_rules`.
+The compiled parts are in :mod:`bipedsim.planning.kernels.cell_rules`; the map-wide layer of the fine rules
+that regions are coarsened from is :mod:`bipedsim.planning.costtogo.fine_layer`.
 """
 
 from __future__ import annotations
@@ -108,37 +110,17 @@ class TerrainClassifier:
         return self.config.floor_window_m + self.straddle_width_m + self.clearance_m + \
             2.0 * self.config.cell_size_m
 
+    @property
+    def fine_reach_m(self) -> float:
+        """Reach of the fine rules [m]: how far a height can change a fine cell's rules (the floor window, the
+        straddle width of the obstacle and gap widths, the 5-cell surface windows), plus two coarse cells."""
+        return self.config.floor_window_m + self.straddle_width_m + 2.0 * self.config.cell_size_m
+
     def classify(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
         """Coarse terrain classes of every cell of the coarse grid ``frame``."""
         ny, nx = frame.shape
         imp, unk, strad, surf = self.classify_box(heightmap, frame, (0, 0, nx, ny))
         return self.terrain(frame, imp, unk, strad, surf)
-
-    def update(self, heightmap: HeightMap, old: TerrainClasses,
-               changed_box: CellBox) -> tuple[TerrainClasses, CellBox, bool]:
-        """Recompute the coarse classes near the changed fine cells ``changed_box`` of ``heightmap``.
-
-        Returns:
-            The new classes (``old`` itself when nothing changed), the coarse cell box recomputed
-            (``(0, 0, 0, 0)`` when it misses the grid) and whether any class changed.
-        """
-        margin = self.margin_m
-        bx0, by0, bx1, by1 = heightmap.frame.box_rect_xy(changed_box)
-        window = old.frame.box_overlapping(bx0 - margin, by0 - margin, bx1 + margin, by1 + margin)
-        ix0, iy0, ix1, iy1 = window
-        if ix0 >= ix1 or iy0 >= iy1:
-            return old, (0, 0, 0, 0), False
-        imp, unk, strad, surf = self.classify_box(heightmap, old.frame, window)
-        sl = (slice(iy0, iy1), slice(ix0, ix1))
-        old_surf = old.surface if old.surface is not None else np.ones(old.impassable.shape)
-        changed = not (np.array_equal(imp, old.impassable[sl]) and np.array_equal(unk, old.unknown[sl])
-                       and np.array_equal(strad, old.straddle[sl]) and np.array_equal(surf, old_surf[sl]))
-        if not changed:
-            return old, window, False
-        new_imp, new_unk, new_strad = old.impassable.copy(), old.unknown.copy(), old.straddle.copy()
-        new_surf = old_surf.copy()
-        new_imp[sl], new_unk[sl], new_strad[sl], new_surf[sl] = imp, unk, strad, surf
-        return self.terrain(old.frame, new_imp, new_unk, new_strad, new_surf), window, True
 
     def terrain(self, frame: GridFrame, imp: np.ndarray, unk: np.ndarray, strad: np.ndarray,
                 surface: np.ndarray | None = None) -> TerrainClasses:
@@ -156,30 +138,50 @@ class TerrainClassifier:
         Returns:
             impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
         """
-        ix0, iy0, ix1, iy1 = box
-        margin = self.margin_m
-        # Fine crop covering the coarse box plus the reach of the rules.
-        wx0, wy0, wx1, wy1 = frame.box_rect_xy(box)
-        crop = hm.frame.box_overlapping(wx0 - margin, wy0 - margin, wx1 + margin, wy1 + margin)
+        crop = self.fine_crop(hm, frame, box)
         fx0, fy0, fx1, fy1 = crop
-        fine = hm.frame.window(crop)
         heights = hm.heights_m[fy0:fy1, fx0:fx1]
         state = hm.state[fy0:fy1, fx0:fx1]
-        f = fine.cell_size_m
+        f = hm.frame.cell_size_m
         blocked, straddle, wide_gap = self.fine_rules(heights, state, f)
+        factor = self.surface_factor(heights, state, f)
+        return self.coarsen(hm.frame.window(crop), state == UNKNOWN, blocked, straddle, wide_gap, factor, frame,
+                            box)
+
+    def fine_crop(self, hm: HeightMap, frame: GridFrame, box: CellBox) -> CellBox:
+        """The fine cell box ``(fx0, fy0, fx1, fy1)`` of ``hm`` covering the coarse box ``box`` of ``frame``
+        plus the reach of the rules (:attr:`margin_m`), clipped to the map."""
+        margin = self.margin_m
+        wx0, wy0, wx1, wy1 = frame.box_rect_xy(box)
+        return hm.frame.box_overlapping(wx0 - margin, wy0 - margin, wx1 + margin, wy1 + margin)
+
+    def coarsen(self, fine: GridFrame, unknown_fine: np.ndarray, blocked: np.ndarray, straddle: np.ndarray,
+                wide_gap: np.ndarray, factor: np.ndarray, frame: GridFrame,
+                box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The coarse classes of the box ``box`` of ``frame`` from the fine rules over the fine crop ``fine``.
+
+        Args:
+            fine: the fine crop's frame (it covers the box plus the reach of the rules).
+            unknown_fine, blocked, straddle, wide_gap: (fy, fx) bool fine flags over ``fine``.
+            factor: (fy, fx) float64 surface cost factor over ``fine``.
+
+        Returns:
+            impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
+        """
+        ix0, iy0, ix1, iy1 = box
+        f = fine.cell_size_m
         cx0, cy0 = fine.origin_xy
         xs, ys = frame.cell_center_xy(np.arange(ix0, ix1), np.arange(iy0, iy1))
         impassable = clearance_blocked(blocked, cx0, cy0, f, xs, ys, float(self.clearance_m))
         coarse = frame.window(box)
         args = (cx0, cy0, f, coarse.origin_xy[0], coarse.origin_xy[1], coarse.cell_size_m, coarse.ny, coarse.nx)
-        frac, strad = coarsen_flags(state == UNKNOWN, straddle, *args)
+        frac, strad = coarsen_flags(unknown_fine, straddle, *args)
         if wide_gap.any():
             gap_frac, _ = coarsen_flags(wide_gap, straddle, *args)
             impassable |= gap_frac > 0.5
         unknown = (frac > 0.5) & ~impassable
         strad = strad & ~impassable
-        surface = self._coarse_surface(self.surface_factor(heights, state, f), cx0, cy0, f, xs, ys,
-                                       coarse.cell_size_m)
+        surface = self._coarse_surface(factor, cx0, cy0, f, xs, ys, coarse.cell_size_m)
         return impassable, unknown, strad, surface
 
     def surface_factor(self, heights: np.ndarray, state: np.ndarray, f: float) -> np.ndarray:
@@ -196,8 +198,8 @@ class TerrainClassifier:
             return out
         gy, gx = np.gradient(h, f)
         slope = np.arctan(np.hypot(gx, gy))
-        mean = ndimage.uniform_filter(h, size=5, mode="nearest")
-        var = np.maximum(ndimage.uniform_filter(h * h, size=5, mode="nearest") - mean * mean, 0.0)
+        mean = box_mean5(h)
+        var = np.maximum(box_mean5(h * h) - mean * mean, 0.0)
         factor = 1.0 + cfg.slope_cost_per_rad * slope + cfg.roughness_cost_per_m * np.sqrt(var)
         out[even] = factor[even]
         return out
@@ -205,14 +207,25 @@ class TerrainClassifier:
     @staticmethod
     def _coarse_surface(factor: np.ndarray, x0: float, y0: float, f: float, xs: np.ndarray, ys: np.ndarray,
                         cell_m: float) -> np.ndarray:
-        """Mean of the fine factors around each coarse cell centre (a box of the coarse cell's size)."""
+        """Mean of the fine factors around each coarse cell centre (a box of the coarse cell's size, edge cells
+        repeated past the crop), summed in a fixed order: it does not depend on where the crop starts."""
         if np.all(factor == 1.0):
             return np.ones((len(ys), len(xs)), np.float64)
         size = max(1, int(round(cell_m / f)))
-        mean = ndimage.uniform_filter(factor, size=size, mode="nearest")
-        fx = np.clip(np.floor((xs - x0) / f).astype(np.int64), 0, factor.shape[1] - 1)
-        fy = np.clip(np.floor((ys - y0) / f).astype(np.int64), 0, factor.shape[0] - 1)
-        return np.asarray(mean[np.ix_(fy, fx)], np.float64)
+        offsets = np.arange(size) - size // 2
+        fy_n, fx_n = factor.shape
+        fx = np.clip(np.floor((xs - x0) / f).astype(np.int64), 0, fx_n - 1)
+        fy = np.clip(np.floor((ys - y0) / f).astype(np.int64), 0, fy_n - 1)
+        rows = np.clip(fy[:, None] + offsets, 0, fy_n - 1)
+        cols = np.clip(fx[:, None] + offsets, 0, fx_n - 1)
+        down = factor[rows[:, 0]]
+        for k in range(1, size):
+            down = down + factor[rows[:, k]]
+        down = down / size
+        across = down[:, cols[:, 0]]
+        for k in range(1, size):
+            across = across + down[:, cols[:, k]]
+        return np.asarray(across / size, np.float64)
 
     def fine_rules(self, heights: np.ndarray, state: np.ndarray,
                    f: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -244,6 +257,23 @@ class TerrainClassifier:
             wide_gap = wide_region(gap, self.straddle_width_m / f)
             straddle |= gap & ~wide_gap
         return blocked, straddle, wide_gap
+
+
+def box_mean5(a: np.ndarray) -> np.ndarray:
+    """Mean over the 5 x 5 cells around each cell (edge cells repeated past the border), summed in a fixed
+    order per cell, so that a cell's value does not depend on where the array starts (a running sum's does).
+
+    Args:
+        a: (fy, fx) float64.
+
+    Returns:
+        (fy, fx) float64.
+    """
+    fy, fx = a.shape
+    p = np.pad(a, 2, mode="edge")
+    rows = (p[0:fy] + p[1:fy + 1] + p[2:fy + 2] + p[3:fy + 3] + p[4:fy + 4]) / 5.0
+    return np.asarray((rows[:, 0:fx] + rows[:, 1:fx + 1] + rows[:, 2:fx + 2] + rows[:, 3:fx + 3]
+                       + rows[:, 4:fx + 4]) / 5.0, np.float64)
 
 
 def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:

@@ -13,12 +13,12 @@ impassable (a goal next to a wall still gets a field).
 Reuse rule:
     * Same heightmap object, same version, same region and the same goal cell: the cached
       :class:`CostToGo` is returned as it is.
-    * Same heightmap object one version on (a single ``fuse``) with ``changed_box`` set: the coarse terrain
-      classes are recomputed only in a window, the changed cells grown by the reach of the rules
-      (``floor_window_m + straddle_width_m + clearance radius + 2 cells``), from a fine crop grown by the
-      same margin again. If no coarse class changed, the cost grid of a cached goal is reused (re-labelled
-      with the new version); otherwise the Dijkstra is re-run over the whole region (it is the cheap part).
-    * Anything else (another map object, several versions on, another region or geometry): full recompute.
+    * Otherwise the region's terrain classes are coarsened from the map-wide fine layer
+      (:class:`bipedsim.planning.costtogo.fine_layer.FineTerrainLayer`, one per map object and frame), which
+      derives only the tiles it lacks and those within the reach of the cells changed since it last looked;
+      the classes equal ``TerrainClassifier.classify`` of the region. Over the same region, if no coarse class
+      changed, the cost grid of a cached goal is reused (re-labelled with the new version); otherwise the
+      Dijkstra is re-run over the whole region (it is the cheap part).
 """
 
 from __future__ import annotations
@@ -29,10 +29,13 @@ import weakref
 from collections import OrderedDict
 from dataclasses import dataclass
 
+import numpy as np
+
 from bipedsim.grid import GridFrame
 from bipedsim.planning.costtogo.classes import CellBox, TerrainClasses, TerrainClassifier
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.costtogo.costtogo import CostToGo
+from bipedsim.planning.costtogo.fine_layer import FineTerrainLayer
 from bipedsim.planning.costtogo.interface import Box, CostToGoRegionError
 from bipedsim.planning.kernels.grid_search import dijkstra_grid
 from bipedsim.robot.spec import RobotSpec
@@ -78,8 +81,9 @@ class CostToGoPlanner:
 
     Attributes:
         classifier: the terrain classifier (body radius, straddle width and clearance it derived).
-        last_window: the coarse cell box ``(ix0, iy0, ix1, iy1)`` the last call recomputed by the window
-            rule, or None when the last call did not use it.
+        last_window: the coarse cell box ``(ix0, iy0, ix1, iy1)`` of the region within the reach of the rules
+            of the fine cells changed since the previous call over the same region (``(0, 0, 0, 0)``: none
+            changed), or None when the last call was over another region or map, or a pure cache hit.
     """
 
     def __init__(self, robot: RobotSpec, config: CostToGoConfig | None = None) -> None:
@@ -87,6 +91,7 @@ class CostToGoPlanner:
         self.config = config or CostToGoConfig()
         self.classifier = TerrainClassifier(robot, self.config)
         self._cache: _TerrainCache | None = None
+        self._layer: FineTerrainLayer | None = None
         self.last_window: CellBox | None = None
 
     def compute(self, heightmap: HeightMap, goal_xy: tuple[float, float],
@@ -119,27 +124,33 @@ class CostToGoPlanner:
                 cache.goals.move_to_end((gy, gx))
                 return hit
             terrain = cache.terrain
-        elif (cache is not None and same_map and heightmap.version == cache.version + 1
-              and heightmap.changed_box is not None):
-            terrain, self.last_window, changed = self.classifier.update(heightmap, cache.terrain,
-                                                                        heightmap.changed_box)
-            if not changed:
-                relabelled: OrderedDict[tuple[int, int], CostToGo] = OrderedDict(
-                    (k, v.with_version(heightmap.version, 0.0)) for k, v in cache.goals.items())
-                cache.goals = relabelled
-            else:
-                cache.goals = OrderedDict()
-            cache.version = heightmap.version
-            cache.terrain = terrain
-            hit = cache.goals.get((gy, gx))
-            if hit is not None:
-                out = hit.with_version(heightmap.version, time.perf_counter() - t0)
-                cache.goals[(gy, gx)] = out
-                return out
         else:
-            terrain = self.classifier.classify(heightmap, frame)
-            cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
-            self._cache = cache
+            layer = self._layer
+            if layer is None or not layer.serves(heightmap):
+                layer = FineTerrainLayer(self.classifier, heightmap)
+                self._layer = layer
+            changed_box = layer.refresh(heightmap)
+            if cache is not None and same_map:
+                self.last_window = self._window(heightmap, frame, changed_box)
+                # no cell changed: the same classes
+                terrain = cache.terrain if changed_box is None else layer.classes(heightmap, frame)
+                if same_classes(terrain, cache.terrain):
+                    cache.goals = OrderedDict(
+                        (k, v.with_version(heightmap.version, 0.0)) for k, v in cache.goals.items())
+                    terrain = cache.terrain
+                else:
+                    cache.goals = OrderedDict()
+                    cache.terrain = terrain
+                cache.version = heightmap.version
+                hit = cache.goals.get((gy, gx))
+                if hit is not None:
+                    out = hit.with_version(heightmap.version, time.perf_counter() - t0)
+                    cache.goals[(gy, gx)] = out
+                    return out
+            else:
+                terrain = layer.classes(heightmap, frame)
+                cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
+                self._cache = cache
         values = dijkstra_grid(~terrain.impassable, terrain.weight, terrain.straddle,
                                float(self.config.step_over_penalty_m), float(frame.cell_size_m), gy, gx)
         if terrain.impassable[gy, gx]:
@@ -151,3 +162,24 @@ class CostToGoPlanner:
             cache.goals.popitem(last=False)
         log.debug("cost-to-go %dx%d for goal %s in %.1f ms", frame.nx, frame.ny, goal_xy, out.compute_s * 1e3)
         return out
+
+    def _window(self, heightmap: HeightMap, frame: GridFrame, changed_box: CellBox | None) -> CellBox:
+        """The coarse cells of ``frame`` within the reach of the rules of the changed fine cells."""
+        if changed_box is None:
+            return (0, 0, 0, 0)
+        margin = self.classifier.margin_m
+        bx0, by0, bx1, by1 = heightmap.frame.box_rect_xy(changed_box)
+        return frame.box_overlapping(bx0 - margin, by0 - margin, bx1 + margin, by1 + margin)
+
+
+def same_classes(a: TerrainClasses, b: TerrainClasses) -> bool:
+    """The two grids hold the same classes and weights, cell for cell."""
+    return (a.frame == b.frame and np.array_equal(a.impassable, b.impassable)
+            and np.array_equal(a.unknown, b.unknown) and np.array_equal(a.straddle, b.straddle)
+            and np.array_equal(a.weight, b.weight) and _same_surface(a, b))
+
+
+def _same_surface(a: TerrainClasses, b: TerrainClasses) -> bool:
+    if a.surface is None or b.surface is None:
+        return a.surface is None and b.surface is None
+    return np.array_equal(a.surface, b.surface)
