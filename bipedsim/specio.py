@@ -92,8 +92,9 @@ def _load_through_nodes(text: str, path: str | Path, error: type[SpecError]) -> 
             if node is None:
                 return None, None
             if "&" in text:
-                _check_aliases(node, path, error)
-            _check_depth(node)
+                _check_aliases(node, path, error)  # checks the depth too
+            else:
+                _check_depth(node)
             return node, loader.construct_document(node)
     finally:
         loader.dispose()

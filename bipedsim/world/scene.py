@@ -1,4 +1,4 @@
-"""The building loaded into PyBullet: static concave collision meshes plus OBJ visual meshes.
+"""The building loaded into PyBullet: static concave collision meshes plus, where something renders, OBJ visual meshes.
 
 Every PyBullet call names its client, so several scenes can live in one process. Visual meshes are written
 as OBJ files named by their content hash (PyBullet caches meshes by file name for the whole process, and the

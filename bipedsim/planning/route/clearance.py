@@ -104,6 +104,17 @@ class FloorClearance:
             sub[near & free[y0:y1, x0:x1]] = np.inf
         return field
 
+    def _cells_and_box(self, a_xy: Sequence[float], b_xy: Sequence[float], margin_m: float
+                       ) -> tuple[tuple[int, int], tuple[int, int], tuple[int, int, int, int]]:
+        """The cells of ``a_xy`` and ``b_xy`` and the cell box ``(iy0, ix0, iy1, ix1)`` around both, grown by
+        ``margin_m`` and clipped to the raster."""
+        (ay, ax), (by, bx) = self.cell(a_xy), self.cell(b_xy)
+        m = int(math.ceil(margin_m / self.cell_size_m))
+        ny, nx = self.free.shape
+        box = (max(0, min(ay, by) - m), max(0, min(ax, bx) - m), min(ny, max(ay, by) + m + 1),
+               min(nx, max(ax, bx) + m + 1))
+        return (ay, ax), (by, bx), box
+
     def passes(self, a_xy: Sequence[float], b_xy: Sequence[float], radius_m: float, margin_m: float = 1.0) -> bool:
         """Whether a body of ``radius_m`` joins ``a_xy`` and ``b_xy`` within their box grown by ``margin_m``.
 
@@ -112,11 +123,7 @@ class FloorClearance:
         """
         if radius_m <= 0:
             return True
-        (ay, ax), (by, bx) = self.cell(a_xy), self.cell(b_xy)
-        m = int(math.ceil(margin_m / self.cell_size_m))
-        ny, nx = self.free.shape
-        box = (max(0, min(ay, by) - m), max(0, min(ax, bx) - m), min(ny, max(ay, by) + m + 1),
-               min(nx, max(ax, bx) + m + 1))
+        (ay, ax), (by, bx), box = self._cells_and_box(a_xy, b_xy, margin_m)
         field = self._relaxed((a_xy, b_xy), 0.0, box)
         labels, _ = ndimage.label(field >= radius_m - self.cell_size_m, structure=_EIGHT)
         la, lb = labels[ay - box[0], ax - box[1]], labels[by - box[0], bx - box[1]]
@@ -125,11 +132,7 @@ class FloorClearance:
     def passage_width_m(self, a_xy: Sequence[float], b_xy: Sequence[float], margin_m: float = 1.0) -> float:
         """The narrowest width on the widest path from ``a_xy`` to ``b_xy`` within their box grown by
         ``margin_m`` (the ends' surroundings left out, as in :meth:`passes`); 0 when none joins them [m]."""
-        (ay, ax), (by, bx) = self.cell(a_xy), self.cell(b_xy)
-        m = int(math.ceil(margin_m / self.cell_size_m))
-        ny, nx = self.free.shape
-        box = (max(0, min(ay, by) - m), max(0, min(ax, bx) - m), min(ny, max(ay, by) + m + 1),
-               min(nx, max(ax, bx) + m + 1))
+        (ay, ax), (by, bx), box = self._cells_and_box(a_xy, b_xy, margin_m)
         field = self._relaxed((a_xy, b_xy), 0.0, box)
         level = _widest_level(field, (ay - box[0], ax - box[1]), (by - box[0], bx - box[1]))
         return 0.0 if level is None else 2.0 * max(0.0, min(level, float(np.max(field[np.isfinite(field)],
