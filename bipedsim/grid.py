@@ -9,7 +9,7 @@ planner's terrain window) is an array indexed ``[iy, ix]`` plus one of these fra
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -44,13 +44,19 @@ class GridFrame:
         origin_xy: (2,) world position of the outer corner of cell (0, 0) [m].
         cell_size_m: edge length of a cell [m].
         shape: (ny, nx) cells.
+        sparse: the frame of a raster that allocates memory only where it is written (a tiled map, see
+            :mod:`bipedsim.tiles`): its cell count is not held to :data:`bipedsim.limits.MAP_CELLS` (its
+            windows and allocated cells are). Not part of the frame's identity.
     """
 
     origin_xy: tuple[float, float]
     cell_size_m: float
     shape: tuple[int, int]
+    sparse: bool = field(default=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
+        if self.sparse:
+            return
         too_many = limits.MAP_CELLS.exceeded(float(self.shape[0]) * float(self.shape[1]))
         if too_many is not None:
             raise OptionsError(f"a raster of {self.shape[1]} x {self.shape[0]} cells of {self.cell_size_m:g} m: "
@@ -58,17 +64,21 @@ class GridFrame:
 
     @classmethod
     def covering(cls, size_xy: tuple[float, float], cell_size_m: float,
-                 origin_xy: tuple[float, float] = (0.0, 0.0)) -> GridFrame:
+                 origin_xy: tuple[float, float] = (0.0, 0.0), sparse: bool = False) -> GridFrame:
         """The frame of cells ``cell_size_m`` wide covering ``origin .. origin + size_xy``.
 
         Raises:
             OptionsError: the raster would hold more than :data:`bipedsim.limits.MAP_CELLS` cells (checked
-                before anything is allocated), or the cell size is not a positive number.
+                before anything is allocated; not for a ``sparse`` frame), or the cell size is not a positive
+                number.
         """
-        check_cells(size_xy, cell_size_m)
+        if sparse:
+            check_cells((0.0, 0.0), cell_size_m)
+        else:
+            check_cells(size_xy, cell_size_m)
         nx = int(math.ceil(size_xy[0] / cell_size_m - _CEIL_SLACK))
         ny = int(math.ceil(size_xy[1] / cell_size_m - _CEIL_SLACK))
-        return cls((float(origin_xy[0]), float(origin_xy[1])), float(cell_size_m), (ny, nx))
+        return cls((float(origin_xy[0]), float(origin_xy[1])), float(cell_size_m), (ny, nx), sparse)
 
     @property
     def nx(self) -> int:

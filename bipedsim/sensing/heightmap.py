@@ -24,14 +24,21 @@ With an exact sensor every variance is zero and this is "highest hit, latest sca
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
+
+if TYPE_CHECKING:
+    from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -106,6 +113,42 @@ class HeightMap(FramedRaster):
         cut = (slice(iy0, iy1), slice(ix0, ix1))
         return HeightMap(self.frame.window((ix0, iy0, ix1, iy1)), self.heights_m[cut].copy(), self.state[cut].copy(),
                          self.version, None, self.variance_m2[cut].copy())
+
+    @contextmanager
+    def edit(self, box: tuple[int, int, int, int]) -> Iterator[HeightMap]:
+        """The cells of ``box`` (clipped) as a map on its own frame whose arrays are views of this map's.
+
+        Changes made through it are this map's; its version steps and changed box (window cells) are carried
+        over when the block ends. :class:`bipedsim.sensing.tiled_heightmap.TiledHeightMap` has the same method
+        (there the window is a copy, stored back into the tiles).
+        """
+        ix0, iy0 = max(0, box[0]), max(0, box[1])
+        ix1, iy1 = max(ix0, min(self.shape[1], box[2])), max(iy0, min(self.shape[0], box[3]))
+        cut = (slice(iy0, iy1), slice(ix0, ix1))
+        w = HeightMap(self.frame.window((ix0, iy0, ix1, iy1)), self.heights_m[cut], self.state[cut], self.version,
+                      None, self.variance_m2[cut])
+        yield w
+        self.version = w.version
+        if w.changed_box is not None:
+            bx0, by0, bx1, by1 = w.changed_box
+            self.changed_box = (bx0 + ix0, by0 + iy0, bx1 + ix0, by1 + iy0)
+
+    def cells_at(self, ix: np.ndarray, iy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Heights (n,) float32 [m] and states (n,) uint8 of the cells ``(ix, iy)`` (int arrays, on the map)."""
+        return self.heights_m[iy, ix], self.state[iy, ix]
+
+    def explored_box(self) -> tuple[int, int, int, int] | None:
+        """The cell box that holds every cell ever written: the whole map (a tiled map: its allocated tiles)."""
+        return (0, 0, self.shape[1], self.shape[0])
+
+    def explored(self) -> HeightMap | None:
+        """The map over :meth:`explored_box`: the map itself (a tiled map: a dense copy of its allocated box)."""
+        return self
+
+    def written_box(self, since_version: int) -> tuple[int, int, int, int] | None:
+        """A cell box holding every cell changed after ``since_version``: the whole map unless the version is
+        still that one (a tiled map answers per tile)."""
+        return None if since_version == self.version else (0, 0, self.shape[1], self.shape[0])
 
     def save_npz(self, path: str | Path) -> None:
         """Write the map as a compressed NumPy archive (``sensed.npz`` of a run), atomically.
@@ -195,15 +238,21 @@ class HeightMap(FramedRaster):
         Returns:
             number of cells the scan touched.
         """
-        pts = np.asarray(points_xyz, dtype=np.float64).reshape(-1, 3)
-        if len(pts) == 0:
-            return 0
-        ix, iy = self.frame.cell_index(pts[:, :2])
-        ok = self.frame.in_bounds(ix, iy)
-        var_all = np.broadcast_to(np.asarray(variance_m2, dtype=np.float64), (len(pts),))
-        ix, iy, z, up, var = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
+        ix, iy, z, up, var = scan_cells(self.frame, points_xyz, from_above, variance_m2)
         if len(ix) == 0:
             return 0
+        return self.fuse_cells(ix, iy, z, up, var)
+
+    def fuse_cells(self, ix: np.ndarray, iy: np.ndarray, z: np.ndarray, up: np.ndarray, var: np.ndarray) -> int:
+        """Fuse hits already binned into cells of this map (:func:`scan_cells`); the body of :meth:`fuse`.
+
+        Args:
+            ix, iy: (n,) int64 cells of the hits, on the map.
+            z: (n,) float64 hit heights [m]; up: (n,) bool upward-facing; var: (n,) float64 variances [m^2].
+
+        Returns:
+            number of cells the hits touched.
+        """
         ny, nx = self.shape
         flat = iy * nx + ix
         cells, inverse = np.unique(flat, return_inverse=True)
@@ -252,7 +301,25 @@ class HeightMap(FramedRaster):
         return int(len(cells))
 
 
-def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
+def scan_cells(frame: GridFrame, points_xyz: np.ndarray, from_above: np.ndarray,
+               variance_m2: np.ndarray | float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                            np.ndarray]:
+    """The hits of a scan that fall on ``frame``, binned into its cells (the first half of :meth:`HeightMap.fuse`).
+
+    Returns:
+        ix, iy: (m,) int64 cells; z: (m,) float64 heights [m]; up: (m,) bool; var: (m,) float64 [m^2].
+    """
+    pts = np.asarray(points_xyz, dtype=np.float64).reshape(-1, 3)
+    if len(pts) == 0:
+        e = np.zeros(0, np.int64)
+        return e, e, np.zeros(0), np.zeros(0, bool), np.zeros(0)
+    ix, iy = frame.cell_index(pts[:, :2])
+    ok = frame.in_bounds(ix, iy)
+    var_all = np.broadcast_to(np.asarray(variance_m2, dtype=np.float64), (len(pts),))
+    return ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
+
+
+def fill_small_holes(hm: HeightMap | TiledHeightMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
                      min_neighbours: int = 6, flat_tol_m: float = 0.01) -> int:
     """Fill sampling holes: UNKNOWN cells amid a flat patch of SURFACE cells become SURFACE.
 
@@ -263,23 +330,31 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
     edges stay UNKNOWN. Each pass fills holes one cell deep.
 
     Args:
-        hm: the map, updated in place.
-        box: (ix0, iy0, ix1, iy1) cells to work on; None = the whole map.
+        hm: the map (dense or tiled), updated in place.
+        box: (ix0, iy0, ix1, iy1) cells to work on; None = the whole map (a tiled map: its allocated tiles).
 
     Returns:
         number of cells filled.
     """
-    from scipy import ndimage
-
     ny, nx = hm.shape
-    ix0, iy0, ix1, iy1 = box if box is not None else (0, 0, nx, ny)
+    whole = box if box is not None else hm.explored_box()
+    if whole is None:
+        return 0
+    ix0, iy0, ix1, iy1 = whole
     ix0, iy0 = max(0, ix0 - passes), max(0, iy0 - passes)
     ix1, iy1 = min(nx, ix1 + passes), min(ny, iy1 + passes)
     if ix1 - ix0 < 3 or iy1 - iy0 < 3:
         return 0
-    h = hm.heights_m[iy0:iy1, ix0:ix1]
-    s = hm.state[iy0:iy1, ix0:ix1]
-    var = hm.variance_m2[iy0:iy1, ix0:ix1]
+    with hm.edit((ix0, iy0, ix1, iy1)) as window:
+        filled = _fill_small_holes(window, passes, min_neighbours, flat_tol_m)
+    return filled
+
+
+def _fill_small_holes(window: HeightMap, passes: int, min_neighbours: int, flat_tol_m: float) -> int:
+    """The passes of :func:`fill_small_holes` over every cell of ``window``, updated in place."""
+    from scipy import ndimage
+
+    h, s, var = window.heights_m, window.state, window.variance_m2
     noisy = bool(var.any())
     kernel = np.ones((3, 3), bool)
     kernel[1, 1] = False
@@ -306,5 +381,5 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
         s[hole] = SURFACE
         filled += int(hole.sum())
     if filled:
-        hm.version += 1
+        window.version += 1
     return filled

@@ -22,6 +22,7 @@ import numpy as np
 from scipy import ndimage
 
 from bipedsim.sensing.heightmap import CLUSTER_SIGMAS, SIDE, SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 
 
 def _box_sum(integral: np.ndarray, y0: np.ndarray, y1: np.ndarray, x0: np.ndarray, x1: np.ndarray) -> np.ndarray:
@@ -29,14 +30,14 @@ def _box_sum(integral: np.ndarray, y0: np.ndarray, y1: np.ndarray, x0: np.ndarra
     return integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]
 
 
-def fill_sparse_holes(hm: HeightMap, radius_m: float, box: tuple[int, int, int, int] | None = None,
+def fill_sparse_holes(hm: HeightMap | TiledHeightMap, radius_m: float, box: tuple[int, int, int, int] | None = None,
                       flat_tol_m: float = 0.01) -> int:
     """Fill gaps between sparse hits on flat floor (rule in the module docstring).
 
     Args:
-        hm: the map, updated in place.
+        hm: the map (dense or tiled), updated in place.
         radius_m: half-size of the square searched around each unknown cell [m]; about the ray spacing.
-        box: (ix0, iy0, ix1, iy1) cells to fill; None = the whole map.
+        box: (ix0, iy0, ix1, iy1) cells to fill; None = the whole map (a tiled map: its allocated tiles).
         flat_tol_m: largest height spread of the known cells around a filled cell (exact sensing) [m].
 
     Returns:
@@ -46,12 +47,24 @@ def fill_sparse_holes(hm: HeightMap, radius_m: float, box: tuple[int, int, int, 
     if r < 1:
         return 0
     ny, nx = hm.shape
-    bx0, by0, bx1, by1 = box if box is not None else (0, 0, nx, ny)
+    whole = box if box is not None else hm.explored_box()
+    if whole is None:
+        return 0
+    bx0, by0, bx1, by1 = whole
     # work on the box grown by r, so every square around a box cell is complete
     ix0, iy0, ix1, iy1 = max(0, bx0 - r), max(0, by0 - r), min(nx, bx1 + r), min(ny, by1 + r)
-    h = hm.heights_m[iy0:iy1, ix0:ix1]
-    s = hm.state[iy0:iy1, ix0:ix1]
-    var = hm.variance_m2[iy0:iy1, ix0:ix1]
+    if ix1 <= ix0 or iy1 <= iy0:
+        return 0
+    with hm.edit((ix0, iy0, ix1, iy1)) as window:
+        filled = _fill(window, r, (bx0 - ix0, by0 - iy0, bx1 - ix0, by1 - iy0), flat_tol_m)
+    return filled
+
+
+def _fill(window: HeightMap, r: int, box: tuple[int, int, int, int], flat_tol_m: float) -> int:
+    """:func:`fill_sparse_holes` over the window's cells ``box`` (window cells), updated in place."""
+    h, s, var = window.heights_m, window.state, window.variance_m2
+    bx0, by0, bx1, by1 = box
+    iy0, iy1, ix0, ix1 = 0, h.shape[0], 0, h.shape[1]
     hole = s == UNKNOWN
     hole[:max(0, by0 - iy0)] = False
     hole[min(iy1, by1) - iy0:] = False
@@ -96,5 +109,5 @@ def fill_sparse_holes(hm: HeightMap, radius_m: float, box: tuple[int, int, int, 
         var_sum = count(-r, r, -r, r, integral(np.where(known, var, 0.0)))
         var[yy, xx] = (var_sum / n).astype(np.float32)
     s[yy, xx] = SURFACE
-    hm.version += 1
+    window.version += 1
     return int(len(yy))

@@ -16,6 +16,7 @@ from bipedsim.planning.footsteps import Stance
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, Scan
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 
 #: Cells within this of a sole that are still unknown get the foot's height [m].
 SOLE_MARGIN_M = 0.06
@@ -64,7 +65,7 @@ class PerceptionStage:
         cfg = self.sensor.config
         self.look_around_pending = cfg.look_around_on_escalation and cfg.look_around_scans > 1
 
-    def __call__(self, heightmap: HeightMap, stance: Stance, rng: np.random.Generator) -> Perception:
+    def __call__(self, heightmap: HeightMap | TiledHeightMap, stance: Stance, rng: np.random.Generator) -> Perception:
         """Sense into ``heightmap`` from ``stance`` (noise from ``rng``), then stamp the soles."""
         ground_z = (stance.left.z_m + stance.right.z_m) / 2
         x, y = stance.midpoint_xy
@@ -82,7 +83,7 @@ class PerceptionStage:
         return Perception(ground_z, scans, intents)
 
 
-def stamp_soles(heightmap: HeightMap, stance: Stance, robot: RobotSpec, margin_m: float = SOLE_MARGIN_M) -> None:
+def stamp_soles(heightmap: HeightMap | TiledHeightMap, stance: Stance, robot: RobotSpec, margin_m: float = SOLE_MARGIN_M) -> None:
     """The robot feels the ground under its soles: those cells become known at the foot's height.
 
     Cells within ``margin_m`` around a sole that are still UNKNOWN get the foot's height too (at the start
@@ -90,6 +91,7 @@ def stamp_soles(heightmap: HeightMap, stance: Stance, robot: RobotSpec, margin_m
     """
     hm = heightmap
     c = hm.cell_size_m
+    passes = []  # (ix, iy, overwrite, z) per foot and margin, in the order they are stamped
     for f in (stance.left, stance.right):
         for margin, overwrite in ((margin_m, False), (0.0, True)):
             hl, hw = robot.foot_length_m / 2 + margin, robot.foot_width_m / 2 + margin
@@ -100,10 +102,17 @@ def stamp_soles(heightmap: HeightMap, stance: Stance, robot: RobotSpec, margin_m
             xy = np.stack([f.x_m + cy * uu.ravel() - sy * vv.ravel(), f.y_m + sy * uu.ravel() + cy * vv.ravel()], 1)
             ix, iy = hm.cell_index(xy)
             ok = hm.in_bounds(ix, iy)
-            ix, iy = ix[ok], iy[ok]
+            passes.append((ix[ok], iy[ok], overwrite, f.z_m))
+    all_ix = np.concatenate([p[0] for p in passes])
+    all_iy = np.concatenate([p[1] for p in passes])
+    x0, y0 = (int(all_ix.min()), int(all_iy.min())) if len(all_ix) else (0, 0)
+    x1, y1 = (int(all_ix.max()) + 1, int(all_iy.max()) + 1) if len(all_ix) else (0, 0)
+    with hm.edit((x0, y0, x1, y1)) as w:
+        for ix, iy, overwrite, z_m in passes:
+            lx, ly = ix - x0, iy - y0
             if not overwrite:
-                keep = hm.state[iy, ix] == UNKNOWN
-                ix, iy = ix[keep], iy[keep]
-            hm.heights_m[iy, ix] = np.float32(f.z_m)
-            hm.state[iy, ix] = SURFACE
-    hm.version += 1
+                keep = w.state[ly, lx] == UNKNOWN
+                lx, ly = lx[keep], ly[keep]
+            w.heights_m[ly, lx] = np.float32(z_m)
+            w.state[ly, lx] = SURFACE
+        w.version += 1

@@ -1,0 +1,113 @@
+"""The tiled height map holds exactly what the dense one does, and memory only where it was written."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bipedsim.errors import OptionsError
+from bipedsim.execution.stages.perception import stamp_soles
+from bipedsim.planning.footsteps import Foothold, Stance
+from bipedsim.robot.spec import load_robot
+from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap, fill_small_holes
+from bipedsim.sensing.raycast import Scan, fuse_scan
+from bipedsim.sensing.sparse_fill import fill_sparse_holes
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
+from bipedsim.tiles import TileStore
+
+SIZE_XY = (14.0, 5.0)  # the scans reach x < 9.5 m only
+CELL_M = 0.02
+
+
+def random_scan(rng: np.random.Generator, noise_std_m: float) -> Scan:
+    """Hits around a random sensor position: a floor, boxes on it (tops and faces), some hits off the map."""
+    origin = np.array([rng.uniform(0.5, 6.5), rng.uniform(0.5, 4.5), 1.2])
+    n = int(rng.integers(200, 3000))
+    ang = rng.uniform(-np.pi, np.pi, n)
+    dist = rng.uniform(0.1, 3.0, n)
+    xy = origin[:2] + np.stack([np.cos(ang), np.sin(ang)], 1) * dist[:, None]
+    z = np.where(rng.random(n) < 0.3, rng.choice([0.05, 0.2, 0.6], n), 0.0) + rng.normal(0, noise_std_m, n)
+    pts = np.concatenate([xy, z[:, None]], axis=1)
+    up = rng.random(n) < 0.85
+    return Scan(origin_xyz=origin, points_xyz=pts, from_above=up, rays_cast=n, range_std_m=noise_std_m)
+
+
+def assert_same(tiled: TiledHeightMap, dense: HeightMap) -> None:
+    w = tiled.window((0, 0, dense.shape[1], dense.shape[0]))
+    assert w.frame == dense.frame
+    np.testing.assert_array_equal(w.heights_m.view(np.uint32), dense.heights_m.view(np.uint32))
+    np.testing.assert_array_equal(w.state, dense.state)
+    np.testing.assert_array_equal(w.variance_m2.view(np.uint32), dense.variance_m2.view(np.uint32))
+    assert tiled.version == dense.version
+    assert tiled.changed_box == dense.changed_box
+
+
+@pytest.mark.parametrize("noise_std_m", [0.0, 0.01])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_tiled_fuse_carve_fill_equal_dense(seed: int, noise_std_m: float) -> None:
+    rng = np.random.default_rng(seed)
+    dense = HeightMap.empty(SIZE_XY, CELL_M)
+    tiled = TiledHeightMap.empty(SIZE_XY, CELL_M, tile_cells=32)
+    for _ in range(6):
+        scan = random_scan(rng, noise_std_m)
+        assert fuse_scan(tiled, scan, gap_fill_radius_m=0.1) == fuse_scan(dense, scan, gap_fill_radius_m=0.1)
+        assert_same(tiled, dense)
+    # the whole-map forms of the fillers (box None) as well
+    assert fill_small_holes(tiled) == fill_small_holes(dense)
+    assert fill_sparse_holes(tiled, 0.2) == fill_sparse_holes(dense, 0.2)
+    assert_same(tiled, dense)
+    assert (dense.state == SIDE).any() and (dense.state == SURFACE).any()
+    assert tiled.tiles.allocated_cells < dense.shape[0] * dense.shape[1]
+
+
+def test_tiled_sole_stamps_equal_dense() -> None:
+    robot = load_robot("biped")
+    dense = HeightMap.empty(SIZE_XY, CELL_M)
+    tiled = TiledHeightMap.empty(SIZE_XY, CELL_M, tile_cells=32)
+    stance = Stance(Foothold(1.0, 1.0, 0.05, 0.3, "left"), Foothold(1.1, 1.2, 0.05, 0.3, "right"))
+    for hm in (dense, tiled):
+        stamp_soles(hm, stance, robot)
+    assert_same(tiled, dense)
+    h, s = tiled.cells_at(*tiled.cell_index(np.array([[1.0, 1.0], [5.0, 4.0]])))
+    assert s.tolist() == [SURFACE, UNKNOWN] and h[0] == np.float32(0.05) and h[1] == 0.0
+    np.testing.assert_array_equal(tiled.height_at(np.array([[1.0, 1.0], [5.0, 4.0]])),
+                                  dense.height_at(np.array([[1.0, 1.0], [5.0, 4.0]])))
+
+
+def test_unwritten_map_reads_unknown_and_holds_nothing() -> None:
+    hm = TiledHeightMap.empty((300.0, 300.0), CELL_M)  # 225 M cells: far past the dense limit
+    assert hm.shape == (15000, 15000) and hm.tiles.allocated_cells == 0 and hm.explored() is None
+    w = hm.window((100, 200, 400, 300))
+    assert w.shape == (100, 300) and not w.state.any() and not w.heights_m.any() and not w.variance_m2.any()
+    assert w.origin_xy == pytest.approx((2.0, 4.0))
+    # writing only unknown cells allocates nothing
+    with hm.edit((0, 0, 500, 500)) as e:
+        e.version += 1
+    assert hm.tiles.allocated_cells == 0 and hm.version == 1
+    # a window is still held to the cell limit, with the message naming the limit
+    with pytest.raises(OptionsError, match="BIPEDSIM_MAX_MAP_CELLS"):
+        hm.window((0, 0, 15000, 15000))
+
+
+def test_explored_box_and_npz_round_trip(tmp_path) -> None:
+    hm = TiledHeightMap.empty((20.0, 20.0), CELL_M, tile_cells=64)
+    hm.fuse(np.array([[10.01, 10.01, 0.1], [12.01, 11.01, 0.2]]), np.array([True, False]))
+    assert hm.explored_box() == (448, 448, 640, 576)
+    hm.save_npz(tmp_path / "sensed.npz")
+    back = HeightMap.load_npz(tmp_path / "sensed.npz")
+    assert back.origin_xy == pytest.approx((448 * CELL_M, 448 * CELL_M)) and back.shape == (128, 192)
+    np.testing.assert_array_equal(back.height_at(np.array([[10.01, 10.01], [12.01, 11.01]])), [np.float32(0.1), np.nan])
+    with np.load(tmp_path / "sensed.npz") as z:
+        assert z["heights_m"].shape == (128, 192) and z["origin_xy"].tolist() == pytest.approx([8.96, 8.96])
+
+
+def test_tile_store_reads_writes_and_tracks_versions() -> None:
+    store = TileStore((10, 13), 4, {"a": np.float64, "b": bool})
+    assert store.read((2, 3, 9, 8))["a"].shape == (5, 7)
+    a = np.arange(35.0).reshape(5, 7)
+    store.write((2, 3, 9, 8), {"a": a, "b": a > 30}, version=5)
+    assert store.read((2, 3, 9, 8))["a"].tolist() == a.tolist()
+    assert store.allocated_box() == (0, 0, 12, 10) and store.written_box(5) is None
+    assert store.written_box(4) == (0, 0, 12, 10)
+    g = store.gather(np.array([2, 8, 12]), np.array([3, 7, 9]))
+    assert g["a"].tolist() == [0.0, 34.0, 0.0] and g["b"].tolist() == [False, True, False]
