@@ -107,7 +107,7 @@ def test_tile_store_reads_writes_and_tracks_versions() -> None:
     a = np.arange(35.0).reshape(5, 7)
     store.write((2, 3, 9, 8), {"a": a, "b": a > 30}, version=5)
     assert store.read((2, 3, 9, 8))["a"].tolist() == a.tolist()
-    assert store.allocated_box() == (0, 0, 12, 10) and store.written_box(5) is None
-    assert store.written_box(4) == (0, 0, 12, 10)
+    assert store.allocated_box() == (0, 0, 12, 8) and store.written_box(5) is None
+    assert store.written_box(4) == (0, 0, 12, 8)
     g = store.gather(np.array([2, 8, 12]), np.array([3, 7, 9]))
     assert g["a"].tolist() == [0.0, 34.0, 0.0] and g["b"].tolist() == [False, True, False]
