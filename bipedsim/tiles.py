@@ -111,8 +111,8 @@ class TileStore:
         """Store dense arrays over ``box`` (already inside the frame; every channel given, shaped as the box).
 
         Allocated tiles take the box's cells; an unallocated tile is allocated only where the box holds a
-        nonzero value of some channel inside it (``allocate_zeros``: always), so writing unknown cells costs
-        no memory.
+        value inside it that is not all-zero bits (``allocate_zeros``: always), so writing unknown cells
+        costs no memory.
 
         Raises:
             OptionsError: the allocated cells would exceed :data:`bipedsim.limits.MAP_CELLS`.
@@ -122,7 +122,7 @@ class TileStore:
             src, dst = self._overlap(key, box)
             tile = self.tiles.get(key)
             if tile is None:
-                if not allocate_zeros and not any(arrays[name][dst].any() for name in self.channels):
+                if not allocate_zeros and not any(_nonzero(arrays[name][dst]) for name in self.channels):
                     continue
                 tile = self._allocate(key)
             for name in self.channels:
@@ -165,3 +165,9 @@ class TileStore:
             for name in self.channels:
                 out[name][sel] = tile[name][ly, lx]
         return out
+
+
+def _nonzero(a: np.ndarray) -> bool:
+    """Whether any element differs from zero bit for bit (so -0.0 counts: a tile read back must be equal)."""
+    a = np.ascontiguousarray(a)
+    return bool(a.view(f"u{a.itemsize}").any()) if a.dtype.kind in "fc" else bool(a.any())

@@ -48,8 +48,8 @@ from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner
 from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
-from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 from bipedsim.world import World
 from bipedsim.world.scene import BuildingScene
 
@@ -117,7 +117,7 @@ class Executive:
         self.scene = BuildingScene.create(world, client, visuals=client is not None)
         self.client = self.scene.client
         self.rng = np.random.default_rng(o.seed)
-        self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
+        self.map = TiledHeightMap.empty(world.size_xy, o.map_cell_size_m)
         self.biped = KinematicBiped(self.client, self.robot)
         self.sensor = RaycastSensor(self.client, robot_sensor_config(o.sensor, self.robot, self.biped))
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)

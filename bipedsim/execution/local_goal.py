@@ -19,13 +19,14 @@ import math
 import numpy as np
 
 from bipedsim.planning.heuristic import HeuristicGrid
-from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 _NEIGHBOURS = [(dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy]
 
 
 def descend(grid: HeuristicGrid, start_xy: tuple[float, float], horizon_m: float,
-            known: HeightMap | None = None, *, snap_m: float = 0.0,
+            known: AnyHeightMap | None = None, *, snap_m: float = 0.0,
             clear_radius_m: float = 0.0) -> tuple[float, float] | None:
     """Follow the steepest descent of ``grid`` from ``start_xy`` for ``horizon_m`` metres of path.
 
@@ -66,7 +67,7 @@ def descend(grid: HeuristicGrid, start_xy: tuple[float, float], horizon_m: float
             px = grid.origin_xy[0] + (ix + step[0] + 0.5) * c
             py = grid.origin_xy[1] + (iy + step[1] + 0.5) * c
             kx, ky = known.cell_index(np.array([[px, py]]))
-            if not known.in_bounds(kx, ky)[0] or known.state[ky[0], kx[0]] != SURFACE:
+            if not known.in_bounds(kx, ky)[0] or known.cells_at(kx, ky)[1][0] != SURFACE:
                 break
             if disc is not None and _unknown_near(known, int(kx[0]), int(ky[0]), disc):
                 break
@@ -102,17 +103,17 @@ def _disc_offsets(radius_m: float, cell_m: float) -> np.ndarray:
     return np.stack([dx[keep], dy[keep]], axis=1)
 
 
-def _unknown_near(known: HeightMap, kx: int, ky: int, disc: np.ndarray) -> bool:
+def _unknown_near(known: AnyHeightMap, kx: int, ky: int, disc: np.ndarray) -> bool:
     """Whether a cell of ``known`` within the ``disc`` offsets of ``(kx, ky)`` is UNKNOWN (off the map counts)."""
-    ny, nx = known.state.shape
+    ny, nx = known.shape
     xs, ys = kx + disc[:, 0], ky + disc[:, 1]
     inside = (xs >= 0) & (xs < nx) & (ys >= 0) & (ys < ny)
     if not inside.all():
         return True
-    return bool((known.state[ys, xs] == UNKNOWN).any())
+    return bool((known.cells_at(xs, ys)[1] == UNKNOWN).any())
 
 
-def unknown_near(known: HeightMap, xy: tuple[float, float], radius_m: float) -> bool:
+def unknown_near(known: AnyHeightMap, xy: tuple[float, float], radius_m: float) -> bool:
     """Whether ``known`` has an UNKNOWN cell (or its edge) within ``radius_m`` of ``xy``: no foot fits there yet."""
     kx, ky = known.cell_index(np.array([[xy[0], xy[1]]]))
     if not known.in_bounds(kx, ky)[0]:

@@ -251,10 +251,12 @@ class RerunLog:
             self._goal = goal
 
     def _log_map(self, ex: Any, force: bool = False) -> None:
-        hm = ex.map
-        if hm is None or hm.version == self._map_version:
+        if ex.map is None or ex.map.version == self._map_version:
             return
         if not force and self.cycles_logged - self._map_cycle < self.map_every:
+            return
+        hm = ex.map.explored()  # a tiled map: a dense copy of its allocated tiles
+        if hm is None:
             return
         seen_rows, seen_cols = np.flatnonzero(hm.seen.any(axis=1)), np.flatnonzero(hm.seen.any(axis=0))
         if not seen_rows.size:

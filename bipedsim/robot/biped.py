@@ -38,7 +38,7 @@ from bipedsim.robot.swing import (
     standing_pelvis,
     swing_trajectory,
 )
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 log = logging.getLogger(__name__)
 
@@ -234,14 +234,14 @@ class KinematicBiped:
             side = "right" if lateral > 0 else "left"
         return side, stance
 
-    def swing_trajectory(self, swing_from: Any, swing_to: Any, heightmap: HeightMap | None,
+    def swing_trajectory(self, swing_from: Any, swing_to: Any, heightmap: AnyHeightMap | None,
                          phase: np.ndarray, lift_m: float | None = None) -> SwingTrajectory:
         """The swing foot's trajectory between two footholds (see :func:`bipedsim.robot.swing.swing_trajectory`)."""
         return swing_trajectory(as_foot_pose(swing_from), as_foot_pose(swing_to), heightmap,
                                 self.robot.step_over_height_m, self.robot.foot_length_m, self.robot.foot_width_m,
                                 phase, self.swing_config, lift_m)
 
-    def step_poses(self, stance_foot: Any, swing_from: Any, swing_to: Any, heightmap: HeightMap | None = None,
+    def step_poses(self, stance_foot: Any, swing_from: Any, swing_to: Any, heightmap: AnyHeightMap | None = None,
                    n_frames: int = 12, lift_m: float | None = None) -> list[BipedPose]:
         """Poses of one step: the swing foot travels from ``swing_from`` to ``swing_to`` over the terrain.
 

@@ -24,7 +24,8 @@ from bipedsim.angles import wrap_angle
 from bipedsim.robot.footpose import FootPose
 from bipedsim.robot.leg_ik import position_ankle_in_sole, position_hip_in_pelvis
 from bipedsim.robot.spec_types import LegGeometry
-from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import UNKNOWN
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 log = logging.getLogger(__name__)
 
@@ -151,7 +152,7 @@ def _inside(points_xy: np.ndarray, foot: FootPose, half_l: float, half_w: float)
     return (np.abs(u) <= half_l + tol) & (np.abs(v) <= half_w + tol)
 
 
-def swept_terrain_heights(heightmap: HeightMap | None, swing_from: FootPose, swing_to: FootPose,
+def swept_terrain_heights(heightmap: AnyHeightMap | None, swing_from: FootPose, swing_to: FootPose,
                           foot_length_m: float, foot_width_m: float, phase: np.ndarray,
                           cfg: SwingConfig) -> np.ndarray:
     """Highest terrain (n,) under the inflated swing footprint at each phase (n,), ``-inf`` where none.
@@ -176,8 +177,8 @@ def swept_terrain_heights(heightmap: HeightMap | None, swing_from: FootPose, swi
     ix, iy = heightmap.cell_index(pts.reshape(-1, 2))
     ok = heightmap.in_bounds(ix, iy)
     z_flat = np.full(len(ix), -np.inf)
-    seen = heightmap.state[iy[ok], ix[ok]] != UNKNOWN
-    z_flat[ok] = np.where(seen, heightmap.heights_m[iy[ok], ix[ok]].astype(np.float64), -np.inf)
+    heights, state = heightmap.cells_at(ix[ok], iy[ok])
+    z_flat[ok] = np.where(state != UNKNOWN, heights.astype(np.float64), -np.inf)
     first_half = (h <= 0.5)[:, None]
     skip = (first_half & _inside(pts, swing_from, half_l, half_w)) | (
         ~first_half & _inside(pts, swing_to, half_l, half_w))
@@ -185,7 +186,7 @@ def swept_terrain_heights(heightmap: HeightMap | None, swing_from: FootPose, swi
     return out
 
 
-def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: HeightMap | None,
+def swing_trajectory(swing_from: FootPose, swing_to: FootPose, heightmap: AnyHeightMap | None,
                      step_over_height_m: float, foot_length_m: float, foot_width_m: float,
                      phase: np.ndarray, cfg: SwingConfig = SwingConfig(),
                      lift_m: float | None = None) -> SwingTrajectory:

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from bipedsim.sensing.carve import carve_free_space
-from bipedsim.sensing.heightmap import HeightMap, fill_small_holes
+from bipedsim.sensing.heightmap import fill_small_holes
 from bipedsim.sensing.rays import cast_rays
 from bipedsim.sensing.sparse_fill import fill_sparse_holes
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 #: Hits whose surface normal has at least this z component count as seen from above.
 UP_NORMAL_Z = 0.7
@@ -191,14 +192,14 @@ class RaycastSensor:
         return Scan(origin_xyz=origin, points_xyz=pts, from_above=up, rays_cast=len(dirs),
                     range_std_m=c.noise_std_m)
 
-    def sense_into(self, heightmap: HeightMap, x_m: float, y_m: float, yaw_rad: float,
+    def sense_into(self, heightmap: AnyHeightMap, x_m: float, y_m: float, yaw_rad: float,
                    ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> Scan:
         """Scan and fuse the hits into ``heightmap``; side hits are pushed half a cell into the face."""
         scan = self.scan(x_m, y_m, yaw_rad, ground_z_m, rng)
         fuse_scan(heightmap, scan, gap_fill_radius_m=self.config.gap_fill_radius_for(heightmap.cell_size_m))
         return scan
 
-    def look_around_into(self, heightmap: HeightMap, x_m: float, y_m: float, yaw_rad: float,
+    def look_around_into(self, heightmap: AnyHeightMap, x_m: float, y_m: float, yaw_rad: float,
                          ground_z_m: float = 0.0, rng: np.random.Generator | None = None) -> list[Scan]:
         """Pan the head: one scan fused into ``heightmap`` per offset of :meth:`SensorConfig.look_around_offsets_rad`.
 
@@ -210,7 +211,7 @@ class RaycastSensor:
                 for offset in self.config.look_around_offsets_rad()]
 
 
-def fuse_scan(heightmap: HeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True,
+def fuse_scan(heightmap: AnyHeightMap, scan: Scan, carve: bool = True, fill_holes: bool = True,
               gap_fill_radius_m: float = 0.0) -> int:
     """Fuse ``scan`` into ``heightmap``.
 

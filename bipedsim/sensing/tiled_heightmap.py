@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from bipedsim.grid import FramedRaster, GridFrame
+from bipedsim.grid import GridFrame
 from bipedsim.sensing.heightmap import SURFACE, HeightMap, scan_cells
 from bipedsim.tiles import CellBox, TileStore
 
@@ -32,7 +32,7 @@ TILE_CELLS = 128
 _CHANNELS = {"heights_m": np.float32, "state": np.uint8, "variance_m2": np.float32}
 
 
-class TiledHeightMap(FramedRaster):
+class TiledHeightMap:
     """A height map over ``frame`` whose cells live in tiles allocated on first write (rules in the module doc).
 
     Args:
@@ -57,6 +57,26 @@ class TiledHeightMap(FramedRaster):
               tile_cells: int = TILE_CELLS) -> TiledHeightMap:
         """An all-unknown map covering ``origin..origin+size`` that holds no tile yet."""
         return cls(GridFrame.covering(size_xy, cell_size_m, origin_xy, sparse=True), tile_cells)
+
+    @property
+    def origin_xy(self) -> tuple[float, float]:
+        """(2,) world position of the outer corner of cell (0, 0) [m]."""
+        return self.frame.origin_xy
+
+    @property
+    def cell_size_m(self) -> float:
+        """Edge length of a cell [m]."""
+        return self.frame.cell_size_m
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(ny, nx) cells of the whole map."""
+        return self.frame.shape
+
+    @property
+    def size_xy(self) -> tuple[float, float]:
+        """(2,) extent of the map [m]."""
+        return self.frame.size_xy
 
     # -- reading ----------------------------------------------------------------------------------------
     def window(self, box: CellBox) -> HeightMap:
@@ -101,8 +121,14 @@ class TiledHeightMap(FramedRaster):
     def height_std_m(self, box: CellBox | None = None, quantile: float = 0.9) -> float:
         """A high quantile of the height standard deviation over the SURFACE cells of ``box`` (None: the
         allocated tiles; 0 if none) [m]; see :meth:`HeightMap.height_std_m`."""
-        box = box if box is not None else self.explored_box()
-        return 0.0 if box is None else self.window(box).height_std_m(None, quantile)
+        if box is not None:
+            return self.window(box).height_std_m(None, quantile)
+        # the whole map, tile by tile: the same SURFACE variances as a dense map's (their order does not matter)
+        parts = [t["variance_m2"][t["state"] == SURFACE] for t in self.tiles.tiles.values()]
+        var = np.concatenate(parts) if parts else np.zeros(0, np.float32)
+        if len(var) == 0 or not var.any():
+            return 0.0
+        return float(np.sqrt(np.quantile(var, quantile)))
 
     def cell_index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Cell indices ``(ix, iy)`` (int64 arrays) of world points ``xy`` (n, 2); see :meth:`GridFrame.cell_index`."""
@@ -162,3 +188,7 @@ class TiledHeightMap(FramedRaster):
         corner); an empty map writes a 0 x 0 map at the world's origin."""
         hm = self.explored() or self.window((0, 0, 0, 0))
         hm.save_npz(path)
+
+
+#: A sensed map of either kind: both read through ``window``/``cells_at`` and write through ``edit``.
+AnyHeightMap = HeightMap | TiledHeightMap

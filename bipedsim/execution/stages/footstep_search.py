@@ -25,7 +25,7 @@ from bipedsim.planning.footsteps import (
     Stance,
 )
 from bipedsim.planning.heuristic import Heuristic, HeuristicGrid
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,7 @@ class FootstepSearchStage:
         self.config = config
 
     def search_goal(self, midpoint_xy: tuple[float, float], subgoal_xy: tuple[float, float], subgoal_is_goal: bool,
-                    costtogo: HeuristicGrid | None, known: HeightMap) -> SearchGoal:
+                    costtogo: HeuristicGrid | None, known: AnyHeightMap) -> SearchGoal:
         """The goal of the search: the subgoal, or a local goal down ``costtogo`` when the subgoal is far.
 
         Args:
@@ -97,7 +97,7 @@ class FootstepSearchStage:
         """The configured budget times ``factor``."""
         return self.config.budget.scaled(factor)
 
-    def __call__(self, heightmap: HeightMap, stance: Stance, subgoal_xy: tuple[float, float], subgoal_is_goal: bool,
+    def __call__(self, heightmap: AnyHeightMap, stance: Stance, subgoal_xy: tuple[float, float], subgoal_is_goal: bool,
                  costtogo: HeuristicGrid | None, heuristic: Heuristic, budget_factor: float,
                  previous: FootstepPlan | None) -> SearchResult:
         """Search from ``stance`` on ``heightmap``, seeded with the unused rest of the ``previous`` plan."""

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from bipedsim.planning.costtogo import CostToGo, CostToGoPlanner
 from bipedsim.planning.heuristic import EuclideanHeuristic, Heuristic
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 #: The cost-to-go region reaches this far beyond the footstep window around the robot and the subgoal [m].
 REGION_MARGIN_M = 1.0
@@ -50,7 +50,7 @@ class HeuristicStage:
         (x, y), (gx, gy) = midpoint_xy, subgoal_xy
         return (max(0.0, min(x, gx) - m), max(0.0, min(y, gy) - m), min(sx, max(x, gx) + m), min(sy, max(y, gy) + m))
 
-    def __call__(self, heightmap: HeightMap, midpoint_xy: tuple[float, float],
+    def __call__(self, heightmap: AnyHeightMap, midpoint_xy: tuple[float, float],
                  subgoal_xy: tuple[float, float]) -> HeuristicResult:
         ctg = self.planner.compute(heightmap, subgoal_xy, self.region_xy(midpoint_xy, subgoal_xy))
         heuristic: Heuristic = ctg if self.kind == "costtogo" else EuclideanHeuristic(subgoal_xy)

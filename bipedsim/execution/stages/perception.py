@@ -14,9 +14,9 @@ from bipedsim.execution.intents import Escalate, Intent, RestartProgressWindow
 from bipedsim.execution.stance import stance_yaw_rad
 from bipedsim.planning.footsteps import Stance
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN
 from bipedsim.sensing.raycast import RaycastSensor, Scan
-from bipedsim.sensing.tiled_heightmap import TiledHeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 #: Cells within this of a sole that are still unknown get the foot's height [m].
 SOLE_MARGIN_M = 0.06
@@ -65,7 +65,7 @@ class PerceptionStage:
         cfg = self.sensor.config
         self.look_around_pending = cfg.look_around_on_escalation and cfg.look_around_scans > 1
 
-    def __call__(self, heightmap: HeightMap | TiledHeightMap, stance: Stance, rng: np.random.Generator) -> Perception:
+    def __call__(self, heightmap: AnyHeightMap, stance: Stance, rng: np.random.Generator) -> Perception:
         """Sense into ``heightmap`` from ``stance`` (noise from ``rng``), then stamp the soles."""
         ground_z = (stance.left.z_m + stance.right.z_m) / 2
         x, y = stance.midpoint_xy
@@ -83,7 +83,7 @@ class PerceptionStage:
         return Perception(ground_z, scans, intents)
 
 
-def stamp_soles(heightmap: HeightMap | TiledHeightMap, stance: Stance, robot: RobotSpec, margin_m: float = SOLE_MARGIN_M) -> None:
+def stamp_soles(heightmap: AnyHeightMap, stance: Stance, robot: RobotSpec, margin_m: float = SOLE_MARGIN_M) -> None:
     """The robot feels the ground under its soles: those cells become known at the foot's height.
 
     Cells within ``margin_m`` around a sole that are still UNKNOWN get the foot's height too (at the start

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from bipedsim.execution.intents import Escalate, Fail, Intent
 from bipedsim.planning.footsteps import Foothold, FootstepPlan, PlanStatus, Stance
 from bipedsim.robot.biped import BipedPose, KinematicBiped
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 log = logging.getLogger(__name__)
 
@@ -46,7 +46,7 @@ class StepStage:
         self.biped = biped
         self.frames_per_step = max(1, frames_per_step)
 
-    def __call__(self, plan: FootstepPlan, stance: Stance, heightmap: HeightMap, steps_taken: int) -> StepResult:
+    def __call__(self, plan: FootstepPlan, stance: Stance, heightmap: AnyHeightMap, steps_taken: int) -> StepResult:
         """Step from ``stance`` to the plan's first foothold over ``heightmap`` (``steps_taken`` so far)."""
         if plan.status == PlanStatus.START_INVALID and steps_taken == 0:
             return StepResult(stance, intents=(Fail("start_invalid"),))

@@ -52,7 +52,8 @@ from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SURFACE, UNKNOWN
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 CellBox = tuple[int, int, int, int]
 
@@ -116,7 +117,7 @@ class TerrainClassifier:
         straddle width of the obstacle and gap widths, the 5-cell surface windows), plus two coarse cells."""
         return self.config.floor_window_m + self.straddle_width_m + 2.0 * self.config.cell_size_m
 
-    def classify(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
+    def classify(self, heightmap: AnyHeightMap, frame: GridFrame) -> TerrainClasses:
         """Coarse terrain classes of every cell of the coarse grid ``frame``."""
         ny, nx = frame.shape
         imp, unk, strad, surf = self.classify_box(heightmap, frame, (0, 0, nx, ny))
@@ -131,7 +132,7 @@ class TerrainClassifier:
         weight[strad] = np.maximum(weight[strad], c.straddle_cost_factor)
         return TerrainClasses(frame, imp, unk, strad, weight, surface)
 
-    def classify_box(self, hm: HeightMap, frame: GridFrame,
+    def classify_box(self, hm: AnyHeightMap, frame: GridFrame,
                      box: CellBox) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Classes of the coarse cells ``[iy0:iy1, ix0:ix1]`` of ``frame`` (box = (ix0, iy0, ix1, iy1)).
 
@@ -139,16 +140,15 @@ class TerrainClassifier:
             impassable, unknown, straddle: (iy1-iy0, ix1-ix0) bool; surface: same shape, float64 factor.
         """
         crop = self.fine_crop(hm, frame, box)
-        fx0, fy0, fx1, fy1 = crop
-        heights = hm.heights_m[fy0:fy1, fx0:fx1]
-        state = hm.state[fy0:fy1, fx0:fx1]
+        fine = hm.window(crop)
+        heights, state = fine.heights_m, fine.state
         f = hm.frame.cell_size_m
         blocked, straddle, wide_gap = self.fine_rules(heights, state, f)
         factor = self.surface_factor(heights, state, f)
         return self.coarsen(hm.frame.window(crop), state == UNKNOWN, blocked, straddle, wide_gap, factor, frame,
                             box)
 
-    def fine_crop(self, hm: HeightMap, frame: GridFrame, box: CellBox) -> CellBox:
+    def fine_crop(self, hm: AnyHeightMap, frame: GridFrame, box: CellBox) -> CellBox:
         """The fine cell box ``(fx0, fy0, fx1, fy1)`` of ``hm`` covering the coarse box ``box`` of ``frame``
         plus the reach of the rules (:attr:`margin_m`), clipped to the map."""
         margin = self.margin_m

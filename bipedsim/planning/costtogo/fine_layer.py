@@ -11,8 +11,13 @@ Layout and upkeep:
       from a fine crop grown by the reach (clipped to the map), like a region's crop.
     * The layer keeps a copy of the map it was derived from, over the box the derived tiles read (their bounding
       box grown by the reach). When the map's version moves on, the heights and states there are compared with
-      the copy bit for bit (every way of changing a map is seen, whatever it reports in ``changed_box``); the
-      tiles within the reach of the changed cells are derived again on next need.
+      the copy bit for bit (every way of changing a map is seen, whatever it reports in ``changed_box``), over
+      the part of that box the map may have written since (:meth:`HeightMap.written_box`: all of it for a dense
+      map, the tiles written since for a tiled one); the tiles within the reach of the changed cells are
+      derived again on next need.
+    * Every per-cell array (the rules, the copy, the derived flags) is held in tiles of
+      :data:`STORE_TILE_CELLS` cells (:class:`bipedsim.tiles.TileStore`), allocated only where a value is not
+      zero, so the layer's memory grows with the known part of the map, not with the world.
 """
 
 from __future__ import annotations
@@ -24,10 +29,17 @@ import numpy as np
 
 from bipedsim.grid import GridFrame
 from bipedsim.planning.costtogo.classes import CellBox, TerrainClasses, TerrainClassifier
-from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import UNKNOWN
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
+from bipedsim.tiles import TileStore
 
-#: Edge of a tile of the layer [fine cells].
+#: Edge of a tile of the layer [fine cells]: the unit derived at once.
 TILE_CELLS = 16
+#: Edge of a storage tile of the layer's arrays [fine cells] (a multiple of :data:`TILE_CELLS`).
+STORE_TILE_CELLS = 8 * TILE_CELLS
+
+_RULES = {"blocked": np.bool_, "straddle": np.bool_, "wide_gap": np.bool_, "factor": np.float64}
+_COPY = {"heights_m": np.float32, "state": np.uint8}
 
 
 class FineTerrainLayer:
@@ -39,37 +51,38 @@ class FineTerrainLayer:
 
     Attributes:
         frame: the map's frame when the layer was made (a layer serves only that frame).
-        blocked, straddle, wide_gap: (ny, nx) bool fine flags, valid in derived tiles.
-        factor: (ny, nx) float64 surface cost factor, valid in derived tiles.
-        derived: (tiles_y, tiles_x) bool, the tile is up to date.
+        rules: tiled (ny, nx) channels ``blocked``, ``straddle``, ``wide_gap`` (bool fine flags) and ``factor``
+            (float64 surface cost factor), valid in derived tiles.
+        derived: tiled (tiles_y, tiles_x) channel ``derived``, bool: the tile is up to date.
         last_changed: fine cell box ``(ix0, iy0, ix1, iy1)`` of the cells changed since the previous refresh,
             or None when none changed.
     """
 
-    def __init__(self, classifier: TerrainClassifier, heightmap: HeightMap) -> None:
+    def __init__(self, classifier: TerrainClassifier, heightmap: AnyHeightMap) -> None:
         self.classifier = classifier
         self.map_ref = weakref.ref(heightmap)
         self.frame: GridFrame = heightmap.frame
         shape = heightmap.shape
-        self.blocked = np.zeros(shape, bool)
-        self.straddle = np.zeros(shape, bool)
-        self.wide_gap = np.zeros(shape, bool)
-        # zeros until derived: only the pages of the tiles derived are ever touched
-        self.factor = np.zeros(shape, np.float64)
+        self.rules = TileStore(shape, STORE_TILE_CELLS, _RULES)
         ny, nx = shape
-        self.derived = np.zeros((-(-ny // TILE_CELLS), -(-nx // TILE_CELLS)), bool)
-        self._heights = np.empty_like(heightmap.heights_m)
-        self._state = np.empty_like(heightmap.state)
+        self.derived = TileStore((-(-ny // TILE_CELLS), -(-nx // TILE_CELLS)), STORE_TILE_CELLS // TILE_CELLS,
+                                 {"derived": np.bool_})
+        self._copy = TileStore(shape, STORE_TILE_CELLS, _COPY)
         self.version = heightmap.version
         self.last_changed: CellBox | None = None
         self._watched: CellBox | None = None
         self.reach_cells = int(math.ceil(classifier.fine_reach_m / heightmap.cell_size_m - 1e-9))
 
-    def serves(self, heightmap: HeightMap) -> bool:
+    @property
+    def nbytes(self) -> int:
+        """Bytes held by the layer's tiles."""
+        return self.rules.nbytes + self.derived.nbytes + self._copy.nbytes
+
+    def serves(self, heightmap: AnyHeightMap) -> bool:
         """The layer belongs to this map object, in the same frame."""
         return self.map_ref() is heightmap and self.frame == heightmap.frame
 
-    def refresh(self, heightmap: HeightMap) -> CellBox | None:
+    def refresh(self, heightmap: AnyHeightMap) -> CellBox | None:
         """Compare the map with the copy the layer was derived from; forget tiles near the changed cells.
 
         Returns:
@@ -78,28 +91,35 @@ class FineTerrainLayer:
         """
         if heightmap.version == self.version:
             return None
+        written = heightmap.written_box(self.version)
         self.version = heightmap.version
         self.last_changed = None
-        if self._watched is None:
+        if self._watched is None or written is None:
             return None
-        wx0, wy0, wx1, wy1 = self._watched
-        sl = (slice(wy0, wy1), slice(wx0, wx1))
-        changed = _bits(heightmap.heights_m[sl]) != _bits(self._heights[sl])
-        changed |= heightmap.state[sl] != self._state[sl]
+        wx0, wy0, wx1, wy1 = _intersection(self._watched, written)
+        if wx1 <= wx0 or wy1 <= wy0:
+            return None
+        now = heightmap.window((wx0, wy0, wx1, wy1))
+        then = self._copy.read((wx0, wy0, wx1, wy1))
+        changed = _bits(now.heights_m) != _bits(then["heights_m"])
+        changed |= now.state != then["state"]
         rows = np.flatnonzero(changed.any(axis=1))
         if len(rows) == 0:
             return None
         cols = np.flatnonzero(changed[rows[0]:rows[-1] + 1].any(axis=0))
         box = (wx0 + int(cols[0]), wy0 + int(rows[0]), wx0 + int(cols[-1]) + 1, wy0 + int(rows[-1]) + 1)
         ix0, iy0, ix1, iy1 = box
-        self._heights[iy0:iy1, ix0:ix1] = heightmap.heights_m[iy0:iy1, ix0:ix1]
-        self._state[iy0:iy1, ix0:ix1] = heightmap.state[iy0:iy1, ix0:ix1]
+        sl = (slice(iy0 - wy0, iy1 - wy0), slice(ix0 - wx0, ix1 - wx0))
+        self._copy.write(box, {"heights_m": now.heights_m[sl], "state": now.state[sl]}, self.version)
         r, t = self.reach_cells, TILE_CELLS
-        self.derived[max(0, iy0 - r) // t:-(-(iy1 + r) // t), max(0, ix0 - r) // t:-(-(ix1 + r) // t)] = False
+        stale = (max(0, ix0 - r) // t, max(0, iy0 - r) // t, -(-(ix1 + r) // t), -(-(iy1 + r) // t))
+        stale = self.derived.clip(stale)
+        self.derived.write(stale, {"derived": np.zeros((stale[3] - stale[1], stale[2] - stale[0]), bool)},
+                           self.version)
         self.last_changed = box
         return box
 
-    def ensure(self, heightmap: HeightMap, box: CellBox) -> int:
+    def ensure(self, heightmap: AnyHeightMap, box: CellBox) -> int:
         """Derive the tiles overlapping the fine cell box ``box`` that are not up to date.
 
         Call :meth:`refresh` first, after the map's last change. Runs of missing tiles along a tile row are
@@ -112,7 +132,7 @@ class FineTerrainLayer:
         t = TILE_CELLS
         ix0, iy0, ix1, iy1 = box
         tx0, ty0, tx1, ty1 = ix0 // t, iy0 // t, -(-ix1 // t), -(-iy1 // t)
-        missing = ~self.derived[ty0:ty1, tx0:tx1]
+        missing = ~self.derived.read((tx0, ty0, tx1, ty1))["derived"]
         if not missing.any():
             return 0
         runs_per_row = [_runs(row) for row in missing]
@@ -126,20 +146,20 @@ class FineTerrainLayer:
                 open_runs.setdefault(run, ty)
         return done
 
-    def _watch(self, crop: CellBox, heightmap: HeightMap) -> None:
+    def _watch(self, crop: CellBox, heightmap: AnyHeightMap) -> None:
         """Grow the watched box over a crop just derived from, taking the map's cells into the copy.
 
         Inside the old watched box the copy already equals the map (refreshed since its last change); outside
-        it no derived tile read the map, so the copy may take the map's cells as they are now.
+        it no derived tile read the map, so the copy takes the map's cells as they are now (only there).
         """
         watched = _union(self._watched, crop)
         if watched != self._watched:
-            ix0, iy0, ix1, iy1 = watched
-            self._heights[iy0:iy1, ix0:ix1] = heightmap.heights_m[iy0:iy1, ix0:ix1]
-            self._state[iy0:iy1, ix0:ix1] = heightmap.state[iy0:iy1, ix0:ix1]
+            for part in _difference(watched, self._watched):
+                now = heightmap.window(part)
+                self._copy.write(part, {"heights_m": now.heights_m, "state": now.state}, self.version)
             self._watched = watched
 
-    def classes(self, heightmap: HeightMap, frame: GridFrame) -> TerrainClasses:
+    def classes(self, heightmap: AnyHeightMap, frame: GridFrame) -> TerrainClasses:
         """The coarse terrain classes of every cell of the coarse grid ``frame``, equal to
         ``classifier.classify(heightmap, frame)`` (the same fine crop, coarsened the same way)."""
         clf = self.classifier
@@ -147,33 +167,28 @@ class FineTerrainLayer:
         box = (0, 0, frame.nx, frame.ny)
         crop = clf.fine_crop(heightmap, frame, box)
         self.ensure(heightmap, crop)
-        fx0, fy0, fx1, fy1 = crop
-        sl = (slice(fy0, fy1), slice(fx0, fx1))
+        rules = self.rules.read(crop)
         imp, unk, strad, surf = clf.coarsen(
-            heightmap.frame.window(crop), heightmap.state[sl] == UNKNOWN, np.ascontiguousarray(self.blocked[sl]),
-            np.ascontiguousarray(self.straddle[sl]), np.ascontiguousarray(self.wide_gap[sl]),
-            np.ascontiguousarray(self.factor[sl]), frame, box)
+            heightmap.frame.window(crop), heightmap.window(crop).state == UNKNOWN, rules["blocked"],
+            rules["straddle"], rules["wide_gap"], rules["factor"], frame, box)
         return clf.terrain(frame, imp, unk, strad, surf)
 
-    def _derive(self, heightmap: HeightMap, tiles: CellBox) -> int:
+    def _derive(self, heightmap: AnyHeightMap, tiles: CellBox) -> int:
         """Derive the fine rules of the tile box ``tiles`` from a crop grown by the reach of the rules."""
         t, r = TILE_CELLS, self.reach_cells
         ny, nx = heightmap.shape
         tx0, ty0, tx1, ty1 = tiles
         ix0, iy0, ix1, iy1 = tx0 * t, ty0 * t, min(nx, tx1 * t), min(ny, ty1 * t)
         cx0, cy0, cx1, cy1 = max(0, ix0 - r), max(0, iy0 - r), min(nx, ix1 + r), min(ny, iy1 + r)
-        heights = heightmap.heights_m[cy0:cy1, cx0:cx1]
-        state = heightmap.state[cy0:cy1, cx0:cx1]
+        crop = heightmap.window((cx0, cy0, cx1, cy1))
+        heights, state = crop.heights_m, crop.state
         f = heightmap.cell_size_m
         blocked, straddle, wide_gap = self.classifier.fine_rules(heights, state, f)
         factor = self.classifier.surface_factor(heights, state, f)
         inner = (slice(iy0 - cy0, iy1 - cy0), slice(ix0 - cx0, ix1 - cx0))
-        out = (slice(iy0, iy1), slice(ix0, ix1))
-        self.blocked[out] = blocked[inner]
-        self.straddle[out] = straddle[inner]
-        self.wide_gap[out] = wide_gap[inner]
-        self.factor[out] = factor[inner]
-        self.derived[ty0:ty1, tx0:tx1] = True
+        self.rules.write((ix0, iy0, ix1, iy1), {"blocked": blocked[inner], "straddle": straddle[inner],
+                                                "wide_gap": wide_gap[inner], "factor": factor[inner]}, self.version)
+        self.derived.write((tx0, ty0, tx1, ty1), {"derived": np.ones((ty1 - ty0, tx1 - tx0), bool)}, self.version)
         self._watch((cx0, cy0, cx1, cy1), heightmap)
         return (iy1 - iy0) * (ix1 - ix0)
 
@@ -183,6 +198,21 @@ def _union(a: CellBox | None, b: CellBox) -> CellBox:
     if a is None:
         return b
     return (min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3]))
+
+
+def _intersection(a: CellBox, b: CellBox) -> CellBox:
+    """The overlap of two cell boxes (may be empty: ``x1 <= x0`` or ``y1 <= y0``)."""
+    return (max(a[0], b[0]), max(a[1], b[1]), min(a[2], b[2]), min(a[3], b[3]))
+
+
+def _difference(outer: CellBox, inner: CellBox | None) -> list[CellBox]:
+    """Up to four boxes covering ``outer`` minus ``inner`` (``inner`` lies inside ``outer``; None: empty)."""
+    if inner is None:
+        return [outer]
+    ox0, oy0, ox1, oy1 = outer
+    ix0, iy0, ix1, iy1 = inner
+    parts = [(ox0, oy0, ox1, iy0), (ox0, iy1, ox1, oy1), (ox0, iy0, ix0, iy1), (ix1, iy0, ox1, iy1)]
+    return [p for p in parts if p[2] > p[0] and p[3] > p[1]]
 
 
 def _runs(row: np.ndarray) -> list[tuple[int, int]]:

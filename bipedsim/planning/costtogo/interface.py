@@ -12,7 +12,7 @@ from typing import Protocol, runtime_checkable
 
 from bipedsim.errors import BipedsimError
 from bipedsim.planning.costtogo.costtogo import CostToGo
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 #: A world box ``(xmin, ymin, xmax, ymax)`` [m].
 Box = tuple[float, float, float, float]
@@ -38,7 +38,7 @@ class CostToGoRegionError(BipedsimError, ValueError):
 class HeuristicProvider(Protocol):
     """Computes the footstep search's heuristic towards a (sub)goal from a height map."""
 
-    def compute(self, heightmap: HeightMap, goal_xy: tuple[float, float],
+    def compute(self, heightmap: AnyHeightMap, goal_xy: tuple[float, float],
                 region_xy: Box | None = None) -> CostToGo:
         """Cost-to-go from every cell of the region to ``goal_xy``.
 

@@ -39,7 +39,7 @@ from bipedsim.planning.costtogo.fine_layer import FineTerrainLayer
 from bipedsim.planning.costtogo.interface import Box, CostToGoRegionError
 from bipedsim.planning.kernels.grid_search import dijkstra_grid
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 log = logging.getLogger(__name__)
 
@@ -63,7 +63,7 @@ def region_frame(map_frame: GridFrame, cell_size_m: float, region_xy: Box | None
 
 @dataclass
 class _TerrainCache:
-    map_ref: weakref.ReferenceType[HeightMap]
+    map_ref: weakref.ReferenceType[AnyHeightMap]
     geometry: tuple[GridFrame, GridFrame]
     version: int
     terrain: TerrainClasses
@@ -94,7 +94,7 @@ class CostToGoPlanner:
         self._layer: FineTerrainLayer | None = None
         self.last_window: CellBox | None = None
 
-    def compute(self, heightmap: HeightMap, goal_xy: tuple[float, float],
+    def compute(self, heightmap: AnyHeightMap, goal_xy: tuple[float, float],
                 region_xy: Box | None = None) -> CostToGo:
         """Cost-to-go from every coarse cell of the region to ``goal_xy``.
 
@@ -163,7 +163,7 @@ class CostToGoPlanner:
         log.debug("cost-to-go %dx%d for goal %s in %.1f ms", frame.nx, frame.ny, goal_xy, out.compute_s * 1e3)
         return out
 
-    def _window(self, heightmap: HeightMap, frame: GridFrame, changed_box: CellBox | None) -> CellBox:
+    def _window(self, heightmap: AnyHeightMap, frame: GridFrame, changed_box: CellBox | None) -> CellBox:
         """The coarse cells of ``frame`` within the reach of the rules of the changed fine cells."""
         if changed_box is None:
             return (0, 0, 0, 0)

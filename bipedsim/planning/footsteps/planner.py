@@ -69,7 +69,7 @@ from bipedsim.planning.footsteps.types import SIDES, Foothold, FootstepPlan, Pla
 from bipedsim.planning.heuristic import Heuristic
 from bipedsim.planning.kernels import footstep_astar as fs
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 log = logging.getLogger(__name__)
 
@@ -122,7 +122,7 @@ class FootstepPlanner:
         """The terrain model of the last search."""
         return self._model
 
-    def window_box(self, heightmap: HeightMap, start: Stance,
+    def window_box(self, heightmap: AnyHeightMap, start: Stance,
                    window_box_xy: tuple[float, float, float, float] | None = None) -> tuple[int, int, int, int]:
         """The map-cell box (ix0, iy0, ix1, iy1) of the planning window (see the window rule above)."""
         frame = map_frame(heightmap)
@@ -143,7 +143,7 @@ class FootstepPlanner:
         ix0, iy0 = max(0, ix0 - ix0 % k), max(0, iy0 - iy0 % k)
         return (ix0, iy0, min(frame.nx, ix1), min(frame.ny, iy1))
 
-    def prepare(self, heightmap: HeightMap, box: tuple[int, int, int, int]) -> TerrainModel:
+    def prepare(self, heightmap: AnyHeightMap, box: tuple[int, int, int, int]) -> TerrainModel:
         """The terrain model of ``box`` (reused when unchanged)."""
         model = build_terrain_model(heightmap, box, self.robot, self.terrain, self._model)
         if model is not self._model:
@@ -153,7 +153,7 @@ class FootstepPlanner:
                 self._index = np.full(shape, -1, np.int32)
         return model
 
-    def plan(self, heightmap: HeightMap, start: Stance, goal_xy: tuple[float, float], heuristic: Heuristic,
+    def plan(self, heightmap: AnyHeightMap, start: Stance, goal_xy: tuple[float, float], heuristic: Heuristic,
              *, budget: SearchBudget | None = None, goal_tolerance_m: float | None = None,
              heuristic_weight: float | None = None, seed: FootstepPlan | None = None,
              window_box_xy: tuple[float, float, float, float] | None = None,

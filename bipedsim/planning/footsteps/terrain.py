@@ -61,7 +61,8 @@ from bipedsim.planning.kernels.body import body_clear
 from bipedsim.planning.kernels.foothold import eval_foothold, foothold_terms, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
-from bipedsim.sensing.heightmap import SIDE, UNKNOWN, HeightMap
+from bipedsim.sensing.heightmap import SIDE, UNKNOWN
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap
 
 #: Height used for walls (SIDE cells) and, by default, unknown cells in the swing grid [m].
 WALL_HEIGHT_M = 1.0e6
@@ -69,12 +70,12 @@ WALL_HEIGHT_M = 1.0e6
 NOISE_SUPPORT_SIGMAS = 3.0
 
 
-def map_frame(hm: HeightMap) -> GridFrame:
+def map_frame(hm: AnyHeightMap) -> GridFrame:
     """The grid frame of a height map."""
-    return GridFrame(hm.origin_xy, hm.cell_size_m, hm.shape)
+    return hm.frame
 
 
-def noise_support_tol_m(hm: HeightMap, config: TerrainConfig, box: tuple[int, int, int, int] | None = None) -> float:
+def noise_support_tol_m(hm: AnyHeightMap, config: TerrainConfig, box: tuple[int, int, int, int] | None = None) -> float:
     """The support tolerance for the cells ``box`` of ``hm`` (see the module docstring) [m]."""
     return config.support_tol_m + NOISE_SUPPORT_SIGMAS * hm.height_std_m(box)
 
@@ -395,7 +396,7 @@ class TerrainModel(FramedRaster):
         return self.frame.cell_coords(x_m, y_m)
 
 
-def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: RobotSpec,
+def build_terrain_model(hm: AnyHeightMap, box: tuple[int, int, int, int], robot: RobotSpec,
                         config: TerrainConfig, previous: TerrainModel | None = None) -> TerrainModel:
     """The terrain model of map cells ``box`` (clipped to the map); ``previous`` is reused when still valid.
 
@@ -417,8 +418,9 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
     if previous is not None and previous.key == key:
         return previous
     c = hm.cell_size_m
-    heights = np.ascontiguousarray(hm.heights_m[iy0:iy1, ix0:ix1], dtype=np.float32)
-    state = np.ascontiguousarray(hm.state[iy0:iy1, ix0:ix1], dtype=np.uint8)
+    window = hm.window(clipped)
+    heights = np.ascontiguousarray(window.heights_m, dtype=np.float32)
+    state = np.ascontiguousarray(window.state, dtype=np.uint8)
     swing = swing_grid(heights, state, config.swing_radius_for(robot, c), c, config.unknown_swing_height_for(robot),
                        config.low_side_height_for(robot))
     fp_off, fp_n = footprint_offsets(robot, config, c)
@@ -434,7 +436,7 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
         body=body_grid(heights, state, robot, config, c))
 
 
-def evaluate_pose(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
+def evaluate_pose(hm: AnyHeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
                   config: TerrainConfig) -> tuple[bool, float, float]:
     """Evaluate a sole centred in the map cell holding ``(x_m, y_m)`` at the yaw bin nearest ``yaw_rad``.
 
@@ -499,16 +501,21 @@ def lattice_tilt_rad(model: TerrainModel, i: int, j: int, b: int, config: Terrai
     return plane_tilt_rad(gx, gy, config.bin_yaw_rad(b))
 
 
-def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
+def footing(hm: AnyHeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotSpec,
             config: TerrainConfig, support_tol_m: float | None = None) -> Footing | None:
     """The footing of a sole centred in the map cell holding ``(x_m, y_m)`` at the yaw bin nearest ``yaw_rad``
-    (None: infeasible), with the whole map as the window; ``support_tol_m``: the map's
-    :func:`noise_support_tol_m` when the caller has it (None: computed here, a pass over the whole map)."""
+    (None: infeasible), with the whole map as the window (read over the sole's cells only, which is the
+    same); ``support_tol_m``: the map's :func:`noise_support_tol_m` when the caller has it (None: computed
+    here, a pass over the whole map)."""
     cx, cy = map_frame(hm).cell_of(x_m, y_m)
     fp_off, fp_n = footprint_offsets(robot, config, hm.cell_size_m)
     b = config.yaw_bin(yaw_rad)
-    heights = np.ascontiguousarray(hm.heights_m, dtype=np.float32)
-    state = np.ascontiguousarray(hm.state, dtype=np.uint8)
+    reach = int(np.abs(fp_off).max()) + 1
+    ox, oy = max(0, cx - reach), max(0, cy - reach)
+    sole = hm.window((ox, oy, cx + reach + 1, cy + reach + 1))
+    heights = np.ascontiguousarray(sole.heights_m, dtype=np.float32)
+    state = np.ascontiguousarray(sole.state, dtype=np.uint8)
+    cx, cy = cx - ox, cy - oy
     tol = noise_support_tol_m(hm, config) if support_tol_m is None else support_tol_m
     ok, z, cost = eval_foothold(heights, state, cx, cy, b, fp_off, fp_n, tol, config.min_support_fraction,
                                 config.max_unknown_fraction, config.support_weight, config.roughness_weight,
@@ -522,14 +529,14 @@ def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotS
     return Footing(float(z), float(frac), float(slope), float(rough), float(bump), pitch, roll, float(cost))
 
 
-def foothold_is_feasible(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
+def foothold_is_feasible(heightmap: AnyHeightMap, foothold: Foothold, robot: RobotSpec,
                          terrain: TerrainConfig | None = None) -> bool:
     """Whether the sole at ``foothold`` is a feasible foothold on ``heightmap`` (the search's own test)."""
     return evaluate_pose(heightmap, foothold.x_m, foothold.y_m, foothold.yaw_rad, robot,
                          terrain or TerrainConfig())[0]
 
 
-def foothold_cost(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
+def foothold_cost(heightmap: AnyHeightMap, foothold: Foothold, robot: RobotSpec,
                   terrain: TerrainConfig | None = None) -> tuple[float, float] | None:
     """``(z_m, location cost)`` of a feasible foothold, None when infeasible."""
     ok, z, c = evaluate_pose(heightmap, foothold.x_m, foothold.y_m, foothold.yaw_rad, robot,
@@ -537,7 +544,7 @@ def foothold_cost(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
     return (z, c) if ok else None
 
 
-def swing_is_clear(heightmap: HeightMap, start: Foothold, end: Foothold, robot: RobotSpec,
+def swing_is_clear(heightmap: AnyHeightMap, start: Foothold, end: Foothold, robot: RobotSpec,
                    terrain: TerrainConfig | None = None) -> bool:
     """Whether the swing from ``start`` to ``end`` clears the terrain (the search's own test).
 
@@ -557,13 +564,14 @@ def swing_is_clear(heightmap: HeightMap, start: Foothold, end: Foothold, robot: 
     iy1 = min(frame.ny, int(math.floor(max(ay, by))) + margin + 1)
     if ix1 <= ix0 or iy1 <= iy0:
         return False
-    grid = swing_grid(heightmap.heights_m[iy0:iy1, ix0:ix1], heightmap.state[iy0:iy1, ix0:ix1], r, c,
+    near = heightmap.window((ix0, iy0, ix1, iy1))
+    grid = swing_grid(near.heights_m, near.state, r, c,
                       cfg.unknown_swing_height_for(robot), cfg.low_side_height_for(robot))
     limit = max(start.z_m, end.z_m) + robot.step_over_height_m
     return bool(swing_clear(grid, ax - ix0, ay - iy0, bx - ix0, by - iy0, limit))
 
 
-def body_is_clear(heightmap: HeightMap, a: Foothold, b: Foothold, robot: RobotSpec,
+def body_is_clear(heightmap: AnyHeightMap, a: Foothold, b: Foothold, robot: RobotSpec,
                   terrain: TerrainConfig | None = None) -> bool:
     """Whether the stance of feet ``a`` and ``b`` keeps its body clear of the terrain (the search's own test).
 
@@ -582,6 +590,7 @@ def body_is_clear(heightmap: HeightMap, a: Foothold, b: Foothold, robot: RobotSp
     ix1, iy1 = min(frame.nx, mx + margin + 1), min(frame.ny, my + margin + 1)
     if ix1 <= ix0 or iy1 <= iy0:
         return False
-    grid = body_grid(heightmap.heights_m[iy0:iy1, ix0:ix1], heightmap.state[iy0:iy1, ix0:ix1], robot, cfg, c)
+    near = heightmap.window((ix0, iy0, ix1, iy1))
+    grid = body_grid(near.heights_m, near.state, robot, cfg, c)
     return bool(body_clear(grid, ax - ix0, ay - iy0, a.z_m, cfg.yaw_bin(a.yaw_rad), bx - ix0, by - iy0, b.z_m,
                            cfg.yaw_bin(b.yaw_rad), cfg.yaw_bins))

@@ -12,6 +12,7 @@ import numpy as np
 
 from bipedsim.robot.footpose import FootPose
 from bipedsim.sensing.heightmap import HeightMap
+from bipedsim.sensing.tiled_heightmap import AnyHeightMap, TiledHeightMap
 
 Side = Literal["left", "right"]
 SIDES: tuple[Side, Side] = ("left", "right")
@@ -58,7 +59,7 @@ class Stance:
 
     @classmethod
     def initial(cls, x_m: float, y_m: float, yaw_rad: float, stance_width_m: float,
-                ground: HeightMap | GroundHeight | None = None, swing: Side = "left") -> Stance:
+                ground: AnyHeightMap | GroundHeight | None = None, swing: Side = "left") -> Stance:
         """Feet side by side, ``stance_width_m`` apart, centred on ``(x_m, y_m)`` and facing ``yaw_rad``.
 
         Args:
@@ -73,7 +74,7 @@ class Stance:
         pts = np.array([[x_m + ox, y_m + oy], [x_m - ox, y_m - oy]])
         if ground is None:
             z = [0.0, 0.0]
-        elif isinstance(ground, HeightMap):
+        elif isinstance(ground, HeightMap | TiledHeightMap):
             z = [float(v) for v in np.nan_to_num(ground.height_at(pts), nan=0.0)]
         else:
             z = [float(ground(float(p[0]), float(p[1]))) for p in pts]
