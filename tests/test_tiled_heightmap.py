@@ -111,3 +111,38 @@ def test_tile_store_reads_writes_and_tracks_versions() -> None:
     assert store.written_box(4) == (0, 0, 12, 8)
     g = store.gather(np.array([2, 8, 12]), np.array([3, 7, 9]))
     assert g["a"].tolist() == [0.0, 34.0, 0.0] and g["b"].tolist() == [False, True, False]
+
+
+CAMPUS = """version: 1
+name: campus_floor
+size: [300.0, 300.0]
+walls:
+- [[0.0, 0.0], [300.0, 0.0]]
+- [[300.0, 0.0], [300.0, 300.0]]
+- [[300.0, 300.0], [0.0, 300.0]]
+- [[0.0, 300.0], [0.0, 0.0]]
+graph:
+  vertices: {a: [150.0, 150.0], b: [152.0, 150.0]}
+  edges: [[a, b]]
+start: {position: [150.0, 150.0], yaw: 0.0}
+goal: {position: [152.0, 150.0]}
+"""
+
+
+def test_executive_on_a_campus_allocates_nothing_until_sensed(tmp_path) -> None:
+    from bipedsim.execution.executive import Executive
+    from bipedsim.world import load_world
+
+    path = tmp_path / "campus.yaml"
+    path.write_text(CAMPUS)
+    ex = Executive(load_world(path))
+    try:
+        assert ex.map.shape == (15000, 15000) and ex.map.tiles.allocated_cells == 0 and ex.map.nbytes == 0
+        ex.start()
+        ex.cycle()
+        # one cycle's scans (4 m range) hold a few tiles of 2.56 m, not the 225 M cells of the world
+        assert 0 < ex.map.tiles.allocated_cells < 50 * 128 * 128
+        layer = ex.costtogo._layer
+        assert layer is not None and 0 < layer.nbytes < 50 * 128 * 128 * 16
+    finally:
+        ex.close()

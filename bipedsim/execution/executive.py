@@ -30,7 +30,7 @@ from bipedsim.execution.intents import (
     Replan,
     RestartProgressWindow,
 )
-from bipedsim.execution.options import RunOptions, default_max_steps
+from bipedsim.execution.options import RunOptions, check_map_window, default_max_steps
 from bipedsim.execution.recorder import Recorder
 from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.execution.stages import (
@@ -111,6 +111,7 @@ class Executive:
         self.world = world
         self.options = options or RunOptions()
         o = self.options
+        check_map_window(o, world.size_xy)
         self.robot = robot or load_robot(o.robot)
         self.frames_per_step = max(1, frames_per_step)
         self.observers = list(observers or [])

@@ -107,6 +107,21 @@ class RunOptions:
         return options_from_dict(data)
 
 
+def check_map_window(options: RunOptions, world_size_xy: tuple[float, float], what: str = "height map") -> None:
+    """Check the largest window a run reads from its tiled height map (the footstep window; the whole world
+    when ``footsteps.window_m`` is None) against :data:`bipedsim.limits.MAP_CELLS`, before the run starts.
+
+    Raises:
+        OptionsError: the window holds too many cells (the message names the size, the cell size and the
+            variable that raises the limit).
+    """
+    from bipedsim.grid import check_cells
+
+    side = options.footsteps.window_m
+    size = (side, side) if side is not None else world_size_xy
+    check_cells(size, options.map_cell_size_m, f"footstep window of the {what}")
+
+
 def _coerce(r: SpecReader | None, value: Any, tp: Any, key: str) -> Any:
     """Check ``value`` against the annotation ``tp`` and convert ints to floats where a float is wanted."""
 

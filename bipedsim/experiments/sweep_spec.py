@@ -273,15 +273,15 @@ def parse_sweep(r: SpecReader, max_runs: int | None = None) -> SweepSpec:
 
 
 def _check_inputs(r: SpecReader, runs: list[RunSpec], base: RunOptions) -> None:
-    """Load every world and robot the runs use, and check each world's height map size against its cell size,
+    """Load every world and robot the runs use, and check each run's height map window against its cell size,
     so that a bad file stops the sweep before its first run (the error names that file and line)."""
-    from bipedsim.grid import check_cells
+    from bipedsim.execution.options import check_map_window
     from bipedsim.robot.spec import load_robot
     from bipedsim.world import load_world
 
     worlds: dict[str, Any] = {}
     robots: set[str] = set()
-    cells: set[tuple[str, float]] = set()
+    cells: set[tuple[str, float, float | None]] = set()
     for spec in runs:
         if spec.world_path not in worlds:
             worlds[spec.world_path] = load_world(spec.world_path)
@@ -289,12 +289,12 @@ def _check_inputs(r: SpecReader, runs: list[RunSpec], base: RunOptions) -> None:
         if opts.robot not in robots:
             load_robot(opts.robot)
             robots.add(opts.robot)
-        if (spec.world_path, opts.map_cell_size_m) not in cells:
+        if (spec.world_path, opts.map_cell_size_m, opts.footsteps.window_m) not in cells:
             try:
-                check_cells(worlds[spec.world_path].size_xy, opts.map_cell_size_m, f"height map of {spec.world}")
+                check_map_window(opts, worlds[spec.world_path].size_xy, f"height map of {spec.world}")
             except InputError as exc:
                 r.fail("", str(exc))
-            cells.add((spec.world_path, opts.map_cell_size_m))
+            cells.add((spec.world_path, opts.map_cell_size_m, opts.footsteps.window_m))
 
 
 def _diff(default: dict[str, Any], actual: dict[str, Any], prefix: str) -> dict[str, Any]:
