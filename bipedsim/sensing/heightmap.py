@@ -25,19 +25,16 @@ With an exact sensor every variance is zero and this is "highest hit, latest sca
 from __future__ import annotations
 
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
 from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
-
-if TYPE_CHECKING:
-    from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -318,7 +315,19 @@ def scan_cells(frame: GridFrame, points_xyz: np.ndarray, from_above: np.ndarray,
     return ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
 
 
-def fill_small_holes(hm: HeightMap | TiledHeightMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
+class EditableMap(Protocol):
+    """What the map writers need of a map, dense or tiled: its shape, where it holds cells, and dense windows
+    to change in place (:meth:`HeightMap.edit`)."""
+
+    @property
+    def shape(self) -> tuple[int, int]: ...
+
+    def explored_box(self) -> tuple[int, int, int, int] | None: ...
+
+    def edit(self, box: tuple[int, int, int, int]) -> AbstractContextManager[HeightMap]: ...
+
+
+def fill_small_holes(hm: EditableMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
                      min_neighbours: int = 6, flat_tol_m: float = 0.01) -> int:
     """Fill sampling holes: UNKNOWN cells amid a flat patch of SURFACE cells become SURFACE.
 
