@@ -40,6 +40,7 @@ class TileStore:
         self.channels = {name: np.dtype(dt) for name, dt in channels.items()}
         self.tiles: dict[tuple[int, int], dict[str, np.ndarray]] = {}
         self.written: dict[tuple[int, int], int] = {}
+        self._cells = 0
 
     # -- geometry ---------------------------------------------------------------------------------------
     def clip(self, box: CellBox) -> CellBox:
@@ -65,11 +66,7 @@ class TileStore:
     @property
     def allocated_cells(self) -> int:
         """Cells of the allocated tiles."""
-        total = 0
-        for ty, tx in self.tiles:
-            x0, y0, x1, y1 = self.tile_box(ty, tx)
-            total += (x1 - x0) * (y1 - y0)
-        return total
+        return self._cells
 
     @property
     def nbytes(self) -> int:
@@ -131,11 +128,13 @@ class TileStore:
 
     def _allocate(self, key: tuple[int, int]) -> dict[str, np.ndarray]:
         x0, y0, x1, y1 = self.tile_box(*key)
-        too_many = limits.MAP_CELLS.exceeded(float(self.allocated_cells + (x1 - x0) * (y1 - y0)))
+        cells = (x1 - x0) * (y1 - y0)
+        too_many = limits.MAP_CELLS.exceeded(float(self._cells + cells))
         if too_many is not None:
             raise OptionsError(f"a tiled map of {self.shape[1]} x {self.shape[0]} cells, allocated: {too_many}")
         tile = {name: np.zeros((y1 - y0, x1 - x0), dt) for name, dt in self.channels.items()}
         self.tiles[key] = tile
+        self._cells += cells
         return tile
 
     def _overlap(self, key: tuple[int, int], box: CellBox) -> tuple[tuple[slice, slice], tuple[slice, slice]]:

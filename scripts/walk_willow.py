@@ -9,7 +9,7 @@ floor. Prints, per world: whether the goal was reached, steps, path and first-ro
 (scene, graph, first route), the medians of sensing, cost-to-go, footstep search and the whole cycle, the
 cycle median over the first and the last quarter of the walk, and peak RSS. The per-cycle cost is local
 (sensor range, cost-to-go box around robot and subgoal, 6 m footstep window), so it should not grow with the
-building; the height map of the whole building (0.02 m cells) is what grows.
+building; the sensed height map (0.02 m cells) grows only with the tiles the robot saw.
 """
 
 from __future__ import annotations
@@ -78,7 +78,7 @@ def walk(world_ref: str, overrides: dict[str, Any]) -> dict[str, Any]:
         "first_quarter_ms": 1e3 * statistics.median(cycles_s[:quarter]) if cycles_s else float("nan"),
         "last_quarter_ms": 1e3 * statistics.median(cycles_s[-quarter:]) if cycles_s else float("nan"),
         "graph_vertices": len(report.graph.get("vertices", {})),
-        "map_cells": int(ex.map.shape[0] * ex.map.shape[1]),
+        "map_cells": int(ex.map.shape[0] * ex.map.shape[1]), "map_allocated": int(ex.map.allocated_cells),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
     }
 
@@ -99,17 +99,17 @@ def main() -> None:
     print(f"footstep budget {args.budget_expansions} expansions per cycle, seed {args.seed}")
     print(f"{'world':8s} {'size m':>11s} {'walls':>5s} {'reached':>7s} {'steps':>5s} {'route m':>7s} {'path m':>6s} "
           f"{'setup s':>7s} {'sense':>6s} {'c-t-go':>6s} {'footstp':>7s} {'fs p95':>6s} {'cycle':>6s} "
-          f"{'1st 1/4':>7s} {'last 1/4':>8s} {'cells':>10s} {'RSS MB':>7s}")
+          f"{'1st 1/4':>7s} {'last 1/4':>8s} {'cells':>10s} {'alloc':>10s} {'RSS MB':>7s}")
     for r in rows:
         print(f"{r['world']:8s} {r['size_m'][0]:5.1f}x{r['size_m'][1]:<5.1f} {r['walls']:5d} {str(r['reached']):>7s} "
               f"{r['steps']:5d} {r['route_m']:7.1f} {r['path_m']:6.1f} {r['setup_s']:7.2f} {r['sense_ms']:6.1f} "
               f"{r['costtogo_ms']:6.1f} {r['footstep_ms']:7.1f} {r['footstep_p95_ms']:6.1f} {r['cycle_ms']:6.1f} "
-              f"{r['first_quarter_ms']:7.1f} {r['last_quarter_ms']:8.1f} {r['map_cells']:10d} "
+              f"{r['first_quarter_ms']:7.1f} {r['last_quarter_ms']:8.1f} {r['map_cells']:10d} {r['map_allocated']:10d} "
               f"{r['peak_rss_mb']:7.0f}")
         if not r["reached"]:
             print(f"  {r['world']}: did not reach the goal ({r['failure']})")
     print("timings in ms (medians per cycle; 1st/last 1/4: cycle-to-cycle wall time over the first and the last "
-          "quarter of the walk); cells: sensed height map cells")
+          "quarter of the walk); cells: the world's height map cells; alloc: cells of its allocated tiles")
 
 
 if __name__ == "__main__":

@@ -136,3 +136,33 @@ def test_a_change_outside_the_tiles_read_so_far_is_seen_later(robot: RobotSpec) 
     frame = region_frame(hm.frame, planner.config.cell_size_m, region)
     assert frame is not None
     assert_same(planner.compute(hm, (1.0, 1.0), region).terrain, planner.classifier.classify(hm, frame))
+
+
+def test_layer_on_a_tiled_map_equals_a_dense_classification(robot: RobotSpec) -> None:
+    """A tiled map's layer (per-tile arrays, only written tiles compared) gives the dense map's classes."""
+    from bipedsim.sensing.tiled_heightmap import TiledHeightMap
+
+    dense = rough_map()
+    dense.state[:, 250:] = UNKNOWN  # a strip never seen: tiles there stay unallocated
+    dense.heights_m[:, 250:] = 0.0
+    tiled = TiledHeightMap.empty((6.0, 4.0), 0.02, tile_cells=64)
+    with tiled.edit((0, 0, 300, 200)) as w:
+        w.heights_m[:], w.state[:] = dense.heights_m, dense.state
+        w.version += 1
+    assert tiled.tiles.allocated_box() == (0, 0, 256, 200)
+    planner = CostToGoPlanner(robot)
+    layer = FineTerrainLayer(planner.classifier, tiled)
+    regions = ((0.31, 0.07, 4.0, 3.1), (0.0, 0.0, 6.0, 4.0), (1.234, 0.55, 5.9, 3.97))
+    for region in regions:
+        frame = region_frame(tiled.frame, planner.config.cell_size_m, region)
+        assert frame is not None
+        assert_same(layer.classes(tiled, frame), planner.classifier.classify(dense, frame), str(region))
+    with tiled.edit((140, 90, 160, 110)) as w:
+        w.heights_m[:], w.state[:] = np.float32(0.3), SURFACE
+        w.version += 1
+    dense.heights_m[90:110, 140:160], dense.state[90:110, 140:160] = np.float32(0.3), SURFACE
+    assert layer.refresh(tiled) == (140, 90, 160, 110)
+    for region in regions:
+        frame = region_frame(tiled.frame, planner.config.cell_size_m, region)
+        assert frame is not None
+        assert_same(layer.classes(tiled, frame), planner.classifier.classify(dense, frame), f"after edit {region}")
