@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 from matplotlib.collections import LineCollection
+from matplotlib.patches import Rectangle
 
 from bipedsim.execution.report import RunReport
 from bipedsim.render import style
@@ -71,6 +72,16 @@ def draw_obstacles(ax: Any, world: World) -> list[Any]:
     return handles
 
 
+def _outside(outer: tuple[float, float, float, float],
+             inner: tuple[float, float, float, float]) -> list[tuple[float, float, float, float]]:
+    """Up to four rectangles ``(x0, y0, x1, y1)`` covering ``outer`` minus ``inner`` (clipped to ``outer``)."""
+    ox0, oy0, ox1, oy1 = outer
+    ix0, iy0 = min(max(inner[0], ox0), ox1), min(max(inner[1], oy0), oy1)
+    ix1, iy1 = max(min(inner[2], ox1), ix0), max(min(inner[3], oy1), iy0)
+    parts = [(ox0, oy0, ox1, iy0), (ox0, iy1, ox1, oy1), (ox0, iy0, ix0, iy1), (ix1, iy0, ox1, iy1)]
+    return [p for p in parts if p[2] - p[0] > 1e-9 and p[3] - p[1] > 1e-9]
+
+
 def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightmap: HeightMap | None,
                    foot_length_m: float, foot_width_m: float) -> Any:
     """The run's top-down figure (a matplotlib ``Figure``) from its report or the report's dict and the sensed
@@ -85,6 +96,10 @@ def topdown_figure(report: RunReport | Mapping[str, Any], world: World, heightma
         hx, hy = heightmap.size_xy
         ax.imshow(heightmap_rgb(heightmap, top), origin="lower", extent=(x0, x0 + hx, y0, y0 + hy),
                   interpolation="nearest", alpha=MAP_ALPHA)
+        # a run's map covers only its explored box: the rest of the building is unknown, drawn as unknown cells
+        for rx0, ry0, rx1, ry1 in _outside((0.0, 0.0, sx, sy), (x0, y0, x0 + hx, y0 + hy)):
+            ax.add_patch(Rectangle((rx0, ry0), rx1 - rx0, ry1 - ry0, color=style.UNKNOWN, alpha=MAP_ALPHA, lw=0,
+                                   zorder=0))
         height_colorbar(ax, top, MAP_ALPHA)
         handles += map_legend_handles(heightmap, top)
     draw_walls(ax, world)
