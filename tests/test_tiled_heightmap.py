@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bipedsim.errors import OptionsError
+from bipedsim.errors import OptionsError, ReportError
 from bipedsim.execution.stages.perception import stamp_soles
 from bipedsim.planning.footsteps import Foothold, Stance
 from bipedsim.robot.spec import load_robot
@@ -146,3 +146,76 @@ def test_executive_on_a_campus_allocates_nothing_until_sensed(tmp_path) -> None:
         assert layer is not None and 0 < layer.nbytes < 50 * 128 * 128 * 16
     finally:
         ex.close()
+
+
+def scattered_map(rng: np.random.Generator) -> TiledHeightMap:
+    """A 40 x 30 m map with a few sensed patches far apart (random heights, states and variances)."""
+    hm = TiledHeightMap.empty((40.0, 30.0), CELL_M)
+    for _ in range(4):
+        ix0, iy0 = int(rng.integers(0, 1800)), int(rng.integers(0, 1300))
+        with hm.edit((ix0, iy0, ix0 + 150, iy0 + 90)) as w:
+            w.state[...] = rng.choice([UNKNOWN, SURFACE, SIDE], w.shape, p=[0.3, 0.5, 0.2])
+            w.heights_m[...] = np.where(w.state != UNKNOWN, rng.uniform(0, 1, w.shape), 0).astype(np.float32)
+            w.variance_m2[...] = np.where(w.state != UNKNOWN, rng.uniform(0, 1e-4, w.shape), 0).astype(np.float32)
+            w.version += 1
+    return hm
+
+
+def test_overview_pools_blocks_of_a_large_explored_box() -> None:
+    hm = scattered_map(np.random.default_rng(3))
+    full = hm.explored()
+    assert full is not None and hm.overview() is not None
+    assert hm.overview().frame == full.frame  # small enough: the explored box itself
+    pooled = hm.overview(max_cells=full.heights_m.size // 10)
+    assert pooled is not None
+    k = round(pooled.cell_size_m / CELL_M)
+    assert k == 4 and pooled.origin_xy == full.origin_xy
+    ny, nx = pooled.shape
+    for i in range(300):  # every block against the rule, computed from the dense explored box
+        cy, cx = np.random.default_rng(i).integers(0, (ny, nx))
+        cut = (slice(cy * k, cy * k + k), slice(cx * k, cx * k + k))
+        s, h = full.state[cut], full.heights_m[cut]
+        if (s == SURFACE).any():
+            assert pooled.state[cy, cx] == SURFACE and pooled.heights_m[cy, cx] == h[s == SURFACE].max()
+        elif (s == SIDE).any():
+            assert pooled.state[cy, cx] == SIDE and pooled.heights_m[cy, cx] == h[s == SIDE].max()
+        else:
+            assert pooled.state[cy, cx] == UNKNOWN and pooled.heights_m[cy, cx] == 0
+        assert pooled.variance_m2[cy, cx] == full.variance_m2[cut].max()
+
+
+def test_a_map_too_large_to_hold_densely_is_saved_by_tiles(tmp_path, monkeypatch) -> None:
+    hm = scattered_map(np.random.default_rng(4))
+    box = hm.explored_box()
+    assert box is not None
+    monkeypatch.setenv("BIPEDSIM_MAX_MAP_CELLS", str((box[2] - box[0]) * (box[3] - box[1]) - 1))
+    hm.save_npz(tmp_path / "sensed.npz")
+    with np.load(tmp_path / "sensed.npz") as z:  # plain numpy reads it
+        assert "tile_heights_m" in z.files and "heights_m" not in z.files
+    with pytest.raises(ReportError, match="tiled archive"):
+        HeightMap.load_npz(tmp_path / "sensed.npz")
+    back = TiledHeightMap.load_npz(tmp_path / "sensed.npz")
+    assert back.frame.shape == hm.frame.shape and back.allocated_cells == hm.allocated_cells
+    for key in hm.tiles.tiles:
+        b = hm.tiles.tile_box(*key)
+        a, c = hm.window(b), back.window(b)
+        for name in ("heights_m", "state", "variance_m2"):
+            np.testing.assert_array_equal(getattr(a, name), getattr(c, name))
+    monkeypatch.delenv("BIPEDSIM_MAX_MAP_CELLS")
+    hm.save_npz(tmp_path / "dense.npz")  # within the limit: the dense explored box, read back by either class
+    dense = HeightMap.load_npz(tmp_path / "dense.npz")
+    again = TiledHeightMap.load_npz(tmp_path / "dense.npz").window((0, 0, dense.shape[1], dense.shape[0]))
+    np.testing.assert_array_equal(again.heights_m, dense.heights_m)
+    np.testing.assert_array_equal(again.state, dense.state)
+
+
+def test_a_malformed_tiled_archive_names_its_array(tmp_path) -> None:
+    np.savez(tmp_path / "bad.npz", tile_heights_m=np.zeros((2, 4, 4), np.float32),
+             tile_classes=np.zeros((2, 4, 4), np.uint8), tile_variance_m2=np.zeros((1, 4, 4), np.float32),
+             tile_yx=np.zeros((2, 2), np.int64), tile_cells=np.int64(4), shape=np.array([8, 8]),
+             cell_size_m=np.float64(0.02), origin_xy=np.zeros(2))
+    with pytest.raises(ReportError, match="tile_heights_m"):
+        TiledHeightMap.load_npz(tmp_path / "bad.npz")
+    np.savez(tmp_path / "part.npz", tile_heights_m=np.zeros((1, 4, 4), np.float32))
+    with pytest.raises(ReportError, match="tile_classes"):
+        TiledHeightMap.load_npz(tmp_path / "part.npz")

@@ -190,7 +190,7 @@ def main(args: argparse.Namespace) -> int:
         write_footholds_csv(report, directory / "footholds.csv")
         if ex.map is not None:
             ex.map.save_npz(directory / "sensed.npz")
-        save_topdown_png(report.to_dict(), world, ex.map.explored(), directory / "topdown.png", ex.robot.foot_length_m,
+        save_topdown_png(report.to_dict(), world, ex.map.overview(), directory / "topdown.png", ex.robot.foot_length_m,
                          ex.robot.foot_width_m)
         if rerun_log is not None:
             rerun_log.close()

@@ -255,7 +255,7 @@ class RerunLog:
             return
         if not force and self.cycles_logged - self._map_cycle < self.map_every:
             return
-        hm = ex.map.explored()  # a tiled map: a dense copy of its allocated tiles
+        hm = ex.map.overview()  # a tiled map: a dense copy of its allocated tiles, pooled when very large
         if hm is None:
             return
         seen_rows, seen_cols = np.flatnonzero(hm.seen.any(axis=1)), np.flatnonzero(hm.seen.any(axis=0))

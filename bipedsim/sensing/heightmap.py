@@ -141,6 +141,10 @@ class HeightMap(FramedRaster):
         """The map over :meth:`explored_box`: the map itself (a tiled map: a dense copy of its allocated box)."""
         return self
 
+    def overview(self, max_cells: int = 0) -> HeightMap | None:
+        """The map for a picture: the map itself (a tiled map pools a very large explored box)."""
+        return self
+
     def written_box(self, since_version: int) -> tuple[int, int, int, int] | None:
         """A cell box holding every cell changed after ``since_version``: the whole map unless the version is
         still that one (a tiled map answers per tile)."""
@@ -169,13 +173,10 @@ class HeightMap(FramedRaster):
             ReportError: the file is missing, not a NumPy archive, or lacks an array or has one of the wrong shape.
         """
         p = Path(path)
-        try:
-            with np.load(p, allow_pickle=False) as z:
-                arrays = {k: z[k] for k in z.files}
-        except FileNotFoundError:
-            raise ReportError(str(p), "", "file not found") from None
-        except (OSError, ValueError) as exc:
-            raise ReportError(str(p), "", f"not a height map archive ({exc.__class__.__name__})") from None
+        arrays = read_npz(p)
+        if "tile_heights_m" in arrays:
+            raise ReportError(str(p), "tile_heights_m", "a tiled archive (a map too large to hold densely): read it "
+                              "with bipedsim.sensing.tiled_heightmap.TiledHeightMap.load_npz")
         for key in ("heights_m", "classes", "cell_size_m", "origin_xy"):
             if key not in arrays:
                 raise ReportError(str(p), key, "missing from the archive")
@@ -325,6 +326,21 @@ class EditableMap(Protocol):
     def explored_box(self) -> tuple[int, int, int, int] | None: ...
 
     def edit(self, box: tuple[int, int, int, int]) -> AbstractContextManager[HeightMap]: ...
+
+
+def read_npz(path: Path) -> dict[str, np.ndarray]:
+    """Every array of a NumPy archive.
+
+    Raises:
+        ReportError: the file is missing or not a NumPy archive.
+    """
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except FileNotFoundError:
+        raise ReportError(str(path), "", "file not found") from None
+    except (OSError, ValueError) as exc:
+        raise ReportError(str(path), "", f"not a height map archive ({exc.__class__.__name__})") from None
 
 
 def fill_small_holes(hm: EditableMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,

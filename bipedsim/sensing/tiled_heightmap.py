@@ -22,12 +22,19 @@ from pathlib import Path
 
 import numpy as np
 
+from bipedsim import limits
+from bipedsim.atomic import atomic_path
+from bipedsim.errors import ReportError
 from bipedsim.grid import GridFrame
-from bipedsim.sensing.heightmap import SURFACE, HeightMap, scan_cells
+from bipedsim.sensing.heightmap import SIDE, STATE_NAMES, SURFACE, UNKNOWN, HeightMap, read_npz, scan_cells
 from bipedsim.tiles import CellBox, TileStore
 
 #: Edge of a tile [cells] (2.56 m at 0.02 m cells; a multiple of the cost-to-go layer's tile).
 TILE_CELLS = 128
+#: An explored box of more cells than this is pictured pooled (:meth:`TiledHeightMap.overview`) [cells].
+PICTURE_CELLS = 16_000_000
+#: Format version of a tiled ``sensed.npz`` (a map whose explored box is too large to hold densely).
+NPZ_TILED_VERSION = 2
 
 _CHANNELS = {"heights_m": np.float32, "state": np.uint8, "variance_m2": np.float32}
 
@@ -104,6 +111,46 @@ class TiledHeightMap:
         """A dense copy of :meth:`explored_box` (its frame's origin is that box's corner); None when empty."""
         box = self.explored_box()
         return None if box is None else self.window(box)
+
+    def overview(self, max_cells: int = PICTURE_CELLS) -> HeightMap | None:
+        """The explored box for a picture: :meth:`explored` when it holds at most ``max_cells`` cells, else pooled.
+
+        Pooled, each pixel is a block of k x k cells, k the smallest power of two (at most a tile) that brings
+        the box within ``max_cells``: SURFACE at the highest SURFACE height when any cell of the block is
+        SURFACE, else SIDE at the highest SIDE height when any is SIDE, else UNKNOWN; its variance is the
+        block's largest. The frame's cells are then k times larger. None when nothing was sensed.
+        """
+        box = self.explored_box()
+        if box is None:
+            return None
+        ix0, iy0, ix1, iy1 = box
+        t, k = self.tiles.tile_cells, 1
+        while (ix1 - ix0) * (iy1 - iy0) > max_cells * k * k and t % (2 * k) == 0:
+            k *= 2
+        if k == 1:
+            return self.window(box)
+        nyc, nxc = -(-(iy1 - iy0) // k), -(-(ix1 - ix0) // k)
+        heights = np.zeros((nyc, nxc), np.float32)
+        state = np.zeros((nyc, nxc), np.uint8)
+        variance = np.zeros((nyc, nxc), np.float32)
+        for (ty, tx), tile in self.tiles.tiles.items():
+            bx0, by0 = tx * t, ty * t  # a multiple of k, as is the explored box's corner
+            h, s, v = (_pad_to(tile[name], k) for name in ("heights_m", "state", "variance_m2"))
+            by, bx = h.shape[0] // k, h.shape[1] // k
+            blocks = (by, k, bx, k)
+            surface, side = (s == SURFACE).reshape(blocks), (s == SIDE).reshape(blocks)
+            top = np.where(surface, h.reshape(blocks), -np.inf).max(axis=(1, 3))
+            wall = np.where(side, h.reshape(blocks), -np.inf).max(axis=(1, 3))
+            any_top, any_side = surface.any(axis=(1, 3)), side.any(axis=(1, 3))
+            cy, cx = (by0 - iy0) // k, (bx0 - ix0) // k
+            cut = (slice(cy, cy + by), slice(cx, cx + bx))
+            heights[cut] = np.where(any_top, top, np.where(any_side, wall, 0.0))
+            state[cut] = np.where(any_top, SURFACE, np.where(any_side, SIDE, UNKNOWN))
+            variance[cut] = v.reshape(blocks).max(axis=(1, 3))
+        x0, y0 = self.frame.origin_xy
+        c = self.frame.cell_size_m
+        frame = GridFrame((x0 + ix0 * c, y0 + iy0 * c), c * k, (nyc, nxc))
+        return HeightMap(frame, heights, state, self.version, None, variance)
 
     def written_box(self, since_version: int) -> CellBox | None:
         """The bounding cell box of the tiles written after ``since_version`` (None: no cell changed since)."""
@@ -184,10 +231,87 @@ class TiledHeightMap:
             return w.fuse_cells(ix - x0, iy - y0, z, up, var)
 
     def save_npz(self, path: str | Path) -> None:
-        """Write :meth:`explored` as :meth:`HeightMap.save_npz` does (``origin_xy`` is the explored box's
-        corner); an empty map writes a 0 x 0 map at the world's origin."""
-        hm = self.explored() or self.window((0, 0, 0, 0))
-        hm.save_npz(path)
+        """Write the map as ``sensed.npz``, atomically (formats in docs/manual/outputs.md).
+
+        An explored box within :data:`bipedsim.limits.MAP_CELLS` is written as :meth:`HeightMap.save_npz`
+        does (``origin_xy`` is the box's corner; an empty map writes a 0 x 0 map at the world's origin). A
+        larger one is written tile by tile: ``tile_heights_m``, ``tile_classes``, ``tile_variance_m2``
+        (n, t, t) (tiles cut at the map's edge padded with unknown cells), ``tile_yx`` (n, 2) int64 tile
+        rows and columns, ``tile_cells`` () int64, ``shape`` (2,) int64 cells of the whole map, ``origin_xy``
+        (2,) float64 the world corner of cell ``[0, 0]``, ``cell_size_m``, ``class_names`` and ``version``
+        (2). :meth:`load_npz` reads both.
+        """
+        box = self.explored_box()
+        if box is None or limits.MAP_CELLS.exceeded(float(box[2] - box[0]) * float(box[3] - box[1])) is None:
+            hm = self.explored() or self.window((0, 0, 0, 0))
+            hm.save_npz(path)
+            return
+        keys = sorted(self.tiles.tiles)
+        t = self.tiles.tile_cells
+
+        def stack(name: str) -> np.ndarray:
+            return np.stack([_pad_to(self.tiles.tiles[key][name], t, t) for key in keys])
+
+        with atomic_path(path) as tmp, open(tmp, "wb") as f:
+            np.savez_compressed(f, tile_heights_m=stack("heights_m"), tile_classes=stack("state"),
+                                tile_variance_m2=stack("variance_m2"), tile_yx=np.array(keys, np.int64),
+                                tile_cells=np.int64(t), shape=np.array(self.shape, np.int64),
+                                class_names=np.array(STATE_NAMES), cell_size_m=np.float64(self.cell_size_m),
+                                origin_xy=np.asarray(self.origin_xy, np.float64), version=np.int64(NPZ_TILED_VERSION))
+
+    @classmethod
+    def load_npz(cls, path: str | Path) -> TiledHeightMap:
+        """Read a ``sensed.npz`` of either format (:meth:`save_npz`) into a tiled map.
+
+        A dense archive becomes a tiled map on the archive's own frame (its ``origin_xy`` is its corner).
+
+        Raises:
+            ReportError: the file is missing, not a NumPy archive, or lacks an array or has one of the wrong shape.
+        """
+        p = Path(path)
+        arrays = read_npz(p)
+        if "tile_heights_m" not in arrays:
+            hm = HeightMap.load_npz(p)
+            out = cls(GridFrame(hm.origin_xy, hm.cell_size_m, hm.shape, sparse=True))
+            with out.edit((0, 0, hm.shape[1], hm.shape[0])) as w:
+                w.heights_m[...], w.state[...], w.variance_m2[...] = hm.heights_m, hm.state, hm.variance_m2
+                w.version += 1
+            return out
+        for key in ("tile_classes", "tile_variance_m2", "tile_yx", "tile_cells", "shape", "cell_size_m", "origin_xy"):
+            if key not in arrays:
+                raise ReportError(str(p), key, "missing from the tiled archive")
+        t = int(arrays["tile_cells"])
+        heights, classes, var, yx = (arrays[k] for k in ("tile_heights_m", "tile_classes", "tile_variance_m2",
+                                                         "tile_yx"))
+        n = len(yx)
+        if (t < 1 or yx.shape != (n, 2) or any(a.shape != (n, t, t) for a in (heights, classes, var))
+                or arrays["shape"].shape != (2,) or arrays["origin_xy"].shape != (2,)):
+            raise ReportError(str(p), "tile_heights_m", f"tile arrays {heights.shape}, {classes.shape}, {var.shape} "
+                              f"and tile_yx {yx.shape} do not form (n, {t}, {t}) tiles")
+        cell = float(arrays["cell_size_m"])
+        if not cell > 0:
+            raise ReportError(str(p), "cell_size_m", f"must be positive, got {cell}")
+        ny, nx = (int(v) for v in arrays["shape"])
+        ox, oy = (float(v) for v in arrays["origin_xy"])
+        out = cls(GridFrame((ox, oy), cell, (ny, nx), sparse=True), t)
+        for i, (ty, tx) in enumerate(yx.tolist()):
+            bx0, by0, bx1, by1 = out.tiles.tile_box(int(ty), int(tx))
+            if bx1 <= bx0 or by1 <= by0:
+                raise ReportError(str(p), "tile_yx", f"tile ({ty}, {tx}) lies outside the {nx} x {ny} cell map")
+            cut = (slice(0, by1 - by0), slice(0, bx1 - bx0))
+            out.tiles.write((bx0, by0, bx1, by1), {"heights_m": heights[i][cut].astype(np.float32),
+                                                   "state": classes[i][cut].astype(np.uint8),
+                                                   "variance_m2": var[i][cut].astype(np.float32)}, 1)
+        out.version = 1
+        return out
+
+
+def _pad_to(a: np.ndarray, k: int, size: int | None = None) -> np.ndarray:
+    """``a`` (h, w) padded with zeros (UNKNOWN cells) at its far edges to a multiple of ``k`` (or to ``size``)."""
+    h, w = a.shape
+    ph = (size - h) if size is not None else -h % k
+    pw = (size - w) if size is not None else -w % k
+    return a if ph == 0 and pw == 0 else np.pad(a, ((0, ph), (0, pw)))
 
 
 #: A sensed map of either kind: both read through ``window``/``cells_at`` and write through ``edit``.
