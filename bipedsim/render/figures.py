@@ -23,6 +23,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from bipedsim.atomic import atomic_path  # noqa: E402
+from bipedsim.grid import GridFrame  # noqa: E402
 from bipedsim.render import style  # noqa: E402
 from bipedsim.sensing.heightmap import SIDE, SURFACE, UNKNOWN, HeightMap  # noqa: E402
 from bipedsim.world import World  # noqa: E402
@@ -43,6 +44,19 @@ def heightmap_rgb(hm: HeightMap, vmax_m: float | None = None) -> np.ndarray:
     rgb[hm.state == UNKNOWN] = style.UNKNOWN
     rgb[hm.state == SIDE] = style.SIDE_HIT
     return rgb
+
+
+def thinned_heightmap(hm: HeightMap, max_cells: int) -> HeightMap:
+    """``hm`` sampled every ``k``-th cell along x and y, ``k`` the smallest stride that leaves at most
+    ``max_cells`` cells along its longer side (``hm`` itself when it has no more). The figure of a big map shows
+    about as many cells as it has pixels; the sampled cells cover the same world extent, the last row and column
+    of strides reaching at most ``k - 1`` cells past the map."""
+    ny, nx = hm.shape
+    k = -(-max(nx, ny) // max(1, max_cells))
+    if k <= 1:
+        return hm
+    frame = GridFrame(hm.origin_xy, hm.cell_size_m * k, (-(-ny // k), -(-nx // k)))
+    return HeightMap(frame, hm.heights_m[::k, ::k].copy(), hm.state[::k, ::k].copy())
 
 
 def show_heightmap(ax: Any, hm: HeightMap, vmax_m: float | None = None, alpha: float | None = None) -> None:

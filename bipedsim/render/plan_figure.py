@@ -17,11 +17,16 @@ from bipedsim.render.figures import (
     foot_legend_handles,
     legend_below,
     map_legend_handles,
+    map_top_m,
     marker_handle,
     plt,
     save_png,
+    thinned_heightmap,
 )
 from bipedsim.sensing.heightmap import HeightMap
+
+#: Resolution of ``plan.png`` [dots per inch].
+DPI = 110
 
 
 def plan_figure(hm: HeightMap, plan: Any, foot_length_m: float, foot_width_m: float, title: str,
@@ -36,8 +41,10 @@ def plan_figure(hm: HeightMap, plan: Any, foot_length_m: float, foot_width_m: fl
         title: the figure's title.
         goal_xy: the goal [m].
     """
-    fig, ax = plt.subplots(figsize=figure_size(hm.size_xy, scale=0.7), dpi=110, layout="constrained")
-    top = draw_heightmap(ax, hm)
+    size_in = figure_size(hm.size_xy, scale=0.7)
+    fig, ax = plt.subplots(figsize=size_in, dpi=DPI, layout="constrained")
+    # about one map cell per pixel of the figure: a big map is sampled, not resampled by the renderer
+    top = draw_heightmap(ax, thinned_heightmap(hm, int(max(size_in) * DPI)), vmax_m=map_top_m(hm))
     start = [plan.start.left, plan.start.right]
     draw_footholds(ax, start, foot_length_m, foot_width_m, executed=False, hatch="///")
     draw_footholds(ax, plan.footholds, foot_length_m, foot_width_m, executed=False)

@@ -51,6 +51,7 @@ from scipy import ndimage
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
+from bipedsim.planning.kernels.surface_span import even_cells
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 
@@ -190,12 +191,14 @@ class TerrainClassifier:
         out = np.ones(heights.shape, np.float64)
         if cfg.slope_cost_per_rad == 0 and cfg.roughness_cost_per_m == 0:
             return out
-        h = heights.astype(np.float64)
         surface = state == SURFACE
-        span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
-        even = surface & (span <= cfg.raised_tolerance_m) & (span > 1e-6)
+        if np.isnan(heights).any():  # the compiled test takes no NaN: the filters' own ordering
+            even = surface & even_span_reference(heights, float(cfg.raised_tolerance_m), 1e-6)
+        else:
+            even = even_cells(heights, surface, float(cfg.raised_tolerance_m), 1e-6)
         if not even.any():
             return out
+        h = heights.astype(np.float64)
         gy, gx = np.gradient(h, f)
         slope = np.arctan(np.hypot(gx, gy))
         mean = box_mean5(h)
@@ -274,6 +277,21 @@ def box_mean5(a: np.ndarray) -> np.ndarray:
     rows = (p[0:fy] + p[1:fy + 1] + p[2:fy + 2] + p[3:fy + 3] + p[4:fy + 4]) / 5.0
     return np.asarray((rows[:, 0:fx] + rows[:, 1:fx + 1] + rows[:, 2:fx + 2] + rows[:, 3:fx + 3]
                        + rows[:, 4:fx + 4]) / 5.0, np.float64)
+
+
+def even_span_reference(heights: np.ndarray, max_span_m: float, min_span_m: float) -> np.ndarray:
+    """Cells whose 5 x 5 height span (edge cells repeated, float64) lies in ``(min_span_m, max_span_m]``: the
+    filter form of :func:`~bipedsim.planning.kernels.surface_span.even_cells` (that kernel takes no NaN).
+
+    Args:
+        heights: (fy, fx) float heights [m].
+
+    Returns:
+        (fy, fx) bool.
+    """
+    h = heights.astype(np.float64)
+    span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
+    return np.asarray((span <= max_span_m) & (span > min_span_m), bool)
 
 
 def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
