@@ -56,7 +56,7 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     bipedsim("graph", "office", "--out", str(work / "graph"))
     shrink(work / "graph" / "graph.png", out / "graph_office.png", 760)
-    bipedsim("plan", "terrain", "--out", str(work / "plan"))
+    bipedsim("plan", "terrain", "--figure", "--out", str(work / "plan"))
     shrink(work / "plan" / "plan.png", out / "plan_terrain.png", 1000)
     bipedsim("sense", "office", "--at", "7.1,4,1.571", "--out", str(work / "sense"))
     shrink(work / "sense" / "sensed.png", out / "sensed_office.png", 640)

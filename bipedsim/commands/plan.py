@@ -27,6 +27,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--whole-map", action="store_true",
                    help="let the footstep search use the whole map (default: only the region of the routes from start "
                         "to goal, unless the plan made there is incomplete or comes near its border)")
+    picture = p.add_mutually_exclusive_group()
+    picture.add_argument("--figure", action="store_true",
+                         help="write plan.png as the annotated figure (axes, colour bar, legend; slower) instead of "
+                              "the map with the plan drawn in")
+    picture.add_argument("--no-picture", action="store_true", help="write no plan.png")
     p.add_argument("--robot", default="biped", help="robot description YAML or bundled name")
     p.add_argument("--out", default=None, help="output folder (default: runs/plan-<world>)")
 
@@ -36,7 +41,6 @@ def main(args: argparse.Namespace) -> int:
 
     import bipedsim
     from bipedsim.atomic import write_json_atomic
-    from bipedsim.render.plan_figure import save_plan_png
     from bipedsim.robot.spec import load_robot
 
     t0 = time.perf_counter()
@@ -49,15 +53,26 @@ def main(args: argparse.Namespace) -> int:
                            load_s=load_s, whole_map=args.whole_map)
     plan = result.plan
     write_json_atomic(directory / "report.json", result.to_dict())
-    shown = result.heightmap  # the figure shows the part of the map the search used
-    if result.region is not None and not result.region.whole:
-        shown = shown.window(shown.frame.box_overlapping(*result.region.rect_xy))
-    save_plan_png(shown, plan, robot.foot_length_m, robot.foot_width_m, directory / "plan.png",
-                  f"{world.name}: {plan.status.value}, {plan.steps} steps, {plan.expansions} expansions, "
-                  f"{plan.elapsed_s:.2f} s ({args.heuristic} heuristic)", result.goal_xy)
+    written = [directory / "report.json"]
+    if not args.no_picture:
+        shown = result.heightmap  # the picture shows the part of the map the search used
+        if result.region is not None and not result.region.whole:
+            shown = shown.window(shown.frame.box_overlapping(*result.region.rect_xy))
+        picture = directory / "plan.png"
+        if args.figure:
+            from bipedsim.render.plan_figure import save_plan_png
+
+            save_plan_png(shown, plan, robot.foot_length_m, robot.foot_width_m, picture,
+                          f"{world.name}: {plan.status.value}, {plan.steps} steps, {plan.expansions} expansions, "
+                          f"{plan.elapsed_s:.2f} s ({args.heuristic} heuristic)", result.goal_xy)
+        else:
+            from bipedsim.render.plan_raster import save_plan_raster_png
+
+            save_plan_raster_png(shown, plan, robot.foot_length_m, robot.foot_width_m, picture, result.goal_xy)
+        written.append(picture)
     eps = "" if plan.epsilon is None else f", epsilon {plan.epsilon:.3f}"
     print(f"{plan.status.value}: {plan.steps} steps, {plan.path_length_m:.2f} m, {plan.expansions} expansions{eps}; "
           f"load {result.load_s:.3f} s, map {result.map_s:.3f} s, heuristic {result.heuristic_s:.3f} s, "
           f"search {plan.elapsed_s:.3f} s")
-    print(f"wrote {directory / 'report.json'} and {directory / 'plan.png'}")
+    print("wrote " + " and ".join(str(p) for p in written))
     return 0 if plan.reached_goal else 1
