@@ -114,7 +114,8 @@ def plan_with_full_knowledge(world: World, heightmap: HeightMap, robot: RobotSpe
     h: Heuristic
     region: PlanRegion | None = None
     if heuristic == "costtogo":
-        costtogo = CostToGoPlanner(robot, CostToGoConfig(body_radius_m=body_radius_m))
+        # one map, classified once: no map-wide layer to keep up to date
+        costtogo = CostToGoPlanner(robot, CostToGoConfig(body_radius_m=body_radius_m), map_wide_layer=False)
         h = costtogo.compute(heightmap, goal_xy)
         if corridor:
             from_start = costtogo.compute(heightmap, (float(world.start.position_xy[0]),

@@ -55,10 +55,7 @@ def map_pixels(hm: HeightMap, stride: int) -> np.ndarray:
 
         rgb = colormaps[style.HEIGHT_CMAP](shade, bytes=True)[..., :3]
     else:
-        from matplotlib import colormaps
-
-        bottom = np.asarray(colormaps[style.HEIGHT_CMAP](0.0, bytes=True)[:3], np.uint8)
-        rgb = np.broadcast_to(bottom, (*h.shape, 3)).copy()
+        rgb = np.broadcast_to(_bytes(style.HEIGHT_CMAP_BOTTOM), (*h.shape, 3)).copy()
     rgb[tall] = _bytes(style.TALL)
     rgb[state == UNKNOWN] = _bytes(style.UNKNOWN)
     rgb[state == SIDE] = _bytes(style.SIDE_HIT)

@@ -55,6 +55,8 @@ VERTEX_KINDS: dict[str, RGB] = {"junction": (0.12, 0.47, 0.71), "door": (0.80, 0
 
 #: The colour map of heights in every figure.
 HEIGHT_CMAP = "viridis"
+#: Its colour at the bottom of the scale (the floor), for pictures drawn without loading the colour map.
+HEIGHT_CMAP_BOTTOM: RGB = (0.267004, 0.004874, 0.329415)
 #: Heights above this are not terrain a biped walks on (walls, tall obstacles): grey, off the colour scale [m].
 TERRAIN_CEILING_M = 0.6
 #: The colour scale spans at least this much [m] (a flat floor is not stretched over noise).

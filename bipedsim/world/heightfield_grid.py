@@ -11,7 +11,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 
 #: Spacing of the grid points of procedural rubble [m] (at most; finer for small bumps).
 RUBBLE_SPACING_M = 0.02
@@ -70,5 +69,7 @@ def rubble_grid(size_xy: tuple[float, float], seed: int, max_height_m: float, bu
     coarse = np.random.default_rng(seed).uniform(0.0, 1.0, size=(cy, cx))
     gy, gx = np.meshgrid(np.linspace(0.0, size_xy[1], ny) / bump_size_m,
                          np.linspace(0.0, size_xy[0], nx) / bump_size_m, indexing="ij")
+    from scipy import ndimage  # imported here: only rubble needs it
+
     fine = ndimage.map_coordinates(coarse, [gy + 0.5, gx + 0.5], order=3, mode="nearest")
     return np.clip(fine, 0.0, 1.0) * max_height_m

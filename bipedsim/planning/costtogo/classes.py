@@ -186,18 +186,20 @@ class TerrainClassifier:
         return impassable, unknown, strad, surface
 
     def surface_factor(self, heights: np.ndarray, state: np.ndarray, f: float) -> np.ndarray:
-        """(fy, fx) float64 cost factor of uneven walkable ground (module doc; 1 on flat floor)."""
+        """(fy, fx) float64 cost factor of uneven walkable ground (module doc; 1 on flat floor); a read-only
+        array when every cell's factor is 1."""
         cfg = self.config
-        out = np.ones(heights.shape, np.float64)
+        flat = np.broadcast_to(np.float64(1.0), heights.shape)  # read-only: no memory for a flat map
         if cfg.slope_cost_per_rad == 0 and cfg.roughness_cost_per_m == 0:
-            return out
+            return flat
         surface = state == SURFACE
         if np.isnan(heights).any():  # the compiled test takes no NaN: the filters' own ordering
             even = surface & even_span_reference(heights, float(cfg.raised_tolerance_m), 1e-6)
         else:
             even = even_cells(heights, surface, float(cfg.raised_tolerance_m), 1e-6)
         if not even.any():
-            return out
+            return flat
+        out = np.ones(heights.shape, np.float64)
         h = heights.astype(np.float64)
         gy, gx = np.gradient(h, f)
         slope = np.arctan(np.hypot(gx, gy))

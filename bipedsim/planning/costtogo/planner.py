@@ -78,6 +78,10 @@ class CostToGoPlanner:
     Args:
         robot: the robot (step-over height, step-up limit, body radius, footsteps).
         config: settings; defaults if None.
+        map_wide_layer: coarsen regions from the map-wide fine layer, which keeps the fine rules and a copy of
+            the map to update them where the map changes (the reuse rule); False: classify every region afresh
+            from the map, keeping nothing (less memory and time for a map classified once, e.g. a
+            full-knowledge plan; the classes are the same).
 
     Attributes:
         classifier: the terrain classifier (body radius, straddle width and clearance it derived).
@@ -86,9 +90,10 @@ class CostToGoPlanner:
             changed), or None when the last call was over another region or map, or a pure cache hit.
     """
 
-    def __init__(self, robot: RobotSpec, config: CostToGoConfig | None = None) -> None:
+    def __init__(self, robot: RobotSpec, config: CostToGoConfig | None = None, map_wide_layer: bool = True) -> None:
         self.robot = robot
         self.config = config or CostToGoConfig()
+        self.map_wide_layer = map_wide_layer
         self.classifier = TerrainClassifier(robot, self.config)
         self._cache: _TerrainCache | None = None
         self._layer: FineTerrainLayer | None = None
@@ -124,6 +129,10 @@ class CostToGoPlanner:
                 cache.goals.move_to_end((gy, gx))
                 return hit
             terrain = cache.terrain
+        elif not self.map_wide_layer:
+            terrain = self.classifier.classify(heightmap, frame)
+            cache = _TerrainCache(weakref.ref(heightmap), geometry, heightmap.version, terrain, OrderedDict())
+            self._cache = cache
         else:
             layer = self._layer
             if layer is None or not layer.serves(heightmap):
