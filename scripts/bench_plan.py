@@ -8,7 +8,8 @@ blocks in every room (a few hundred wall boxes once imported); start in the sout
 north-east one. ``willow`` is ``rosmaps/willow-2010-02-18-0.10.yaml`` (56.6 m x 60.8 m, 5,178 wall boxes) with
 ``graph: auto``, start (42.85, 37.85), goal (5.85, 22.65). Each run is a fresh ``bipedsim plan`` process under
 ``/usr/bin/time -v``; the script prints, per world, the medians over the runs of the phases the command
-reports (load, map, heuristic, search), the whole process's wall time and peak resident memory, and the
+reports (load, map, heuristic, search), the whole process's wall time, CPU time (user + system: less
+sensitive to other load on the machine) and peak resident memory, and the
 plan's steps and footholds (the same in every run, or the script says so).
 """
 
@@ -120,6 +121,7 @@ _PHASES = re.compile(r"load (?P<load>[\d.]+) s, map (?P<map>[\d.]+) s, heuristic
                      r"search (?P<search>[\d.]+) s")
 _WALL = re.compile(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (?:(\d+):)?(\d+):([\d.]+)")
 _RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
+_CPU = re.compile(r"(?:User|System) time \(seconds\): ([\d.]+)")
 
 
 def run_once(world: Path, out: Path, extra: list[str]) -> dict[str, float | list[list[float]] | int | str]:
@@ -134,6 +136,7 @@ def run_once(world: Path, out: Path, extra: list[str]) -> dict[str, float | list
     report = json.loads((out / "report.json").read_text())
     return {**{k: float(v) for k, v in phases.groupdict().items()},
             "wall_s": int(h or 0) * 3600 + int(m) * 60 + float(s), "rss_mb": int(rss.group(1)) / 1024.0,
+            "cpu_s": sum(float(v) for v in _CPU.findall(proc.stderr)),
             "status": report["status"], "steps": report["steps"], "footholds": report["footholds"]}
 
 
@@ -154,7 +157,7 @@ def main() -> None:
         print(f"bipedsim plan, whole process, median of {args.repeats} runs (load average {os.getloadavg()[0]:.2f} "
               "at the start)")
         print(f"{'world':9s} {'status':8s} {'steps':>5s} {'load_s':>6s} {'map_s':>6s} {'heur_s':>6s} {'search_s':>8s} "
-              f"{'wall_s':>6s} {'RSS MB':>6s}")
+              f"{'wall_s':>6s} {'cpu_s':>6s} {'RSS MB':>6s}")
         for name in args.worlds.split(","):
             rows = [run_once(worlds[name], folder / f"out-{name}-{i}", args.plan_args) for i in range(args.repeats)]
             same = all(r["footholds"] == rows[0]["footholds"] for r in rows)
@@ -163,10 +166,11 @@ def main() -> None:
                 return statistics.median(float(r[key]) for r in rows)  # type: ignore[arg-type]
 
             print(f"{name:9s} {rows[0]['status']!s:8s} {rows[0]['steps']:5d} {med('load'):6.3f} {med('map'):6.3f} "
-                  f"{med('heuristic'):6.3f} {med('search'):8.3f} {med('wall_s'):6.2f} {med('rss_mb'):6.0f}"
+                  f"{med('heuristic'):6.3f} {med('search'):8.3f} {med('wall_s'):6.2f} {med('cpu_s'):6.2f} "
+                  f"{med('rss_mb'):6.0f}"
                   + ("" if same else "  (footholds differ between runs!)"))
-        print(f"load average {os.getloadavg()[0]:.2f} at the end; wall_s and RSS MB: /usr/bin/time -v of the "
-              "whole process (imports and plan.png included)")
+        print(f"load average {os.getloadavg()[0]:.2f} at the end; wall_s, cpu_s (user + system) and RSS MB (peak): "
+              "/usr/bin/time -v of the whole process (imports and plan.png included)")
 
 
 if __name__ == "__main__":

@@ -174,7 +174,8 @@ class _Canvas:
         c, s = math.cos(yaw), math.sin(yaw)
         local = [(-length_m / 2, -width_m / 2), (length_m / 2, -width_m / 2), (length_m / 2, width_m / 2),
                  (-length_m / 2, width_m / 2)]
-        u, v = self.to_px(np.array([x + c * a - s * b for a, b in local]), np.array([y + s * a + c * b for a, b in local]))
+        u, v = self.to_px(np.array([x + c * a - s * b for a, b in local]),
+                          np.array([y + s * a + c * b for a, b in local]))
         self._fill_convex(np.stack([u, v], axis=1), _bytes(colour), 1.0, striped)
 
     def polyline(self, xy_m: np.ndarray, width_px: float, colour: tuple[int, int, int]) -> None:

@@ -245,7 +245,7 @@ class TerrainClassifier:
         """
         cfg = self.config
         gap = (state == SURFACE) & (heights < -self.robot.max_step_down_m)
-        floor_src = np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)).astype(np.float32)
+        floor_src = np.asarray(np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)), np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
         floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
         relief, raised, tall_side = raised_cells(np.ascontiguousarray(heights, np.float32),

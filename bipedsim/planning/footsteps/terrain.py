@@ -40,7 +40,7 @@ cell, the highest such terrain around it minus the clearance height, so the sear
 higher foot; ``check_body`` False turns the check off.
 
 Per window, :class:`TerrainModel` holds the map cells of the window, the swing grid (the disc max-filter of
-the heights, ``scipy.ndimage.maximum_filter``), the body grid and lazily filled per-yaw-bin foothold grids (feasibility,
+the heights, :func:`disc_max_filter`), the body grid and lazily filled per-yaw-bin foothold grids (feasibility,
 cost, height), filled by the compiled search on first use of a lattice point. A model is reused while the map
 version, the map object and the window are unchanged. The compiled rules are in
 :mod:`bipedsim.planning.kernels.foothold`; this module is their Python side.
@@ -178,28 +178,36 @@ class TerrainConfig:
 
 
 def footprint_offsets(robot: RobotSpec, config: TerrainConfig, cell_size_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Map-cell offsets of the sole, per yaw bin, relative to the cell holding the foothold centre.
+    """Map-cell offsets of the sole, per yaw bin, relative to the cell holding the foothold centre
+    (:func:`sole_offsets` of the robot's sole and the config's yaw bins)."""
+    return sole_offsets(robot.foot_length_m, robot.foot_width_m, config.yaw_bins, config.yaw_step_rad, cell_size_m)
+
+
+def sole_offsets(foot_length_m: float, foot_width_m: float, yaw_bins: int, yaw_step_rad: float,
+                 cell_size_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Map-cell offsets of a ``foot_length_m`` x ``foot_width_m`` sole, per yaw bin (bin ``b`` at yaw
+    ``b * yaw_step_rad``), relative to the cell holding the sole's centre: the cells whose centres lie in it.
 
     Returns:
         offsets: (yaw_bins, m, 2) int32 ``(dix, diy)``, padded with zeros past ``counts[b]``.
         counts: (yaw_bins,) int32 number of valid offsets per bin.
     """
-    half_l, half_w = robot.foot_length_m / 2, robot.foot_width_m / 2
+    half_l, half_w = foot_length_m / 2, foot_width_m / 2
     reach = int(math.ceil(math.hypot(half_l, half_w) / cell_size_m)) + 1
     d = np.arange(-reach, reach + 1)
     gx, gy = np.meshgrid(d, d)
     px, py = gx.ravel() * cell_size_m, gy.ravel() * cell_size_m
     per_bin = []
-    for b in range(config.yaw_bins):
-        yaw = b * config.yaw_step_rad
+    for b in range(yaw_bins):
+        yaw = b * yaw_step_rad
         c, s = math.cos(yaw), math.sin(yaw)
         u = c * px + s * py
         v = -s * px + c * py
         inside = (np.abs(u) <= half_l + 1e-9) & (np.abs(v) <= half_w + 1e-9)
         per_bin.append(np.stack([gx.ravel()[inside], gy.ravel()[inside]], axis=1))
     m = max(len(p) for p in per_bin)
-    offsets = np.zeros((config.yaw_bins, m, 2), np.int32)
-    counts = np.zeros(config.yaw_bins, np.int32)
+    offsets = np.zeros((yaw_bins, m, 2), np.int32)
+    counts = np.zeros(yaw_bins, np.int32)
     for b, p in enumerate(per_bin):
         offsets[b, :len(p)] = p
         counts[b] = len(p)
@@ -239,14 +247,15 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
         side &= ~low
     h[side] = WALL_HEIGHT_M
     h[state == UNKNOWN] = unknown
-    return ndimage.maximum_filter(h, footprint=disc_footprint(radius_m, cell_size_m), mode="nearest")
+    return disc_max_filter(h, radius_m, cell_size_m)
 
 
 def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> np.ndarray:
     """``ndimage.maximum_filter(values, footprint=disc_footprint(...), mode="nearest")``, computed fast.
 
-    The disc is a stack of row strips: one 1-D running maximum per strip width, then the maximum of the
-    strips shifted by their row offsets (equal to the 2-D filter, tested; far cheaper for large radii).
+    The disc is a stack of row strips: the 1-D running maxima of every strip width (each width from the next
+    narrower one by one maximum of two shifted copies), then the maximum of the strips shifted by their row
+    offsets (equal to the 2-D filter, tested; far cheaper for large radii).
 
     Args:
         values: (ny, nx) float array.
@@ -259,17 +268,41 @@ def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> 
     r = fp.shape[0] // 2
     if r == 0:
         return values.copy()
-    padded = np.pad(values, ((r, r), (0, 0)), mode="edge")
-    rows: dict[int, np.ndarray] = {}
+    halves = {int(fp[dy + r].sum()) // 2 for dy in range(-r, r + 1)}
+    rows = running_maxima(np.pad(values, ((r, r), (0, 0)), mode="edge"), halves)
     out: np.ndarray | None = None
     ny = values.shape[0]
     for dy in range(-r, r + 1):
-        half = int(fp[dy + r].sum()) // 2
-        if half not in rows:
-            rows[half] = ndimage.maximum_filter1d(padded, 2 * half + 1, axis=1, mode="nearest")
-        strip = rows[half][r + dy:r + dy + ny]
+        strip = rows[int(fp[dy + r].sum()) // 2][r + dy:r + dy + ny]
         out = strip.copy() if out is None else np.maximum(out, strip, out=out)
     assert out is not None
+    return out
+
+
+def running_maxima(values: np.ndarray, halves: set[int]) -> dict[int, np.ndarray]:
+    """The running maximum along x over ``2 * h + 1`` cells centred on each cell, edge cells repeated past the
+    border (``ndimage.maximum_filter1d(values, 2 * h + 1, axis=1, mode="nearest")``), for every ``h`` in
+    ``halves``.
+
+    Args:
+        values: (ny, nx) array.
+        halves: the half-widths wanted (>= 0).
+
+    Returns:
+        ``{h: (ny, nx) array of values' dtype}``.
+    """
+    top = max(halves)
+    nx = values.shape[1]
+    wide = np.pad(values, ((0, 0), (top, top)), mode="edge")
+    out = {0: values.copy()} if 0 in halves else {}
+    run = wide  # run[:, j] is the maximum of wide[:, j .. j + 2h]
+    for h in range(1, top + 1):
+        if h == 1:
+            run = np.maximum(np.maximum(run[:, :-2], run[:, 1:-1]), run[:, 2:])
+        else:  # two windows of 2h - 1 cells, 2 apart, cover 2h + 1
+            run = np.maximum(run[:, :-2], run[:, 2:])
+        if h in halves:
+            out[h] = np.ascontiguousarray(run[:, top - h:top - h + nx])
     return out
 
 
@@ -505,7 +538,8 @@ def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotS
     (None: infeasible), with the whole map as the window; ``support_tol_m``: the map's
     :func:`noise_support_tol_m` when the caller has it (None: computed here, a pass over the whole map)."""
     cx, cy = map_frame(hm).cell_of(x_m, y_m)
-    fp_off, fp_n = footprint_offsets(robot, config, hm.cell_size_m)
+    fp_off, fp_n = _sole_offsets(robot.foot_length_m, robot.foot_width_m, config.yaw_bins, config.yaw_step_rad,
+                                 hm.cell_size_m)
     b = config.yaw_bin(yaw_rad)
     heights = np.ascontiguousarray(hm.heights_m, dtype=np.float32)
     state = np.ascontiguousarray(hm.state, dtype=np.uint8)
@@ -520,6 +554,22 @@ def footing(hm: HeightMap, x_m: float, y_m: float, yaw_rad: float, robot: RobotS
         hm.cell_size_m, config.max_slope_rad)
     pitch, roll = plane_tilt_rad(gx, gy, config.bin_yaw_rad(b))
     return Footing(float(z), float(frac), float(slope), float(rough), float(bump), pitch, roll, float(cost))
+
+
+#: :func:`footprint_offsets` by what they depend on (sole length and width, yaw bins, bin step, cell size).
+_SOLE_OFFSETS: dict[tuple[float, float, int, float, float], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _sole_offsets(foot_length_m: float, foot_width_m: float, yaw_bins: int, yaw_step_rad: float,
+                  cell_size_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`sole_offsets`, kept for the next foothold (the caller must not change them)."""
+    key = (foot_length_m, foot_width_m, yaw_bins, yaw_step_rad, cell_size_m)
+    hit = _SOLE_OFFSETS.get(key)
+    if hit is None:
+        if len(_SOLE_OFFSETS) >= 8:
+            _SOLE_OFFSETS.clear()
+        hit = _SOLE_OFFSETS[key] = sole_offsets(*key)
+    return hit
 
 
 def foothold_is_feasible(heightmap: HeightMap, foothold: Foothold, robot: RobotSpec,
