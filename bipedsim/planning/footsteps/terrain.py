@@ -49,6 +49,7 @@ version, the map object and the window are unchanged. The compiled rules are in
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -253,9 +254,10 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
 def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> np.ndarray:
     """``ndimage.maximum_filter(values, footprint=disc_footprint(...), mode="nearest")``, computed fast.
 
-    The disc is a stack of row strips: the 1-D running maxima of every strip width (each width from the next
-    narrower one by one maximum of two shifted copies), then the maximum of the strips shifted by their row
-    offsets (equal to the 2-D filter, tested; far cheaper for large radii).
+    The disc is a stack of row strips: the 1-D running maxima of the strip widths, narrowest first (each from
+    the one before by one maximum of two shifted copies, :func:`iter_running_maxima`), each folded into the
+    result at the row offsets of its strips as it comes (equal to the 2-D filter, tested; far cheaper for
+    large radii, and only two running maxima are held at a time).
 
     Args:
         values: (ny, nx) float array.
@@ -268,42 +270,45 @@ def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> 
     r = fp.shape[0] // 2
     if r == 0:
         return values.copy()
-    halves = {int(fp[dy + r].sum()) // 2 for dy in range(-r, r + 1)}
-    rows = running_maxima(np.pad(values, ((r, r), (0, 0)), mode="edge"), halves)
+    rows_of: dict[int, list[int]] = {}  # strip half-width -> row offsets
+    for dy in range(-r, r + 1):
+        rows_of.setdefault(int(fp[dy + r].sum()) // 2, []).append(dy)
     out: np.ndarray | None = None
     ny = values.shape[0]
-    for dy in range(-r, r + 1):
-        strip = rows[int(fp[dy + r].sum()) // 2][r + dy:r + dy + ny]
-        out = strip.copy() if out is None else np.maximum(out, strip, out=out)
+    for half, run in iter_running_maxima(np.pad(values, ((r, r), (0, 0)), mode="edge"), max(rows_of)):
+        for dy in rows_of.get(half, ()):
+            strip = run[r + dy:r + dy + ny]
+            out = strip.copy() if out is None else np.maximum(out, strip, out=out)
     assert out is not None
     return out
 
 
-def running_maxima(values: np.ndarray, halves: set[int]) -> dict[int, np.ndarray]:
-    """The running maximum along x over ``2 * h + 1`` cells centred on each cell, edge cells repeated past the
-    border (``ndimage.maximum_filter1d(values, 2 * h + 1, axis=1, mode="nearest")``), for every ``h`` in
-    ``halves``.
+def iter_running_maxima(values: np.ndarray, top: int) -> Iterator[tuple[int, np.ndarray]]:
+    """``(h, m)`` for ``h = 0 .. top``: ``m`` the running maximum along x over ``2 * h + 1`` cells centred on
+    each cell, edge cells repeated past the border (``ndimage.maximum_filter1d(values, 2 * h + 1, axis=1,
+    mode="nearest")``).
 
     Args:
         values: (ny, nx) array.
-        halves: the half-widths wanted (>= 0).
+        top: the widest half-width (>= 0).
 
-    Returns:
-        ``{h: (ny, nx) array of values' dtype}``.
+    Yields:
+        ``h`` and an (ny, nx) view of values' dtype, valid until the next one is asked for.
     """
-    top = max(halves)
     nx = values.shape[1]
-    wide = np.pad(values, ((0, 0), (top, top)), mode="edge")
-    out = {0: values.copy()} if 0 in halves else {}
-    run = wide  # run[:, j] is the maximum of wide[:, j .. j + 2h]
+    run = np.pad(values, ((0, 0), (top, top)), mode="edge")  # run[:, j]: the maximum of the padded j .. j + 2h
+    yield 0, values
     for h in range(1, top + 1):
         if h == 1:
             run = np.maximum(np.maximum(run[:, :-2], run[:, 1:-1]), run[:, 2:])
         else:  # two windows of 2h - 1 cells, 2 apart, cover 2h + 1
             run = np.maximum(run[:, :-2], run[:, 2:])
-        if h in halves:
-            out[h] = np.ascontiguousarray(run[:, top - h:top - h + nx])
-    return out
+        yield h, run[:, top - h:top - h + nx]
+
+
+def running_maxima(values: np.ndarray, halves: set[int]) -> dict[int, np.ndarray]:
+    """:func:`iter_running_maxima` for every half-width in ``halves``: ``{h: (ny, nx) array}`` (copies)."""
+    return {h: m.copy() for h, m in iter_running_maxima(values, max(halves)) if h in halves}
 
 
 def box_footprint(length_m: float, width_m: float, yaw_rad: float, cell_size_m: float) -> np.ndarray:
