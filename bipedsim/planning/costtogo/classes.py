@@ -46,12 +46,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
-from bipedsim.planning.kernels.surface_span import even_cells
+from bipedsim.planning.kernels.fine_filters import even_cells, square_min
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 
@@ -247,7 +246,12 @@ class TerrainClassifier:
         gap = (state == SURFACE) & (heights < -self.robot.max_step_down_m)
         floor_src = np.asarray(np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)), np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
-        floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
+        if np.isnan(floor_src).any():  # the compiled filter takes no NaN: the filter's own ordering
+            from scipy import ndimage
+
+            floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
+        else:
+            floor = square_min(floor_src, win)
         relief, raised, tall_side = raised_cells(np.ascontiguousarray(heights, np.float32),
                                                  np.ascontiguousarray(state), floor, float(cfg.raised_tolerance_m),
                                                  float(self.robot.step_over_height_m))
@@ -283,7 +287,7 @@ def box_mean5(a: np.ndarray) -> np.ndarray:
 
 def even_span_reference(heights: np.ndarray, max_span_m: float, min_span_m: float) -> np.ndarray:
     """Cells whose 5 x 5 height span (edge cells repeated, float64) lies in ``(min_span_m, max_span_m]``: the
-    filter form of :func:`~bipedsim.planning.kernels.surface_span.even_cells` (that kernel takes no NaN).
+    filter form of :func:`~bipedsim.planning.kernels.fine_filters.even_cells` (that kernel takes no NaN).
 
     Args:
         heights: (fy, fx) float heights [m].
@@ -291,6 +295,8 @@ def even_span_reference(heights: np.ndarray, max_span_m: float, min_span_m: floa
     Returns:
         (fy, fx) bool.
     """
+    from scipy import ndimage  # imported on need: only maps with NaN heights take this form
+
     h = heights.astype(np.float64)
     span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
     return np.asarray((span <= max_span_m) & (span > min_span_m), bool)
@@ -312,6 +318,8 @@ def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
     """
     if not raised.any():
         return np.zeros(raised.shape, bool)
+    from scipy import ndimage  # imported on need: most maps have no low raised obstacles
+
     labels, n = ndimage.label(raised)
     edt = ndimage.distance_transform_edt(raised)
     widest = np.asarray(ndimage.maximum(edt, labels, index=np.arange(1, n + 1)), np.float64)
@@ -322,6 +330,8 @@ def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
 def wide_region(mask: np.ndarray, width_cells: float) -> np.ndarray:
     """Cells of ``mask`` covered by a disc of diameter ``width_cells`` lying inside it (a disc opening done
     with two distance transforms): where the region is wider than the straddle width."""
+    from scipy import ndimage  # imported on need: most maps have no gaps
+
     radius = width_cells / 2.0
     core = ndimage.distance_transform_edt(mask) > radius
     if not core.any():

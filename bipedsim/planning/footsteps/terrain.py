@@ -53,7 +53,6 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import ndimage
 
 from bipedsim.errors import OptionsError
 from bipedsim.grid import FramedRaster, GridFrame
@@ -354,6 +353,8 @@ def body_grid(heights_m: np.ndarray, state: np.ndarray, robot: RobotSpec, config
         # the disc grows by half a cell diagonal: the midpoint may lie anywhere in the cell it is looked up in
         radius_m = robot.body_radius_m + cell_size_m * math.sqrt(0.5)
         return (disc_max_filter(h, radius_m, cell_size_m) - clearance)[None]
+    from scipy import ndimage  # imported on need: only a box body takes it
+
     out = np.empty((config.yaw_bins, ny, nx), np.float32)
     for b in range(config.yaw_bins):
         fp = box_footprint(*robot.body_box_m, b * config.yaw_step_rad, cell_size_m)

@@ -1,12 +1,13 @@
-"""The compiled even-ground test of the cost-to-go surface rule equals its filter form."""
+"""The compiled window filters of the cost-to-go fine rules equal their filter forms."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy import ndimage
 
 from bipedsim.planning.costtogo.classes import even_span_reference
-from bipedsim.planning.kernels.surface_span import even_cells
+from bipedsim.planning.kernels.fine_filters import even_cells, square_min
 
 
 @pytest.mark.parametrize("shape", [(1, 1), (3, 7), (40, 33), (64, 64)])
@@ -30,3 +31,14 @@ def test_even_cells_on_flat_and_stepped_ground() -> None:
     assert got[:, 8:12].all() and not got[:, :8].any() and not got[:, 12:].any()
     heights[:, 10:] = 0.5  # a tall step is no even ground
     assert not even_cells(heights, walkable, 0.03, 1e-6).any()
+
+
+@pytest.mark.parametrize(("shape", "size"), [((1, 1), 1), ((1, 1), 27), ((5, 3), 3), ((40, 33), 5), ((70, 130), 27),
+                                             ((130, 70), 9)])
+def test_square_min_equals_the_filter(shape: tuple[int, int], size: int) -> None:
+    rng = np.random.default_rng(size)
+    values = rng.uniform(-1, 3, shape).astype(np.float32)
+    values[rng.random(shape) < 0.2] = np.inf  # no floor evidence
+    want = ndimage.minimum_filter(values, size=size, mode="nearest")
+    got = square_min(values, size)
+    assert got.dtype == np.float32 and np.array_equal(got, want)
