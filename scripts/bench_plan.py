@@ -10,7 +10,8 @@ north-east one. ``willow`` is ``rosmaps/willow-2010-02-18-0.10.yaml`` (56.6 m x 
 ``/usr/bin/time -v``; the script prints, per world, the medians over the runs of the phases the command
 reports (load, map, heuristic, search), the whole process's wall time, CPU time (user + system: less
 sensitive to other load on the machine) and peak resident memory, and the
-plan's steps and footholds (the same in every run, or the script says so).
+plan's steps and footholds (the same in every run, or the script says so). The ``floor`` row is a process
+that only imports the command and loads one compiled kernel (numba's start-up): what no plan can go below.
 """
 
 from __future__ import annotations
@@ -140,6 +141,23 @@ def run_once(world: Path, out: Path, extra: list[str]) -> dict[str, float | list
             "status": report["status"], "steps": report["steps"], "footholds": report["footholds"]}
 
 
+#: A process that only imports the command and loads one compiled kernel: the floor under any ``bipedsim plan``.
+_FLOOR = ("import numpy as np, bipedsim.cli, bipedsim.commands.plan; from bipedsim.maps.occupancy import "
+          "merge_rectangles; merge_rectangles(np.ones((2, 2), bool))")
+
+
+def floor_once() -> dict[str, float]:
+    """Wall time, CPU time and peak RSS of :data:`_FLOOR` under ``/usr/bin/time -v``."""
+    env = dict(os.environ, PYTHONPATH=str(_ROOT))
+    proc = subprocess.run(["/usr/bin/time", "-v", sys.executable, "-c", _FLOOR], capture_output=True, text=True,
+                          env=env, cwd=_ROOT, check=True)
+    wall, rss = _WALL.search(proc.stderr), _RSS.search(proc.stderr)
+    assert wall is not None and rss is not None
+    h, m, s = wall.groups()
+    return {"wall_s": int(h or 0) * 3600 + int(m) * 60 + float(s), "rss_mb": int(rss.group(1)) / 1024.0,
+            "cpu_s": sum(float(v) for v in _CPU.findall(proc.stderr))}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeats", type=int, default=3, help="runs per world (medians are printed)")
@@ -169,6 +187,10 @@ def main() -> None:
                   f"{med('heuristic'):6.3f} {med('search'):8.3f} {med('wall_s'):6.2f} {med('cpu_s'):6.2f} "
                   f"{med('rss_mb'):6.0f}"
                   + ("" if same else "  (footholds differ between runs!)"))
+        floors = [floor_once() for _ in range(args.repeats)]
+        fw, fc, fr = (statistics.median(f[k] for f in floors) for k in ("wall_s", "cpu_s", "rss_mb"))
+        print(f"{'floor':9s} {'':8s} {'':5s} {'':6s} {'':6s} {'':6s} {'':8s} {fw:6.2f} {fc:6.2f} {fr:6.0f}  "
+              "(import the command, load one compiled kernel)")
         print(f"load average {os.getloadavg()[0]:.2f} at the end; wall_s, cpu_s (user + system) and RSS MB (peak): "
               "/usr/bin/time -v of the whole process (imports and plan.png included)")
 
