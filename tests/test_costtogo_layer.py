@@ -67,6 +67,23 @@ def test_layer_equals_classify_on_shifted_regions(robot: RobotSpec) -> None:
         assert_same(layer.classes(hm, frame), planner.classifier.classify(hm, frame), str(region))
 
 
+@pytest.mark.parametrize("world", ["terrain", "cluttered"])
+def test_a_planner_without_the_layer_gives_the_same_costs(robot: RobotSpec, world: str) -> None:
+    from bipedsim.sensing.geometry_truth import geometric_heightmap
+    from bipedsim.world import load_world
+
+    w = load_world(world)
+    hm = geometric_heightmap(w)
+    goal = (float(w.goal.position_xy[0]), float(w.goal.position_xy[1]))
+    start = (float(w.start.position_xy[0]), float(w.start.position_xy[1]))
+    layered, fresh = CostToGoPlanner(robot), CostToGoPlanner(robot, map_wide_layer=False)
+    for xy in (goal, start):
+        a, b = layered.compute(hm, xy), fresh.compute(hm, xy)
+        assert_same(a.terrain, b.terrain, world)
+        assert np.array_equal(a.values_m, b.values_m)
+    assert fresh._layer is None  # nothing map-sized is kept
+
+
 def test_layer_sees_changes_the_map_does_not_report(robot: RobotSpec) -> None:
     """Direct edits with only a version bump (no changed box), and a fuse, are both seen."""
     hm = rough_map()

@@ -3,7 +3,7 @@
 The quick form of the plan picture (no plotting library: the command's whole process stays short). North is
 up, one map cell is ``scale`` pixels (a big map is sampled, a small one enlarged), the map in the shared
 colours (terrain heights in the height colour map, walls grey, unknown pale grey, side-only hits pink), faint
-grid lines every :func:`grid_step_m` metres from the map's origin, the start stance striped white, the planned
+grid lines at the world's whole multiples of :func:`grid_step_m` metres, the start stance striped white, the planned
 soles in the feet's colours with a black edge, the feet midpoints as a white line edged black and the goal
 as a star. The annotated figure (axes, colour bar, legend) is
 :func:`bipedsim.render.plan_figure.save_plan_png`.
@@ -88,7 +88,7 @@ def plan_raster(hm: HeightMap, plan: Any, foot_length_m: float, foot_width_m: fl
     mids = plan.midpoints_xy()
     canvas.polyline(mids, 2.6, (0, 0, 0))
     canvas.polyline(mids, 1.0, (255, 255, 255))
-    canvas.star(goal_xy[0], goal_xy[1], max(7.0, 0.25 / px_m), _bytes(style.GOAL))
+    canvas.star(goal_xy[0], goal_xy[1], max(10.0, 0.25 / px_m), _bytes(style.GOAL))
     return img[::-1]
 
 
@@ -130,13 +130,14 @@ class _Canvas:
         return (np.asarray(x_m) - self.x0) / self.px_m, (np.asarray(y_m) - self.y0) / self.px_m
 
     def grid(self, step_m: float) -> None:
+        """Faint lines at the world's whole multiples of ``step_m`` [m] along x and y."""
         h, w, _ = self.img.shape
-        n = max(1, int(round(step_m / self.px_m)))
-        faint = np.array([255, 255, 255], np.float32)
-        for axis, size in ((1, w), (0, h)):
-            lines = np.arange(0, size, n)
+        for axis, size, start in ((1, w, self.x0), (0, h, self.y0)):
+            first = math.ceil(start / step_m - 1e-9) * step_m
+            at = np.round((np.arange(first, start + size * self.px_m, step_m) - start) / self.px_m).astype(np.int64)
+            lines = at[(at >= 0) & (at < size)]
             view = self.img[:, lines] if axis == 1 else self.img[lines]
-            blended = (0.75 * view.astype(np.float32) + 0.25 * faint).astype(np.uint8)
+            blended = (0.75 * view.astype(np.float32) + 0.25 * 255.0).astype(np.uint8)
             if axis == 1:
                 self.img[:, lines] = blended
             else:

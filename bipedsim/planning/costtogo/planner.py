@@ -19,6 +19,8 @@ Reuse rule:
       the classes equal ``TerrainClassifier.classify`` of the region. Over the same region, if no coarse class
       changed, the cost grid of a cached goal is reused (re-labelled with the new version); otherwise the
       Dijkstra is re-run over the whole region (it is the cheap part).
+    * Without the layer (``map_wide_layer=False``, for a map classified once), a new map or version is
+      classified afresh (``TerrainClassifier.classify``, the same classes) and nothing map-sized is kept.
 """
 
 from __future__ import annotations
