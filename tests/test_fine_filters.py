@@ -7,7 +7,7 @@ import pytest
 from scipy import ndimage
 
 from bipedsim.planning.costtogo.classes import even_span_reference
-from bipedsim.planning.kernels.fine_filters import even_cells, square_min
+from bipedsim.planning.kernels.fine_filters import even_cells, floor_min, square_min
 
 
 @pytest.mark.parametrize("shape", [(1, 1), (3, 7), (40, 33), (64, 64)])
@@ -42,3 +42,15 @@ def test_square_min_equals_the_filter(shape: tuple[int, int], size: int) -> None
     want = ndimage.minimum_filter(values, size=size, mode="nearest")
     got = square_min(values, size)
     assert got.dtype == np.float32 and np.array_equal(got, want)
+
+
+def test_floor_min_equals_the_filter_of_the_floor_source() -> None:
+    rng = np.random.default_rng(5)
+    shape = (90, 61)
+    heights = rng.uniform(-0.5, 2.5, shape).astype(np.float32)
+    state = rng.integers(0, 3, shape).astype(np.uint8)
+    gap = rng.random(shape) < 0.1
+    source = np.where((state == 1) & ~gap, heights, np.float32(np.inf)).astype(np.float32)
+    for size in (1, 3, 27):
+        want = ndimage.minimum_filter(source, size=size, mode="nearest")
+        assert np.array_equal(floor_min(heights, state, gap, 1, size), want)

@@ -50,7 +50,7 @@ import numpy as np
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
-from bipedsim.planning.kernels.fine_filters import even_cells, square_min
+from bipedsim.planning.kernels.fine_filters import even_cells, floor_min
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN, HeightMap
 
@@ -244,14 +244,15 @@ class TerrainClassifier:
         """
         cfg = self.config
         gap = (state == SURFACE) & (heights < -self.robot.max_step_down_m)
-        floor_src = np.asarray(np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)), np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
-        if np.isnan(floor_src).any():  # the compiled filter takes no NaN: the filter's own ordering
+        if np.isnan(heights).any():  # the compiled filter takes no NaN: the filter's own ordering
             from scipy import ndimage
 
+            floor_src = np.asarray(np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)), np.float32)
             floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
-        else:
-            floor = square_min(floor_src, win)
+        else:  # the minimum of the surface heights that are not gaps
+            floor = floor_min(np.ascontiguousarray(heights, np.float32), np.ascontiguousarray(state), gap,
+                              int(SURFACE), win)
         relief, raised, tall_side = raised_cells(np.ascontiguousarray(heights, np.float32),
                                                  np.ascontiguousarray(state), floor, float(cfg.raised_tolerance_m),
                                                  float(self.robot.step_over_height_m))

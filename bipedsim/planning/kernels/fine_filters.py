@@ -61,8 +61,8 @@ def square_min(values: np.ndarray, size: int) -> np.ndarray:
     """The minimum over the ``size`` x ``size`` cells centred on each cell (``size`` odd), edge cells repeated
     past the border: ``scipy.ndimage.minimum_filter(values, size=size, mode="nearest")``.
 
-    One pass per axis of the van Herk / Gil-Werman running minimum (a block prefix and a block suffix minimum,
-    about three comparisons per cell and axis whatever the size).
+    One pass per axis of the van Herk / Gil-Werman running minimum (:func:`_min_along_rows`,
+    :func:`_min_down_columns`): about three comparisons per cell and axis whatever the size.
 
     Args:
         values: (ny, nx) float32, no NaN.
@@ -74,43 +74,106 @@ def square_min(values: np.ndarray, size: int) -> np.ndarray:
     ny, nx = values.shape
     h = size // 2
     across = np.empty((ny, nx), np.float32)
-    n = nx + 2 * h
-    pre = np.empty(n, np.float32)
-    suf = np.empty(n, np.float32)
-    row = np.empty(n, np.float32)
+    line = np.empty(nx + 2 * h, np.float32)
+    pre, suf = np.empty_like(line), np.empty_like(line)
     for j in range(ny):
-        for i in range(n):
-            row[i] = values[j, min(max(i - h, 0), nx - 1)]
-        for i in range(n):
-            pre[i] = row[i] if i % size == 0 else min(pre[i - 1], row[i])
-        for i in range(n - 1, -1, -1):
-            suf[i] = row[i] if i == n - 1 or (i + 1) % size == 0 else min(suf[i + 1], row[i])
         for i in range(nx):
-            across[j, i] = min(suf[i], pre[i + size - 1])
-    out = np.empty((ny, nx), np.float32)
+            line[h + i] = values[j, i]
+        _min_along_rows(line, across, j, size, pre, suf)
+    _min_down_columns(across, size)
+    return across
+
+
+@numba.njit(cache=True)
+def floor_min(heights: np.ndarray, state: np.ndarray, gap: np.ndarray, surface: int, size: int) -> np.ndarray:
+    """The local floor: :func:`square_min` of the heights of the surface cells that are not gap cells, the
+    other cells counting as ``inf`` (no floor evidence), without making that array first.
+
+    Args:
+        heights: (ny, nx) float32 heights [m], no NaN; state: (ny, nx) uint8 cell states; gap: (ny, nx) bool.
+        surface: the state value of a surface cell.
+        size: window side [cells], odd, >= 1.
+
+    Returns:
+        (ny, nx) float32 [m].
+    """
+    ny, nx = heights.shape
+    h = size // 2
+    across = np.empty((ny, nx), np.float32)
+    line = np.empty(nx + 2 * h, np.float32)
+    pre, suf = np.empty_like(line), np.empty_like(line)
+    for j in range(ny):
+        for i in range(nx):
+            line[h + i] = heights[j, i] if state[j, i] == surface and not gap[j, i] else np.float32(np.inf)
+        _min_along_rows(line, across, j, size, pre, suf)
+    _min_down_columns(across, size)
+    return across
+
+
+@numba.njit(cache=True)
+def _min_along_rows(line: np.ndarray, out: np.ndarray, j: int, size: int, pre: np.ndarray,
+                    suf: np.ndarray) -> None:
+    """Row ``j`` of ``out``: the running minimum over ``size`` cells of ``line`` (the row's values from index
+    ``size // 2``; the margins are filled here with the edge values); ``pre``, ``suf``: scratch as long as
+    ``line``."""
+    nx = out.shape[1]
+    h = size // 2
+    n = line.shape[0]
+    for i in range(h):
+        line[i] = line[h]
+        line[n - 1 - i] = line[h + nx - 1]
+    _block_minima(line, pre, suf, size)
+    for i in range(nx):
+        out[j, i] = min(suf[i], pre[i + size - 1])
+
+
+@numba.njit(cache=True)
+def _min_down_columns(a: np.ndarray, size: int) -> None:
+    """The running minimum over ``size`` rows of ``a`` (edge rows repeated), in place; strips of 64 columns at a
+    time, so that the block minima stay in cache."""
+    ny, nx = a.shape
+    h = size // 2
     m = ny + 2 * h
-    strip = 64  # columns per pass down the rows: the block minima of a strip stay in cache
-    pre2 = np.empty((m, strip), np.float32)
-    suf2 = np.empty((m, strip), np.float32)
+    strip = 64
+    pre = np.empty((m, strip), np.float32)
+    suf = np.empty((m, strip), np.float32)
     for c0 in range(0, nx, strip):
         w = min(strip, nx - c0)
-        for r in range(m):
-            src = min(max(r - h, 0), ny - 1)
-            if r % size == 0:
-                for k in range(w):
-                    pre2[r, k] = across[src, c0 + k]
-            else:
-                for k in range(w):
-                    pre2[r, k] = min(pre2[r - 1, k], across[src, c0 + k])
-        for r in range(m - 1, -1, -1):
-            src = min(max(r - h, 0), ny - 1)
-            if r == m - 1 or (r + 1) % size == 0:
-                for k in range(w):
-                    suf2[r, k] = across[src, c0 + k]
-            else:
-                for k in range(w):
-                    suf2[r, k] = min(suf2[r + 1, k], across[src, c0 + k])
-        for j in range(ny):
+        for b0 in range(0, m, size):
+            b1 = min(b0 + size, m)
+            src = min(max(b0 - h, 0), ny - 1)
             for k in range(w):
-                out[j, c0 + k] = min(suf2[j, k], pre2[j + size - 1, k])
-    return out
+                pre[b0, k] = a[src, c0 + k]
+            for r in range(b0 + 1, b1):
+                src = min(max(r - h, 0), ny - 1)
+                for k in range(w):
+                    pre[r, k] = min(pre[r - 1, k], a[src, c0 + k])
+            src = min(max(b1 - 1 - h, 0), ny - 1)
+            for k in range(w):
+                suf[b1 - 1, k] = a[src, c0 + k]
+            for r in range(b1 - 2, b0 - 1, -1):
+                src = min(max(r - h, 0), ny - 1)
+                for k in range(w):
+                    suf[r, k] = min(suf[r + 1, k], a[src, c0 + k])
+        for j in range(ny):  # the strip's rows are all in the block minima now: write over them
+            for k in range(w):
+                a[j, c0 + k] = min(suf[j, k], pre[j + size - 1, k])
+
+
+@numba.njit(cache=True)
+def _block_minima(line: np.ndarray, pre: np.ndarray, suf: np.ndarray, size: int) -> None:
+    """Per block of ``size`` cells of ``line``: the minimum from the block's start (``pre``) and to its end
+    (``suf``), in place."""
+    n = line.shape[0]
+    for b0 in range(0, n, size):
+        b1 = min(b0 + size, n)
+        acc = line[b0]
+        pre[b0] = acc
+        for i in range(b0 + 1, b1):
+            acc = min(acc, line[i])
+            pre[i] = acc
+        acc = line[b1 - 1]
+        suf[b1 - 1] = acc
+        for i in range(b1 - 2, b0 - 1, -1):
+            acc = min(acc, line[i])
+            suf[i] = acc
