@@ -295,13 +295,20 @@ def iter_running_maxima(values: np.ndarray, top: int) -> Iterator[tuple[int, np.
         ``h`` and an (ny, nx) view of values' dtype, valid until the next one is asked for.
     """
     nx = values.shape[1]
-    run = np.pad(values, ((0, 0), (top, top)), mode="edge")  # run[:, j]: the maximum of the padded j .. j + 2h
     yield 0, values
-    for h in range(1, top + 1):
-        if h == 1:
-            run = np.maximum(np.maximum(run[:, :-2], run[:, 1:-1]), run[:, 2:])
-        else:  # two windows of 2h - 1 cells, 2 apart, cover 2h + 1
-            run = np.maximum(run[:, :-2], run[:, 2:])
+    if top == 0:
+        return
+    padded = np.pad(values, ((0, 0), (top, top)), mode="edge")
+    # two buffers in turn (fresh memory is the costly part): after step h, run[:, j] is the maximum of
+    # padded[:, j .. j + 2h], over the first nx + 2 * (top - h) columns
+    bufs = (np.empty_like(padded), np.empty_like(padded))
+    w = padded.shape[1] - 2
+    run = np.maximum(padded[:, :w], padded[:, 1:w + 1], out=bufs[1][:, :w])
+    np.maximum(run, padded[:, 2:], out=run)
+    yield 1, run[:, top - 1:top - 1 + nx]
+    for h in range(2, top + 1):  # two windows of 2h - 1 cells, 2 apart, cover 2h + 1
+        w -= 2
+        run = np.maximum(run[:, :w], run[:, 2:w + 2], out=bufs[h % 2][:, :w])
         yield h, run[:, top - h:top - h + nx]
 
 
