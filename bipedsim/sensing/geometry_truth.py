@@ -294,10 +294,10 @@ def geometric_heightmap(world: World, cell_size_m: float = DEFAULT_CELL_SIZE_M, 
         at height 0 elsewhere; ``version`` 1 and ``changed_box`` the whole map.
     """
     frame = truth_frame(world, cell_size_m, box)
-    top = topmost_surface(world, frame, obstacles)
-    heights = np.empty(frame.shape, np.float32)
+    heights = topmost_surface(world, frame, obstacles)
     state = np.empty(frame.shape, np.uint8)
-    finish_heights(top, ray_range_m(world)[0] + RAY_BOTTOM_MARGIN_M, heights, state, int(SURFACE))
+    # in place (each cell is read before it is written): no second map-sized array
+    finish_heights(heights, ray_range_m(world)[0] + RAY_BOTTOM_MARGIN_M, heights, state, int(SURFACE))
     hm = HeightMap(frame, heights, state)
     hm.version = 1
     hm.changed_box = (0, 0, hm.shape[1], hm.shape[0])
