@@ -46,11 +46,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.costtogo.config import CostToGoConfig
 from bipedsim.planning.kernels.cell_rules import cell_rules, clearance_blocked, coarsen_flags, raised_cells
+from bipedsim.planning.kernels.fine_filters import even_cells, floor_min
 from bipedsim.robot.spec import RobotSpec
 from bipedsim.sensing.heightmap import SURFACE, UNKNOWN
 from bipedsim.sensing.tiled_heightmap import AnyHeightMap
@@ -185,17 +185,21 @@ class TerrainClassifier:
         return impassable, unknown, strad, surface
 
     def surface_factor(self, heights: np.ndarray, state: np.ndarray, f: float) -> np.ndarray:
-        """(fy, fx) float64 cost factor of uneven walkable ground (module doc; 1 on flat floor)."""
+        """(fy, fx) float64 cost factor of uneven walkable ground (module doc; 1 on flat floor); a read-only
+        array when every cell's factor is 1."""
         cfg = self.config
-        out = np.ones(heights.shape, np.float64)
+        flat = np.broadcast_to(np.float64(1.0), heights.shape)  # read-only: no memory for a flat map
         if cfg.slope_cost_per_rad == 0 and cfg.roughness_cost_per_m == 0:
-            return out
-        h = heights.astype(np.float64)
+            return flat
         surface = state == SURFACE
-        span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
-        even = surface & (span <= cfg.raised_tolerance_m) & (span > 1e-6)
+        if np.isnan(heights).any():  # the compiled test takes no NaN: the filters' own ordering
+            even = surface & even_span_reference(heights, float(cfg.raised_tolerance_m), 1e-6)
+        else:
+            even = even_cells(heights, surface, float(cfg.raised_tolerance_m), 1e-6)
         if not even.any():
-            return out
+            return flat
+        out = np.ones(heights.shape, np.float64)
+        h = heights.astype(np.float64)
         gy, gx = np.gradient(h, f)
         slope = np.arctan(np.hypot(gx, gy))
         mean = box_mean5(h)
@@ -240,9 +244,15 @@ class TerrainClassifier:
         """
         cfg = self.config
         gap = (state == SURFACE) & (heights < -self.robot.max_step_down_m)
-        floor_src = np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)).astype(np.float32)
         win = 2 * int(round(cfg.floor_window_m / f)) + 1
-        floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
+        if np.isnan(heights).any():  # the compiled filter takes no NaN: the filter's own ordering
+            from scipy import ndimage
+
+            floor_src = np.asarray(np.where((state == SURFACE) & ~gap, heights, np.float32(np.inf)), np.float32)
+            floor = ndimage.minimum_filter(floor_src, size=win, mode="nearest")
+        else:  # the minimum of the surface heights that are not gaps
+            floor = floor_min(np.ascontiguousarray(heights, np.float32), np.ascontiguousarray(state), gap,
+                              int(SURFACE), win)
         relief, raised, tall_side = raised_cells(np.ascontiguousarray(heights, np.float32),
                                                  np.ascontiguousarray(state), floor, float(cfg.raised_tolerance_m),
                                                  float(self.robot.step_over_height_m))
@@ -276,6 +286,23 @@ def box_mean5(a: np.ndarray) -> np.ndarray:
                        + rows[:, 4:fx + 4]) / 5.0, np.float64)
 
 
+def even_span_reference(heights: np.ndarray, max_span_m: float, min_span_m: float) -> np.ndarray:
+    """Cells whose 5 x 5 height span (edge cells repeated, float64) lies in ``(min_span_m, max_span_m]``: the
+    filter form of :func:`~bipedsim.planning.kernels.fine_filters.even_cells` (that kernel takes no NaN).
+
+    Args:
+        heights: (fy, fx) float heights [m].
+
+    Returns:
+        (fy, fx) bool.
+    """
+    from scipy import ndimage  # imported on need: only maps with NaN heights take this form
+
+    h = heights.astype(np.float64)
+    span = ndimage.maximum_filter(h, size=5, mode="nearest") - ndimage.minimum_filter(h, size=5, mode="nearest")
+    return np.asarray((span <= max_span_m) & (span > min_span_m), bool)
+
+
 def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
     """Raised cells whose connected component has an inscribed width of at most ``width_cells``.
 
@@ -292,6 +319,8 @@ def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
     """
     if not raised.any():
         return np.zeros(raised.shape, bool)
+    from scipy import ndimage  # imported on need: most maps have no low raised obstacles
+
     labels, n = ndimage.label(raised)
     edt = ndimage.distance_transform_edt(raised)
     widest = np.asarray(ndimage.maximum(edt, labels, index=np.arange(1, n + 1)), np.float64)
@@ -302,6 +331,8 @@ def narrow_obstacles(raised: np.ndarray, width_cells: float) -> np.ndarray:
 def wide_region(mask: np.ndarray, width_cells: float) -> np.ndarray:
     """Cells of ``mask`` covered by a disc of diameter ``width_cells`` lying inside it (a disc opening done
     with two distance transforms): where the region is wider than the straddle width."""
+    from scipy import ndimage  # imported on need: most maps have no gaps
+
     radius = width_cells / 2.0
     core = ndimage.distance_transform_edt(mask) > radius
     if not core.any():
