@@ -44,7 +44,7 @@ def _record() -> None:
 
     from bipedsim.resources import bundled_worlds
 
-    names = bundled_worlds()
+    names = [n for n in bundled_worlds() if n != "campus"]  # campus is not walked in the tests
     with ProcessPoolExecutor(max_workers=2, mp_context=get_context("spawn")) as pool:
         futures = {n: pool.submit(run_checked, n, GOLDEN_OVERRIDES) for n in names}
         out = {n: summary(f.result()["report"]) for n, f in futures.items()}

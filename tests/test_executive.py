@@ -24,6 +24,10 @@ DETERMINISTIC = world_runs_module.DETERMINISTIC
 
 #: The world built to be unreachable (a goal room without a door).
 UNREACHABLE = "sealed_room"
+#: Bundled worlds too large to walk in the test run (their setup and route are tested in test_campus.py).
+LONG_WALKS = ("campus",)
+#: The bundled worlds every run test walks.
+WALKED = [n for n in bundled_worlds() if n not in LONG_WALKS]
 #: Longest runs first, so that two processes finish at about the same time.
 LONGEST_FIRST = ["double_blocked", "blocked_hallway", "office", "moving_goal", "temporary_blockage"]
 
@@ -38,11 +42,11 @@ def run_world(name: str, **overrides: object) -> tuple[RunReport, Executive]:
 @pytest.fixture(scope="module")
 def world_runs() -> dict[str, dict[str, Any]]:
     """Every bundled world run once with default options in deterministic mode, checked on the ground truth."""
-    names = sorted(bundled_worlds(), key=lambda n: (LONGEST_FIRST.index(n) if n in LONGEST_FIRST else 99, n))
+    names = sorted(WALKED, key=lambda n: (LONGEST_FIRST.index(n) if n in LONGEST_FIRST else 99, n))
     return world_runs_module.run_many(names, workers=min(2, os.cpu_count() or 1))
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", WALKED)
 def test_every_bundled_world_reaches_the_goal_except_the_sealed_room(
         world_runs: dict[str, dict[str, Any]], name: str) -> None:
     r = world_runs[name]["report"]
@@ -54,7 +58,7 @@ def test_every_bundled_world_reaches_the_goal_except_the_sealed_room(
         assert r["steps"] == len(r["footholds"]) > 10
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", WALKED)
 def test_every_executed_foothold_and_swing_is_valid_on_ground_truth(
         world_runs: dict[str, dict[str, Any]], name: str) -> None:
     run = world_runs[name]
@@ -62,19 +66,19 @@ def test_every_executed_foothold_and_swing_is_valid_on_ground_truth(
     assert run["violations"] == []
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", WALKED)
 def test_no_executed_stance_brings_a_wall_within_the_body_radius_of_the_pelvis(
         world_runs: dict[str, dict[str, Any]], name: str) -> None:
     assert world_runs[name]["body_violations"] == []
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", WALKED)
 def test_urdf_feet_stand_on_the_last_footholds(world_runs: dict[str, dict[str, Any]], name: str) -> None:
     for dxy_m, dz_m, dyaw_rad in world_runs[name]["foot_errors"]:
         assert dxy_m < 0.01 and dz_m < 0.01 and dyaw_rad < math.radians(2)
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", WALKED)
 def test_runs_match_the_recorded_golden_runs(world_runs: dict[str, dict[str, Any]], name: str) -> None:
     """Same footholds, routes, replans, blocks and outcome as the runs recorded before the tier redesign."""
     golden = golden_runs.load_golden()

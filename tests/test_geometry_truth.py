@@ -64,7 +64,7 @@ def both_maps(world: World, cell_size_m: float) -> tuple[HeightMap, HeightMap]:
     return geometric_heightmap(world, cell_size_m), raycast
 
 
-@pytest.mark.parametrize("name", bundled_worlds())
+@pytest.mark.parametrize("name", [n for n in bundled_worlds() if n != "campus"])  # campus: see test_campus
 def test_every_bundled_world_equals_its_raycast_map(name: str) -> None:
     world = load_world(name)
     for cell in (0.05, 0.03) if world.size_xy[0] * world.size_xy[1] > 50 else (0.02, 0.03):

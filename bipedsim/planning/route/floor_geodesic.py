@@ -71,8 +71,6 @@ class FloorGeodesics:
         self._straddle = np.zeros_like(free)
         self._pull = WallVisibility.from_world(world, inflate_m=pull_margin_m)
         self._walls = WallVisibility.from_world(world)
-        iy, ix = np.mgrid[0:free.shape[0], 0:free.shape[1]]
-        self._centers_xy = np.stack(self.frame.cell_center_xy(ix, iy), axis=-1)
 
     @property
     def frame(self) -> GridFrame:
@@ -142,8 +140,9 @@ class FloorGeodesics:
         for region in regions:
             x0, y0, x1, y1 = region.bounds
             (iy0, ix0), (iy1, ix1) = self.cell((x0, y0)), self.cell((x1, y1))
-            sub = self._centers_xy[iy0:iy1 + 1, ix0:ix1 + 1]
-            inside = shapely.contains_xy(region, sub[..., 0], sub[..., 1])
+            # the centres of the region's box of cells only (never a raster of centres over the whole floor)
+            xs, ys = self.frame.cell_center_xy(np.arange(ix0, ix1 + 1)[None, :], np.arange(iy0, iy1 + 1)[:, None])
+            inside = shapely.contains_xy(region, *np.broadcast_arrays(xs, ys))
             passable[iy0:iy1 + 1, ix0:ix1 + 1] &= ~inside
         return passable
 

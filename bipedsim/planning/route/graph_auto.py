@@ -17,6 +17,7 @@ Vertices are named ``j<i>`` (junction), ``e<i>`` (dead end), ``d<i>`` (door) and
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 from collections.abc import Sequence
@@ -38,7 +39,10 @@ class AutoGraphConfig:
     """Settings of graph generation.
 
     Attributes:
-        cell_size_m: raster cell size [m]; coarser is faster (big imported maps: 0.1 or more).
+        cell_size_m: raster cell size [m]; coarser is faster (big imported maps: 0.1 or more). A floor of more
+            than ``max_cells`` such cells is rasterised at the cell that keeps ``max_cells``
+            (:meth:`cell_for`).
+        max_cells: the most cells of the raster (a 320 x 320 m campus: 0.16 m cells).
         min_clearance_m: the skeleton runs only where the distance to a wall is at least this [m].
         corner_slope: a dead-end spur whose clearance falls by at least this many metres per metre of its
             length is a spur into a corner and is pruned (a corner bisector falls by about 0.71).
@@ -61,11 +65,17 @@ class AutoGraphConfig:
     door_window_m: float = 1.5
     edge_clearance_ratio: float = 0.6
     min_component_m: float = 1.0
+    max_cells: int = 4_000_000
 
     def __post_init__(self) -> None:
-        for name in ("cell_size_m", "min_clearance_m", "door_window_m"):
+        for name in ("cell_size_m", "min_clearance_m", "door_window_m", "max_cells"):
             if not getattr(self, name) > 0:
                 raise OptionsError(f"auto graph {name} must be > 0, got {getattr(self, name)}")
+
+    def cell_for(self, size_xy: tuple[float, float]) -> float:
+        """The raster cell for a floor of ``size_xy`` [m]: ``cell_size_m``, coarser when that would make more than
+        ``max_cells`` cells [m]."""
+        return max(self.cell_size_m, math.sqrt(size_xy[0] * size_xy[1] / self.max_cells))
         if not 0 < self.edge_clearance_ratio <= 1:
             raise OptionsError(f"auto graph edge_clearance_ratio must be in (0, 1], got {self.edge_clearance_ratio}")
 
@@ -148,6 +158,10 @@ class AutoGraph:
 def graph_from_world(world: World, config: AutoGraphConfig | None = None) -> AutoGraph:
     """Generate the floor-plan graph of ``world`` from its walls."""
     cfg = config or AutoGraphConfig()
+    cell = cfg.cell_for(world.size_xy)
+    if cell != cfg.cell_size_m:
+        log.info("auto graph of a %g x %g m floor: %.3f m cells (at most %d)", *world.size_xy, cell, cfg.max_cells)
+        cfg = dataclasses.replace(cfg, cell_size_m=cell)
     raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cfg.cell_size_m)
     return generate_graph(raster, cfg)
 
