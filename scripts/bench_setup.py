@@ -1,6 +1,8 @@
 """Time and memory of each setup step of a run on one world, without stepping.
 
-Usage: ``python scripts/bench_setup.py WORLD [--body-radius M]`` (a bundled world name or a world file).
+Usage: ``python scripts/bench_setup.py WORLD [--body-radius M]`` (a bundled world name or a world file), or
+``python scripts/bench_setup.py MAP.scen --map MAP.map [--cell-size 1] [--min-optimal 20]``: the world of the
+first MovingAI scenario with an optimal length of at least ``--min-optimal`` m, as ``bipedsim scenarios`` makes it.
 
 Steps, in the order a run takes them: load the world file, build the PyBullet scene (collision shapes only),
 generate the route graph (``graph: auto``), the route planner (narrow edges dropped against the body
@@ -32,9 +34,21 @@ def _measured(name: str, fn: Callable[[], Any], rows: list[tuple[str, float, flo
     return out
 
 
+def _scenario_world(scen: str, amap: str, cell_size_m: float, min_optimal_m: float) -> Any:
+    """The world of the first scenario of ``scen`` with an optimal length of at least ``min_optimal_m``."""
+    from bipedsim.maps.movingai import read_movingai_map, read_scenarios
+    from bipedsim.maps.scenario_world import ScenarioMap
+
+    chosen = next(s for s in read_scenarios(scen) if s.optimal_length * cell_size_m >= min_optimal_m - 1e-9)
+    return ScenarioMap(read_movingai_map(amap), cell_size_m).world(chosen)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("world", help="bundled world name or world file")
+    ap.add_argument("world", help="bundled world name or world file (or a MovingAI .scen file, with --map)")
+    ap.add_argument("--map", default=None, help="the MovingAI .map file of the .scen file given as WORLD")
+    ap.add_argument("--cell-size", type=float, default=1.0, help="MovingAI: metres per cell")
+    ap.add_argument("--min-optimal", type=float, default=0.0, help="MovingAI: least optimal length [m]")
     ap.add_argument("--body-radius", type=float, default=None,
                     help="body clearance radius [m] (default: the biped's, as a run uses)")
     args = ap.parse_args()
@@ -51,7 +65,11 @@ def main() -> None:
     if radius is None:
         radius = CostToGoPlanner(load_robot(o.robot), o.costtogo).classifier.body_radius_m
     rows: list[tuple[str, float, float, float]] = []
-    world = _measured("world load", lambda: load_world(args.world), rows)
+    if args.map is None:
+        world = _measured("world load", lambda: load_world(args.world), rows)
+    else:
+        world = _measured("world load", lambda: _scenario_world(args.world, args.map, args.cell_size,
+                                                                args.min_optimal), rows)
     scene = _measured("scene build", lambda: BuildingScene.create(world, visuals=False), rows)
     graph = _measured("route graph", lambda: RouteGraph.from_world(world), rows)
     routes = _measured("route planner", lambda: RoutePlanner(world, o.route, graph=graph, body_radius_m=radius), rows)

@@ -1,4 +1,4 @@
-"""Lay out the bundled ``campus`` world: buildings joined by outdoor paths over 320 x 320 m (run from the repository root).
+"""Lay out the bundled ``campus`` world: buildings joined by outdoor paths over 320 x 320 m (run from the root).
 
 ``python scripts/make_campus.py [--scale S] [--data DIR] [--out PATH]`` writes ``worlds/campus.yaml``.
 
@@ -26,7 +26,6 @@ import argparse
 import math
 import sys
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
