@@ -7,9 +7,10 @@ first MovingAI scenario with an optimal length of at least ``--min-optimal`` m, 
 Steps, in the order a run takes them: load the world file, build the PyBullet scene (collision shapes only),
 generate the route graph (``graph: auto``), the route planner (narrow edges dropped against the body
 clearance raster, wall visibility), the start/goal check on the clearance raster, and the first route (floor
-geodesic links). Per step: wall-clock seconds, the peak of memory the step allocated through Python and
-numpy (tracemalloc, MB; PyBullet's own memory is not seen) and the process's peak resident memory after it
-(MB). Quote the load average beside the times: the machine may be shared.
+geodesic links). Per step: wall-clock seconds and the process's peak resident memory after it (MB); with
+``--alloc`` also the peak of memory the step allocated through Python and numpy (tracemalloc, MB; PyBullet's own
+memory is not seen), which slows Python-heavy steps several times: take times from a run without it. Quote the
+load average beside the times: the machine may be shared.
 """
 
 from __future__ import annotations
@@ -22,13 +23,20 @@ from collections.abc import Callable
 from typing import Any
 
 
+#: Whether :func:`_measured` traces allocations (``--alloc``).
+TRACE = False
+
+
 def _measured(name: str, fn: Callable[[], Any], rows: list[tuple[str, float, float, float]]) -> Any:
-    tracemalloc.start()
+    if TRACE:
+        tracemalloc.start()
     t0 = time.perf_counter()
     out = fn()
     dt = time.perf_counter() - t0
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
+    peak = float("nan")
+    if TRACE:
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     rows.append((name, dt, peak / 1e6, rss))
     return out
@@ -51,7 +59,10 @@ def main() -> None:
     ap.add_argument("--min-optimal", type=float, default=0.0, help="MovingAI: least optimal length [m]")
     ap.add_argument("--body-radius", type=float, default=None,
                     help="body clearance radius [m] (default: the biped's, as a run uses)")
+    ap.add_argument("--alloc", action="store_true", help="also trace each step's allocations (slower)")
     args = ap.parse_args()
+    global TRACE
+    TRACE = args.alloc
 
     from bipedsim.execution.options import RunOptions
     from bipedsim.planning.costtogo import CostToGoPlanner
