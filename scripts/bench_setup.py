@@ -22,7 +22,6 @@ import tracemalloc
 from collections.abc import Callable
 from typing import Any
 
-
 #: Whether :func:`_measured` traces allocations (``--alloc``).
 TRACE = False
 

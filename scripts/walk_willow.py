@@ -79,6 +79,9 @@ def walk(world_ref: str, overrides: dict[str, Any]) -> dict[str, Any]:
         "last_quarter_ms": 1e3 * statistics.median(cycles_s[-quarter:]) if cycles_s else float("nan"),
         "graph_vertices": len(report.graph.get("vertices", {})),
         "map_cells": int(ex.map.shape[0] * ex.map.shape[1]),
+        # a tiled map holds only the tiles it sensed; a dense one holds every cell
+        "allocated_cells": int(getattr(getattr(ex.map, "tiles", None), "allocated_cells",
+                                       ex.map.shape[0] * ex.map.shape[1])),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
     }
 
