@@ -17,7 +17,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--auto", action="store_true",
                    help="draw only the graph generated from the walls, even when the world has an explicit one")
     p.add_argument("--cell-size", type=positive_float, default=0.05,
-                   help="raster cell size for graph generation [m] (coarser is faster on big maps)")
+                   help="raster cell size for graph generation [m] (coarser is faster on big maps; a floor of "
+                        "more than 4 M such cells is rasterised coarser, at 4 M cells)")
     p.add_argument("--linking", choices=("geodesic", "los", "nearest"), default="geodesic",
                    help="start/goal linking: k nearest along the floor, k nearest in line of sight, or the paper's "
                         "nearest vertex")
@@ -45,12 +46,14 @@ def main(args: argparse.Namespace) -> int:
     directory = out_dir(args.out, f"runs/graph-{world.name}")
     config = RouteConfig(linking=args.linking)
     t0 = time.perf_counter()
-    auto = graph_from_world(world, AutoGraphConfig(cell_size_m=args.cell_size))
+    auto_config = AutoGraphConfig(cell_size_m=args.cell_size)
+    auto = graph_from_world(world, auto_config)
+    cell_m = auto_config.cell_for(world.size_xy)
     gen_s = time.perf_counter() - t0
     graphs: list[tuple[str, RouteGraph, dict[str, str] | None]] = []
     if not world.graph.auto and not args.auto:
         graphs.append(("explicit graph", RouteGraph.from_spec(world.graph), None))
-    graphs.append((f"generated graph (cell {args.cell_size:g} m)",
+    graphs.append((f"generated graph (cell {cell_m:g} m)",
                    RouteGraph.from_spec(auto.to_spec(), generated=True), auto.kinds))
     panels = []
     status = 0

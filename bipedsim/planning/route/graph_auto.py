@@ -2,7 +2,9 @@
 
 Steps, all on a raster of the floor plan (so an imported occupancy map works the same way):
 
-1. Rasterise the walls (:meth:`OccupancyRaster.from_walls`, conservatively grown by half a cell).
+1. Rasterise the walls (:meth:`OccupancyRaster.from_walls`, conservatively grown by half a cell), at
+   ``cell_size_m`` or, on a floor that would need more than ``max_cells`` cells, at the cell that keeps
+   ``max_cells`` (:meth:`AutoGraphConfig.cell_for`).
 2. Euclidean distance transform of the free space with its feature transform (scipy). A free cell whose
    nearest wall cell differs a lot from that of a neighbour lies on the medial axis (ridge); only cells with
    at least ``min_clearance_m`` are kept. The ridge is thinned to one cell (Zhang-Suen, vectorised).
