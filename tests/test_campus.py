@@ -115,3 +115,25 @@ def test_make_campus_at_half_scale_writes_a_smaller_campus_with_a_route(tmp_path
     assert isinstance(route, Route) and route.length_m > 250.0
     with pytest.raises(SystemExit):
         mc.main(["--scale", "0.2", "--data", str(DATA), "--out", str(out)])
+
+
+def test_long_auto_graph_edges_are_split_into_pieces_on_the_line() -> None:
+    world = load_world("campus")
+    graph = RouteGraph.from_world(world)
+    cfg = AutoGraphConfig()
+    lengths = [d["length_m"] for _, _, d in graph.graph.edges(data=True)]
+    assert max(lengths) <= cfg.max_edge_m + 1e-6
+    paths = [n for n in graph.names if n.startswith("p")]
+    assert len(paths) > 50
+    for n in paths:  # a path vertex lies on the straight line between its two neighbours
+        (a, b) = (graph.position(m) for m in graph.graph.neighbors(n))
+        p = graph.position(n)
+        assert graph.graph.degree(n) == 2
+        assert abs(math.dist(a, p) + math.dist(p, b) - math.dist(a, b)) < 1e-3
+
+
+def test_auto_graph_without_long_edges_is_unchanged_by_the_split() -> None:
+    world = load_world("office")
+    capped = graph_from_world(world, AutoGraphConfig(max_edge_m=60.0))
+    uncapped = graph_from_world(world, AutoGraphConfig(max_edge_m=math.inf))
+    assert capped == uncapped

@@ -36,7 +36,8 @@ class GraphPanel:
 
 
 #: What each vertex kind of a generated graph is, for the legend.
-KIND_LABELS = {"junction": "junction (halls meet)", "door": "door", "end": "dead end", "bend": "bend"}
+KIND_LABELS = {"junction": "junction (halls meet)", "door": "door", "end": "dead end", "bend": "bend",
+               "path": "path (long edge split)"}
 
 
 def draw_wall_footprints(ax: Any, world: World, color: Any = WALL_RGB) -> None:

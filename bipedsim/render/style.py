@@ -51,7 +51,8 @@ SIDE_HIT: RGB = (1.00, 0.45, 0.75)
 
 #: Route-graph vertex kinds of a generated graph.
 VERTEX_KINDS: dict[str, RGB] = {"junction": (0.12, 0.47, 0.71), "door": (0.80, 0.30, 0.60),
-                                "end": (0.35, 0.70, 0.90), "bend": (0.55, 0.55, 0.55)}
+                                "end": (0.35, 0.70, 0.90), "bend": (0.55, 0.55, 0.55),
+                                "path": (0.45, 0.65, 0.35)}
 
 #: The colour map of heights in every figure.
 HEIGHT_CMAP = "viridis"

@@ -12,9 +12,10 @@ Steps, all on a raster of the floor plan (so an imported occupancy map works the
    Spurs into corners (clearance falling steadily to the end) and short stubs are pruned repeatedly.
 4. Vertices: junctions, dead ends and door crossings (a clear local minimum of clearance along a chain).
    Each chain becomes straight edges, split at its farthest cell until every edge keeps a clearance margin
-   on the raster, so no edge crosses a wall.
+   on the raster, so no edge crosses a wall. An edge longer than ``max_edge_m`` is split into equal pieces.
 
-Vertices are named ``j<i>`` (junction), ``e<i>`` (dead end), ``d<i>`` (door) and ``b<i>`` (bend).
+Vertices are named ``j<i>`` (junction), ``e<i>`` (dead end), ``d<i>`` (door), ``b<i>`` (bend) and ``p<i>``
+(path: a point splitting a long edge).
 """
 
 from __future__ import annotations
@@ -56,6 +57,8 @@ class AutoGraphConfig:
         edge_clearance_ratio: a straight edge keeps at least this fraction of the smallest clearance of the
             skeleton chain it replaces.
         min_component_m: skeleton components with less total length than this are dropped [m].
+        max_edge_m: a longer straight edge is split into equal pieces by ``path`` vertices (a route across open
+            ground steers to a vertex at most this far ahead) [m].
     """
 
     cell_size_m: float = 0.05
@@ -67,10 +70,11 @@ class AutoGraphConfig:
     door_window_m: float = 1.5
     edge_clearance_ratio: float = 0.6
     min_component_m: float = 1.0
+    max_edge_m: float = 10.0
     max_cells: int = 4_000_000
 
     def __post_init__(self) -> None:
-        for name in ("cell_size_m", "min_clearance_m", "door_window_m", "max_cells"):
+        for name in ("cell_size_m", "min_clearance_m", "door_window_m", "max_edge_m", "max_cells"):
             if not getattr(self, name) > 0:
                 raise OptionsError(f"auto graph {name} must be > 0, got {getattr(self, name)}")
 
@@ -144,7 +148,7 @@ class AutoGraph:
     Attributes:
         vertices: name -> (x, y) [m].
         edges: vertex name pairs.
-        kinds: name -> ``junction``, ``end``, ``door`` or ``bend``.
+        kinds: name -> ``junction``, ``end``, ``door``, ``bend`` or ``path``.
         clearance_m: name -> distance to the nearest wall cell [m].
     """
 
@@ -525,6 +529,47 @@ def generate_graph(raster: OccupancyRaster, config: AutoGraphConfig | None = Non
     for ci, cj in out_edges:
         na, nb = names[ci], names[cj]
         edge_set.add((na, nb) if na <= nb else (nb, na))
+    edge_set = _split_long_edges(edge_set, vertices, kinds, clearance, dist_m, raster, cfg.max_edge_m)
     log.info("auto graph: %d vertices, %d edges (%d skeleton cells at %.3f m)", len(vertices), len(edge_set),
              cells.size, cell)
     return AutoGraph(vertices, tuple(sorted(edge_set)), kinds, clearance)
+
+
+def _split_long_edges(edges: set[tuple[str, str]], vertices: dict[str, tuple[float, float]], kinds: dict[str, str],
+                      clearance: dict[str, float], dist_m: np.ndarray, raster: OccupancyRaster,
+                      max_edge_m: float) -> set[tuple[str, str]]:
+    """Edges no longer than ``max_edge_m``: a longer one becomes equal pieces joined by ``path`` vertices
+    ``p<i>`` on it (named in order of x, then y; added to ``vertices``, ``kinds`` and ``clearance``).
+
+    The route tier steers to one vertex at a time, so a long edge across open ground would make a far subgoal.
+    A piece of a straight edge keeps the edge's clearance.
+    """
+    kept: set[tuple[str, str]] = set()
+    pieces: list[tuple[str, str, list[tuple[float, float]]]] = []
+    for na, nb in sorted(edges):
+        (ax, ay), (bx, by) = vertices[na], vertices[nb]
+        n = int(math.ceil(math.hypot(bx - ax, by - ay) / max_edge_m)) if math.isfinite(max_edge_m) else 1
+        if n <= 1:
+            kept.add((na, nb))
+            continue
+        pieces.append((na, nb, [(round(ax + (bx - ax) * k / n, 4), round(ay + (by - ay) * k / n, 4))
+                                for k in range(1, n)]))
+    points = [p for _, _, pts in pieces for p in pts]
+    if not points:
+        return kept
+    xy = np.array(points, dtype=float)
+    name_of = {int(o): f"p{i}" for i, o in enumerate(np.lexsort((xy[:, 1], xy[:, 0])))}
+    ix, iy = raster.frame.cell_index(xy)
+    ny, nx_ = dist_m.shape
+    ix, iy = np.clip(ix, 0, nx_ - 1), np.clip(iy, 0, ny - 1)
+    k = 0
+    for na, nb, pts in pieces:
+        chain = [na]
+        for p in pts:
+            name = name_of[k]
+            vertices[name], kinds[name], clearance[name] = p, "path", float(dist_m[iy[k], ix[k]])
+            chain.append(name)
+            k += 1
+        chain.append(nb)
+        kept.update((u, v) if u <= v else (v, u) for u, v in zip(chain[:-1], chain[1:], strict=True))
+    return kept
