@@ -70,7 +70,7 @@ class AutoGraphConfig:
     door_window_m: float = 1.5
     edge_clearance_ratio: float = 0.6
     min_component_m: float = 1.0
-    max_edge_m: float = 10.0
+    max_edge_m: float = 5.0
     max_cells: int = 4_000_000
 
     def __post_init__(self) -> None:
