@@ -47,7 +47,7 @@ def main() -> None:
         print(f"{r['world']:8s} {r['size_m'][0]:5.1f}x{r['size_m'][1]:<5.1f} {r['walls']:5d} {str(r['reached']):>7s} "
               f"{r['steps']:5d} {r['route_m']:7.1f} {r['path_m']:6.1f} {r['setup_s']:7.2f} {r['sense_ms']:6.1f} "
               f"{r['costtogo_ms']:6.1f} {r['footstep_ms']:7.1f} {r['cycle_ms']:6.1f} {r['first_quarter_ms']:7.1f} "
-              f"{r['last_quarter_ms']:8.1f} {r['allocated_cells']:11d} {r['peak_rss_mb']:7.0f}")
+              f"{r['last_quarter_ms']:8.1f} {r['map_allocated']:11d} {r['peak_rss_mb']:7.0f}")
         if not r["reached"]:
             print(f"  {r['world']}: did not reach the goal ({r['failure']})")
     office, long = rows
