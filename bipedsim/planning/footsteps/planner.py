@@ -148,7 +148,7 @@ class FootstepPlanner:
         model = build_terrain_model(heightmap, box, self.robot, self.terrain, self._model)
         if model is not self._model:
             self._model = model
-            shape = (2, self.terrain.yaw_bins, *model.lattice_shape)
+            shape = (2, *model.lattice_shape, self.terrain.yaw_bins)
             if self._index is None or self._index.shape != shape:
                 self._index = np.full(shape, -1, np.int32)
         return model

@@ -336,9 +336,9 @@ class TerrainModel(FramedRaster):
         swing: (ny, nx) float32 swing grid.
         body: (body_bins, ny, nx) float32 body grid (:func:`body_grid`).
         fp_off, fp_n: sole offsets per yaw bin (:func:`footprint_offsets`).
-        fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
-        fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m].
-        fh_cost: (yaw_bins, nly, nlx) float32 location costs.
+        fh_status: (nly, nlx, yaw_bins) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
+        fh_z: (nly, nlx, yaw_bins) float32 foothold heights [m].
+        fh_cost: (nly, nlx, yaw_bins) float32 location costs.
         key: what the model was built from (map identity, version, box); equal key -> reuse.
         support_tol_m: support tolerance of this window, widened for sensing noise [m].
     """
@@ -370,7 +370,7 @@ class TerrainModel(FramedRaster):
     @property
     def lattice_shape(self) -> tuple[int, int]:
         """(nly, nlx)."""
-        return (int(self.fh_status.shape[1]), int(self.fh_status.shape[2]))
+        return (int(self.fh_status.shape[0]), int(self.fh_status.shape[1]))
 
     @property
     def lattice_cell_m(self) -> float:
@@ -425,7 +425,7 @@ def build_terrain_model(hm: HeightMap, box: tuple[int, int, int, int], robot: Ro
     k = config.lattice_cells
     nlx = (ix1 - ix0 + k - 1) // k
     nly = (iy1 - iy0 + k - 1) // k
-    shape = (config.yaw_bins, nly, nlx)
+    shape = (nly, nlx, config.yaw_bins)
     return TerrainModel(
         box=clipped, frame=map_frame(hm).window(clipped), k=k,
         heights=heights, state=state, swing=swing, fp_off=fp_off, fp_n=fp_n,

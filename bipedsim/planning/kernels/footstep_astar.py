@@ -15,7 +15,7 @@ the search loop (:func:`footstep_astar`, which expands nodes with :func:`expand`
 
 Data structures: node arrays grown by doubling, the shared binary min-heap
 (:mod:`bipedsim.planning.kernels.heap`) on ``f = g + h`` with lazy deletion, and a dense
-``index[side, yaw bin, j, i]`` (int32, -1 = never generated) over the window lattice for duplicate detection;
+``index[side, j, i, yaw bin]`` (int32, -1 = never generated) over the window lattice for duplicate detection;
 the search resets the entries it set before returning.
 """
 
@@ -107,8 +107,9 @@ class WindowArrays(NamedTuple):
     Attributes:
         heights: (ny, nx) float32 heights [m]; state: (ny, nx) uint8 cell states; swing: (ny, nx) float32 swing grid.
         fp_off: (yaw_bins, m, 2) int32 sole offsets; fp_n: (yaw_bins,) int32 counts.
-        fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold states (FH_UNSEEN / FH_OK / FH_BAD).
-        fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m]; fh_cost: same shape, float32 location costs.
+        fh_status: (nly, nlx, yaw_bins) int8 lazily filled foothold states (FH_UNSEEN / FH_OK / FH_BAD); the yaw
+            bin varies fastest, so that the successors of a node, which share lattice points, share cache lines.
+        fh_z: (nly, nlx, yaw_bins) float32 foothold heights [m]; fh_cost: same shape, float32 location costs.
         k: map cells per lattice cell.
         body: (body_bins, ny, nx) float32 body grid (:mod:`bipedsim.planning.kernels.body`).
     """
@@ -177,7 +178,7 @@ def heuristic(mx: float, my: float, p: SearchParams, hgrid: np.ndarray, use_grid
     return p.h_scale * d
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def fill_foothold(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int) -> np.int8:
     """Evaluate the foothold at lattice ``(li, lj, b)`` (in the lattice, ``b`` in range) into the foothold grids.
 
@@ -188,11 +189,11 @@ def fill_foothold(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int) ->
                              p.min_support, p.max_unknown, p.support_weight, p.roughness_weight, p.cell_size_m,
                              p.max_slope_rad, p.slope_weight, p.bump_weight)
     if ok:
-        w.fh_status[b, lj, li] = FH_OK
-        w.fh_z[b, lj, li] = z
-        w.fh_cost[b, lj, li] = c
+        w.fh_status[lj, li, b] = FH_OK
+        w.fh_z[lj, li, b] = z
+        w.fh_cost[lj, li, b] = c
         return FH_OK
-    w.fh_status[b, lj, li] = FH_BAD
+    w.fh_status[lj, li, b] = FH_BAD
     return FH_BAD
 
 
@@ -208,16 +209,16 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
     Returns:
         (ok, z_m, cost): cost is the location cost plus the height change's, without the transition's own.
     """
-    nb = w.fh_status.shape[0]
-    if li < 0 or lj < 0 or lj >= w.fh_status.shape[1] or li >= w.fh_status.shape[2]:
+    nb = w.fh_status.shape[2]
+    if li < 0 or lj < 0 or lj >= w.fh_status.shape[0] or li >= w.fh_status.shape[1]:
         return False, 0.0, 0.0
     b = b % nb
-    st = w.fh_status[b, lj, li]
+    st = w.fh_status[lj, li, b]
     if st == FH_UNSEEN:
         st = fill_foothold(w, p, li, lj, b)
     if st == FH_BAD:
         return False, 0.0, 0.0
-    z = float(w.fh_z[b, lj, li])
+    z = float(w.fh_z[lj, li, b])
     dz = z - stance_z
     if dz > p.step_limits[t, 0] + 1e-9 or -dz > p.step_limits[t, 1] + 1e-9:
         return False, 0.0, 0.0
@@ -225,7 +226,7 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
         limit = max(from_z, z) + p.step_limits[t, 2]
         if not swing_clear(w.swing, from_x, from_y, w.k * li + 0.5, w.k * lj + 0.5, limit):
             return False, 0.0, 0.0
-    return True, z, float(w.fh_cost[b, lj, li]) + p.height_change_weight * abs(dz)
+    return True, z, float(w.fh_cost[lj, li, b]) + p.height_change_weight * abs(dz)
 
 
 @numba.njit(cache=True, inline="always")
@@ -254,7 +255,7 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
         (count, hsize, incumbent node (-1: none reached the goal), best partial node (-1: none), its
         heuristic, its cost, seed footholds accepted).
     """
-    nbins = w.fh_status.shape[0]
+    nbins = w.fh_status.shape[2]
     ntrans = trans_cost.shape[0]
     incumbent = -1
     best = -1
@@ -275,7 +276,7 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
                 break
         if tmatch < 0:
             break
-        if li < 0 or lj < 0 or lj >= index.shape[2] or li >= index.shape[3] or index[side, b, lj, li] >= 0:
+        if li < 0 or lj < 0 or lj >= index.shape[1] or li >= index.shape[2] or index[side, lj, li, b] >= 0:
             break
         par = ni[prev, I_PARENT]
         ok, z, c = place_foot(w, p, li, lj, b, nf[prev, F_Z], nf[par, F_X], nf[par, F_Y], nf[par, F_Z], True,
@@ -296,7 +297,7 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
         my = 0.5 * (y + nf[prev, F_Y])
         h = heuristic(mx, my, p, hgrid, use_grid)
         nf[node, F_H] = h
-        index[side, b, lj, li] = node
+        index[side, lj, li, b] = node
         hsize = heap_push(keys, items, hsize, nf[node, F_G] + h, node)
         n_seeds += 1
         # a seed foothold with a valid successor is no dead end: a candidate for the best partial plan
@@ -309,93 +310,6 @@ def seed(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: n
             break
         prev = node
     return count, hsize, incumbent, best, best_h, best_g, n_seeds
-
-
-@numba.njit(cache=True)
-def expand(w: WindowArrays, p: SearchParams, nf: np.ndarray, ni: np.ndarray, nc: np.ndarray, count: int,
-           keys: np.ndarray, items: np.ndarray, hsize: int, trans: np.ndarray, trans_cost: np.ndarray,
-           root_succ: np.ndarray, hgrid: np.ndarray, use_grid: bool, index: np.ndarray,
-           node: int, eps: float, anytime: bool) -> tuple[int, int, bool]:
-    """Generate, evaluate and open (or improve) the successors of ``node``.
-
-    The node arrays and the heap must have room for one entry per transition. Open nodes enter the heap
-    with the key ``g + eps * h``. Plain A* (``anytime`` False) never reopens a closed node; the anytime search
-    records an improved closed node as inconsistent (``nc`` = :data:`_INCONS`) for the next round instead.
-
-    Returns:
-        (count, hsize, whether some step from ``node`` is feasible).
-    """
-    nbins = w.fh_status.shape[0]
-    ntrans = trans_cost.shape[0]
-    k = w.k
-    # the arrays of the loop as locals (an array read from the tuples in the loop costs reference counting)
-    fh_status, fh_z, fh_cost, body, swing = w.fh_status, w.fh_z, w.fh_cost, w.body, w.swing
-    step_limits = p.step_limits
-    hcw = p.height_change_weight
-    nli, nlj = index.shape[3], index.shape[2]
-    par = ni[node, I_PARENT]
-    x, y, z = nf[node, F_X], nf[node, F_Y], nf[node, F_Z]
-    g = nf[node, F_G]
-    side = 1 - ni[node, I_SIDE]
-    b0 = ni[node, I_B]
-    li0 = ni[node, I_LI]
-    lj0 = ni[node, I_LJ]
-    fx, fy, fz = nf[par, F_X], nf[par, F_Y], nf[par, F_Z]
-    has_successor = False
-    for t in range(ntrans):
-        li, lj, b = successor(trans, root_succ, nbins, node, side, b0, li0, lj0, t)
-        if li < 0 or lj < 0 or lj >= nlj or li >= nli:
-            continue
-        idx = index[side, b, lj, li]
-        xn = k * li + 0.5
-        yn = k * lj + 0.5
-        closed = idx >= 0 and (nc[idx] == _CLOSED or nc[idx] == _INCONS)
-        if closed and not anytime:
-            has_successor = has_successor or body_clear(body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
-            continue
-        # the foothold (:func:`place_foot` without the swing check, which comes last)
-        st = fh_status[b, lj, li]
-        if st == FH_UNSEEN:
-            st = fill_foothold(w, p, li, lj, b)
-        if st == FH_BAD:
-            continue
-        zn = float(fh_z[b, lj, li])
-        dz = zn - z
-        if dz > step_limits[t, 0] + 1e-9 or -dz > step_limits[t, 1] + 1e-9:
-            continue
-        c = float(fh_cost[b, lj, li]) + hcw * abs(dz)
-        # the body of the new stance (feet at the node and the new foothold) clear of walls and tall obstacles
-        if not body_clear(body, x, y, z, b0, xn, yn, zn, b, nbins):
-            continue
-        gn = g + trans_cost[t] + c
-        if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
-            has_successor = True
-            continue
-        # the swing check last: it is the dearest test and depends on the parent, not on the cost
-        if not swing_clear(swing, fx, fy, xn, yn, max(fz, zn) + step_limits[t, 2]):
-            continue
-        has_successor = True
-        # the midpoint (and so the heuristic) changes with the parent
-        hn = heuristic(0.5 * (xn + x), 0.5 * (yn + y), p, hgrid, use_grid)
-        if idx >= 0:
-            nf[idx, F_G] = gn
-            ni[idx, I_PARENT] = node
-            nf[idx, F_H] = hn
-            if closed:
-                nc[idx] = _INCONS
-            else:
-                nc[idx] = _OPEN
-                hsize = heap_push(keys, items, hsize, gn + eps * hn, idx)
-            continue
-        new = count
-        count += 1
-        nf[new, F_X], nf[new, F_Y], nf[new, F_Z], nf[new, F_G] = xn, yn, zn, gn
-        ni[new, I_LI], ni[new, I_LJ], ni[new, I_B], ni[new, I_SIDE], ni[new, I_PARENT] = li, lj, b, side, node
-        nc[new] = 0
-        nf[new, F_H] = hn
-        index[side, b, lj, li] = new
-        hsize = heap_push(keys, items, hsize, gn + eps * hn, new)
-    return count, hsize, has_successor
 
 
 @numba.njit(cache=True)
@@ -448,7 +362,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
             sides, the first swinging the start's swing foot).
         hgrid: (gy, gx) float64 heuristic grid [m] (used when ``use_grid``).
         use_grid: look the heuristic up in ``hgrid``; else the straight line to the goal.
-        index: (2, yaw_bins, nly, nlx) int32 all -1; restored to all -1 on return.
+        index: (2, nly, nlx, yaw_bins) int32 all -1; restored to all -1 on return.
         max_expansions: expansion cap.
         check_every: expansions between wall-clock checks (when ``p.budget_s`` is finite).
         eps0: the anytime search's first inflation of the heuristic (1: plain A*, one round).
@@ -497,6 +411,14 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
             if nc[m] == _OPEN:
                 hsize = heap_push(keys, items, hsize, nf[m, F_G] + eps * nf[m, F_H], m)
     g_inc = nf[incumbent, F_G] if incumbent >= 0 else math.inf
+    # the arrays and settings of the expansion loop as locals, read once: an array read from a tuple, or passed
+    # to a function, inside the loop costs reference counting on every expansion
+    nbins = w.fh_status.shape[2]
+    k = w.k
+    fh_status, fh_z, fh_cost, body, swing = w.fh_status, w.fh_z, w.fh_cost, w.body, w.swing
+    step_limits = p.step_limits
+    hcw = p.height_change_weight
+    nli, nlj = index.shape[2], index.shape[1]
     while True:
         while hsize > 0:
             if anytime and keys[0] >= g_inc:
@@ -527,8 +449,71 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
                 nf, ni, nc = _reserve_nodes(nf, ni, nc, count, ntrans)
             if hsize + ntrans > keys.shape[0]:
                 keys, items = heap_reserve(keys, items, hsize, ntrans)
-            count, hsize, has_successor = expand(w, p, nf, ni, nc, count, keys, items, hsize, trans, trans_cost,
-                                                 root_succ, hgrid, use_grid, index, node, eps, anytime)
+            # the expansion: generate, evaluate and open (or improve) the successors of ``node``
+            x, y, z = nf[node, F_X], nf[node, F_Y], nf[node, F_Z]
+            side = 1 - ni[node, I_SIDE]
+            b0 = ni[node, I_B]
+            li0 = ni[node, I_LI]
+            lj0 = ni[node, I_LJ]
+            fx, fy, fz = nf[par, F_X], nf[par, F_Y], nf[par, F_Z]
+            has_successor = False
+            for t in range(ntrans):
+                # :func:`successor`, written out: an inlined call with array arguments costs reference counting
+                if node == 1:
+                    li, lj, b = root_succ[t, 0], root_succ[t, 1], root_succ[t, 2] % nbins
+                else:
+                    li, lj, b = li0 + trans[side, b0, t, 0], lj0 + trans[side, b0, t, 1], (b0 + trans[side, b0, t, 2]) % nbins
+                if li < 0 or lj < 0 or lj >= nlj or li >= nli:
+                    continue
+                idx = index[side, lj, li, b]
+                xn = k * li + 0.5
+                yn = k * lj + 0.5
+                closed = idx >= 0 and (nc[idx] == _CLOSED or nc[idx] == _INCONS)
+                if closed and not anytime:
+                    has_successor = has_successor or body_clear(body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
+                    continue
+                # the foothold (:func:`place_foot` without the swing check, which comes last)
+                fst = fh_status[lj, li, b]
+                if fst == FH_UNSEEN:
+                    fst = fill_foothold(w, p, li, lj, b)
+                if fst == FH_BAD:
+                    continue
+                zn = float(fh_z[lj, li, b])
+                dz = zn - z
+                if dz > step_limits[t, 0] + 1e-9 or -dz > step_limits[t, 1] + 1e-9:
+                    continue
+                c = float(fh_cost[lj, li, b]) + hcw * abs(dz)
+                # the body of the new stance (feet at the node and the new foothold) clear of walls and tall obstacles
+                if not body_clear(body, x, y, z, b0, xn, yn, zn, b, nbins):
+                    continue
+                gn = g + trans_cost[t] + c
+                if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
+                    has_successor = True
+                    continue
+                # the swing check last: it is the dearest test and depends on the parent, not on the cost
+                if not swing_clear(swing, fx, fy, xn, yn, max(fz, zn) + step_limits[t, 2]):
+                    continue
+                has_successor = True
+                # the midpoint (and so the heuristic) changes with the parent
+                hn = heuristic(0.5 * (xn + x), 0.5 * (yn + y), p, hgrid, use_grid)
+                if idx >= 0:
+                    nf[idx, F_G] = gn
+                    ni[idx, I_PARENT] = node
+                    nf[idx, F_H] = hn
+                    if closed:
+                        nc[idx] = _INCONS
+                    else:
+                        nc[idx] = _OPEN
+                        hsize = heap_push(keys, items, hsize, gn + eps * hn, idx)
+                    continue
+                new = count
+                count += 1
+                nf[new, F_X], nf[new, F_Y], nf[new, F_Z], nf[new, F_G] = xn, yn, zn, gn
+                ni[new, I_LI], ni[new, I_LJ], ni[new, I_B], ni[new, I_SIDE], ni[new, I_PARENT] = li, lj, b, side, node
+                nc[new] = 0
+                nf[new, F_H] = hn
+                index[side, lj, li, b] = new
+                hsize = heap_push(keys, items, hsize, gn + eps * hn, new)
             # the best partial plan never ends in a dead end (a stance from which no step is feasible): the
             # robot would stand there for good, e.g. facing a wall with the swing foot on the wall's side
             if node != 1 and has_successor:
@@ -580,7 +565,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
     path_i, path_z = extract_path(nf, ni, end)
     cost = nf[end, F_G] if end > 1 else 0.0
     for m in range(2, count):
-        index[ni[m, I_SIDE], ni[m, I_B], ni[m, I_LJ], ni[m, I_LI]] = -1
+        index[ni[m, I_SIDE], ni[m, I_LJ], ni[m, I_LI], ni[m, I_B]] = -1
     elapsed = _now() - t0
     exhausted = hsize == 0 and result < 0 and not timed_out and (not anytime or incumbent < 0)
     return status, expansions, elapsed, cost, path_i, path_z, count, n_seeds, exhausted, bound
