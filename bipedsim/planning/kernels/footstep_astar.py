@@ -458,11 +458,12 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
             fx, fy, fz = nf[par, F_X], nf[par, F_Y], nf[par, F_Z]
             has_successor = False
             for t in range(ntrans):
-                # :func:`successor`, written out: an inlined call with array arguments costs reference counting
+                # :func:`successor`, written out (an inlined call with array arguments costs reference counting)
                 if node == 1:
                     li, lj, b = root_succ[t, 0], root_succ[t, 1], root_succ[t, 2] % nbins
                 else:
-                    li, lj, b = li0 + trans[side, b0, t, 0], lj0 + trans[side, b0, t, 1], (b0 + trans[side, b0, t, 2]) % nbins
+                    li, lj = li0 + trans[side, b0, t, 0], lj0 + trans[side, b0, t, 1]
+                    b = (b0 + trans[side, b0, t, 2]) % nbins
                 if li < 0 or lj < 0 or lj >= nlj or li >= nli:
                     continue
                 idx = index[side, lj, li, b]
