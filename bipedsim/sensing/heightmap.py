@@ -32,6 +32,7 @@ import numpy as np
 from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
+from bipedsim.sensing.fuse_kernel import fuse_hits
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -204,52 +205,14 @@ class HeightMap(FramedRaster):
         ix, iy, z, up, var = ix[ok], iy[ok], pts[ok, 2], np.asarray(from_above, bool)[ok], var_all[ok]
         if len(ix) == 0:
             return 0
-        ny, nx = self.shape
-        flat = iy * nx + ix
-        cells, inverse = np.unique(flat, return_inverse=True)
-        zmax = np.full(len(cells), -np.inf)
-        np.maximum.at(zmax, inverse, z)
-        if not var.any() and not self.variance_m2.ravel()[cells].any():
-            return self._write_exact(cells, inverse, z, up, zmax)
-        # upper cluster: hits within CLUSTER_SIGMAS of the highest hit of their cell
-        var_max = np.zeros(len(cells))
-        np.maximum.at(var_max, inverse, var)
-        gate = CLUSTER_SIGMAS * np.sqrt(2.0 * var_max) + HEIGHT_EPS_M
-        upper = z >= (zmax - gate)[inverse]
-        n_up = np.bincount(inverse[upper], minlength=len(cells)).astype(np.float64)
-        z_new = np.bincount(inverse[upper], weights=z[upper], minlength=len(cells)) / n_up
-        var_new = np.bincount(inverse[upper], weights=var[upper], minlength=len(cells)) / (n_up * n_up)
-        top = np.bincount(inverse[upper & up], minlength=len(cells)) > 0
-        state = np.where(top, SURFACE, SIDE).astype(np.uint8)
-        z_new = np.where(top, z_new, zmax)  # a SIDE height stays a lower bound
-        # meet the stored estimate: min-variance fusion when consistent, otherwise the latest scan wins
-        z_old = self.heights_m.ravel()[cells].astype(np.float64)
-        var_old = self.variance_m2.ravel()[cells].astype(np.float64)
-        var_sum = var_old + var_new
-        fuse = ((self.state.ravel()[cells] == SURFACE) & top & (var_sum > 0)
-                & (np.abs(z_new - z_old) <= GATE_SIGMAS * np.sqrt(var_sum) + HEIGHT_EPS_M))
-        safe = np.where(fuse, var_sum, 1.0)
-        z_out = np.where(fuse, (z_old * var_new + z_new * var_old) / safe, z_new)
-        var_out = np.where(fuse, var_old * var_new / safe, var_new)
-        self.heights_m.ravel()[cells] = np.maximum(z_out, 0.0).astype(np.float32)
-        self.variance_m2.ravel()[cells] = var_out.astype(np.float32)
-        self.state.ravel()[cells] = state
-        return self._touched(cells)
-
-    def _write_exact(self, cells: np.ndarray, inverse: np.ndarray, z: np.ndarray, up: np.ndarray,
-                     zmax: np.ndarray) -> int:
-        """The rule with exact hits and cells: the highest hit of the scan, the latest scan wins."""
-        top = np.full(len(cells), -np.inf)
-        np.maximum.at(top, inverse, np.where(up, z, -np.inf))
-        self.heights_m.ravel()[cells] = np.maximum(zmax, 0.0).astype(np.float32)
-        self.state.ravel()[cells] = np.where(top >= zmax - HEIGHT_EPS_M, SURFACE, SIDE).astype(np.uint8)
-        return self._touched(cells)
-
-    def _touched(self, cells: np.ndarray) -> int:
-        cy, cx = np.divmod(cells, self.shape[1])
+        cells, bx0, by0, bx1, by1 = fuse_hits(self.heights_m, self.state, self.variance_m2,
+                                              np.ascontiguousarray(ix, np.int64), np.ascontiguousarray(iy, np.int64),
+                                              np.ascontiguousarray(z, np.float64), np.ascontiguousarray(up, np.bool_),
+                                              np.ascontiguousarray(var, np.float64), CLUSTER_SIGMAS, GATE_SIGMAS,
+                                              HEIGHT_EPS_M)
         self.version += 1
-        self.changed_box = (int(cx.min()), int(cy.min()), int(cx.max()) + 1, int(cy.max()) + 1)
-        return int(len(cells))
+        self.changed_box = (int(bx0), int(by0), int(bx1), int(by1))
+        return int(cells)
 
 
 def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None, passes: int = 2,
