@@ -33,6 +33,7 @@ from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.sensing.fuse_kernel import fuse_hits
+from bipedsim.sensing.hole_fill_kernel import fill_holes_in_box
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -232,42 +233,15 @@ def fill_small_holes(hm: HeightMap, box: tuple[int, int, int, int] | None = None
     Returns:
         number of cells filled.
     """
-    from scipy import ndimage
-
     ny, nx = hm.shape
     ix0, iy0, ix1, iy1 = box if box is not None else (0, 0, nx, ny)
     ix0, iy0 = max(0, ix0 - passes), max(0, iy0 - passes)
     ix1, iy1 = min(nx, ix1 + passes), min(ny, iy1 + passes)
     if ix1 - ix0 < 3 or iy1 - iy0 < 3:
         return 0
-    h = hm.heights_m[iy0:iy1, ix0:ix1]
-    s = hm.state[iy0:iy1, ix0:ix1]
-    var = hm.variance_m2[iy0:iy1, ix0:ix1]
-    noisy = bool(var.any())
-    kernel = np.ones((3, 3), bool)
-    kernel[1, 1] = False
-    filled = 0
-    for _ in range(passes):
-        known = s == SURFACE
-        n = ndimage.convolve(known.astype(np.int16), kernel.astype(np.int16), mode="constant")
-        hi = ndimage.maximum_filter(np.where(known, h, -np.inf), footprint=kernel, mode="constant", cval=-np.inf)
-        lo = ndimage.minimum_filter(np.where(known, h, np.inf), footprint=kernel, mode="constant", cval=np.inf)
-        total = ndimage.convolve(np.where(known, h, 0.0).astype(np.float64), kernel.astype(np.float64),
-                                 mode="constant")
-        tol: np.ndarray | float = flat_tol_m
-        if noisy:
-            var_hi = ndimage.maximum_filter(np.where(known, var, 0.0), footprint=kernel, mode="constant")
-            tol = flat_tol_m + CLUSTER_SIGMAS * np.sqrt(var_hi)
-        hole = (s == UNKNOWN) & (n >= min_neighbours) & (hi - lo <= tol)
-        if not hole.any():
-            break
-        h[hole] = (total[hole] / n[hole]).astype(np.float32)
-        if noisy:
-            var_total = ndimage.convolve(np.where(known, var, 0.0).astype(np.float64), kernel.astype(np.float64),
-                                         mode="constant")
-            var[hole] = (var_total[hole] / n[hole]).astype(np.float32)
-        s[hole] = SURFACE
-        filled += int(hole.sum())
+    cut = (slice(iy0, iy1), slice(ix0, ix1))
+    filled = int(fill_holes_in_box(hm.heights_m[cut], hm.state[cut], hm.variance_m2[cut], passes, min_neighbours,
+                                   flat_tol_m, CLUSTER_SIGMAS))
     if filled:
         hm.version += 1
     return filled
