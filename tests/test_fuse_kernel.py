@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from bipedsim.sensing.fuse_kernel import fuse_hits
-from bipedsim.sensing.heightmap import (CLUSTER_SIGMAS, GATE_SIGMAS, HEIGHT_EPS_M, SIDE, SURFACE, UNKNOWN,
-                                        HeightMap)
+from bipedsim.sensing.heightmap import CLUSTER_SIGMAS, GATE_SIGMAS, HEIGHT_EPS_M, SIDE, SURFACE, UNKNOWN, HeightMap
 
 
 def reference_fuse(heights: np.ndarray, state: np.ndarray, variance: np.ndarray, ix: np.ndarray, iy: np.ndarray,
