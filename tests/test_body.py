@@ -102,12 +102,16 @@ def test_a_box_body_is_turned_with_the_stance(robot: RobotSpec) -> None:
     assert not body_is_clear(hm, facing.left, facing.right, robot)  # the 0.25 m disc touches it
 
 
-@pytest.mark.parametrize("radius_m", [0.0, 0.05, 0.25, 0.37])
+@pytest.mark.parametrize("radius_m", [0.0, 0.02, 0.05, 0.07, 0.25, 0.2641, 0.37, 0.6])
 def test_the_strip_disc_filter_equals_the_2d_filter(radius_m: float) -> None:
     rng = np.random.default_rng(3)
     values = rng.uniform(0, 1, (61, 47)).astype(np.float32)
-    want = ndimage.maximum_filter(values, footprint=disc_footprint(radius_m, 0.02), mode="nearest")
-    assert np.array_equal(disc_max_filter(values, radius_m, 0.02), want)
+    values[rng.random(values.shape) < 0.05] = -np.inf
+    values[rng.random(values.shape) < 0.05] = 5.0  # walls
+    for v in (values, values[:9, :], values[:, :3], values.astype(np.float64)):
+        want = ndimage.maximum_filter(v, footprint=disc_footprint(radius_m, 0.02), mode="nearest")
+        got = disc_max_filter(v, radius_m, 0.02)
+        assert got.dtype == v.dtype and np.array_equal(got, want)
 
 
 def test_the_robot_file_may_give_a_body_box(tmp_path: object) -> None:

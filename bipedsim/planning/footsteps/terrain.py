@@ -58,6 +58,7 @@ from bipedsim.errors import OptionsError
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.footsteps.types import Foothold
 from bipedsim.planning.kernels.body import body_clear
+from bipedsim.planning.kernels.disc_max import strip_max_filter
 from bipedsim.planning.kernels.foothold import eval_foothold, foothold_terms, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
@@ -239,14 +240,15 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
         side &= ~low
     h[side] = WALL_HEIGHT_M
     h[state == UNKNOWN] = unknown
-    return ndimage.maximum_filter(h, footprint=disc_footprint(radius_m, cell_size_m), mode="nearest")
+    return disc_max_filter(h, radius_m, cell_size_m)
 
 
 def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> np.ndarray:
     """``ndimage.maximum_filter(values, footprint=disc_footprint(...), mode="nearest")``, computed fast.
 
-    The disc is a stack of row strips: one 1-D running maximum per strip width, then the maximum of the
-    strips shifted by their row offsets (equal to the 2-D filter, tested; far cheaper for large radii).
+    The disc is a stack of row strips: a running maximum along the rows, widened one cell at a time, then the
+    maximum of the strips shifted by their row offsets (:mod:`bipedsim.planning.kernels.disc_max`; equal to the
+    2-D filter, tested; far cheaper).
 
     Args:
         values: (ny, nx) float array.
@@ -256,21 +258,10 @@ def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> 
         (ny, nx) array of the same dtype.
     """
     fp = disc_footprint(radius_m, cell_size_m)
-    r = fp.shape[0] // 2
-    if r == 0:
+    if fp.shape[0] == 1:
         return values.copy()
-    padded = np.pad(values, ((r, r), (0, 0)), mode="edge")
-    rows: dict[int, np.ndarray] = {}
-    out: np.ndarray | None = None
-    ny = values.shape[0]
-    for dy in range(-r, r + 1):
-        half = int(fp[dy + r].sum()) // 2
-        if half not in rows:
-            rows[half] = ndimage.maximum_filter1d(padded, 2 * half + 1, axis=1, mode="nearest")
-        strip = rows[half][r + dy:r + dy + ny]
-        out = strip.copy() if out is None else np.maximum(out, strip, out=out)
-    assert out is not None
-    return out
+    halves = (fp.sum(axis=1) // 2).astype(np.int64)
+    return strip_max_filter(np.ascontiguousarray(values), halves)
 
 
 def box_footprint(length_m: float, width_m: float, yaw_rad: float, cell_size_m: float) -> np.ndarray:
