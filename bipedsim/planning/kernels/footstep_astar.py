@@ -28,7 +28,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
-from bipedsim.planning.kernels.body import body_clear
+from bipedsim.planning.kernels.body import body_bin, body_clear
 from bipedsim.planning.kernels.foothold import FH_BAD, FH_OK, FH_UNSEEN, eval_foothold, swing_clear
 from bipedsim.planning.kernels.heap import heap_new, heap_pop, heap_push, heap_reserve
 
@@ -419,6 +419,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
     step_limits = p.step_limits
     hcw = p.height_change_weight
     nli, nlj = index.shape[2], index.shape[1]
+    body_bins, body_ny, body_nx = body.shape
     while True:
         while hsize > 0:
             if anytime and keys[0] >= g_inc:
@@ -470,8 +471,12 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
                 xn = k * li + 0.5
                 yn = k * lj + 0.5
                 closed = idx >= 0 and (nc[idx] == _CLOSED or nc[idx] == _INCONS)
+                # :func:`body_clear` written out below: the body cell at the feet's midpoint, clamped to the window
+                mcx = min(max(int(math.floor(0.5 * (x + xn))), 0), body_nx - 1)
+                mcy = min(max(int(math.floor(0.5 * (y + yn))), 0), body_ny - 1)
+                bb = body_bin(b0, b, nbins, body_bins)
                 if closed and not anytime:
-                    has_successor = has_successor or body_clear(body, x, y, z, b0, xn, yn, nf[idx, F_Z], b, nbins)
+                    has_successor = has_successor or body[bb, mcy, mcx] <= max(z, nf[idx, F_Z]) + 1e-9
                     continue
                 # the foothold (:func:`place_foot` without the swing check, which comes last)
                 fst = fh_status[lj, li, b]
@@ -485,7 +490,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
                     continue
                 c = float(fh_cost[lj, li, b]) + hcw * abs(dz)
                 # the body of the new stance (feet at the node and the new foothold) clear of walls and tall obstacles
-                if not body_clear(body, x, y, z, b0, xn, yn, zn, b, nbins):
+                if not body[bb, mcy, mcx] <= max(z, zn) + 1e-9:
                     continue
                 gn = g + trans_cost[t] + c
                 if idx >= 0 and gn >= nf[idx, F_G] - 1e-12:
