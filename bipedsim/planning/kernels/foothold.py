@@ -142,7 +142,7 @@ def foothold_terms(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: 
     return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def eval_foothold(heights: np.ndarray, state: np.ndarray, cx: int, cy: int, b: int,
                   fp_off: np.ndarray, fp_n: np.ndarray, support_tol: float, min_support: float,
                   max_unknown: float, w_support: float, w_rough: float, cell_size: float = 1.0,

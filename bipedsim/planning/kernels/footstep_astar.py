@@ -178,7 +178,7 @@ def heuristic(mx: float, my: float, p: SearchParams, hgrid: np.ndarray, use_grid
     return p.h_scale * d
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def fill_foothold(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int) -> np.int8:
     """Evaluate the foothold at lattice ``(li, lj, b)`` (in the lattice, ``b`` in range) into the foothold grids.
 
@@ -420,6 +420,7 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
     hcw = p.height_change_weight
     nli, nlj = index.shape[2], index.shape[1]
     body_bins, body_ny, body_nx = body.shape
+    swing_ny, swing_nx = swing.shape
     while True:
         while hsize > 0:
             if anytime and keys[0] >= g_inc:
@@ -497,7 +498,20 @@ def footstep_astar(w: WindowArrays, p: SearchParams, trans: np.ndarray, trans_co
                     has_successor = True
                     continue
                 # the swing check last: it is the dearest test and depends on the parent, not on the cost
-                if not swing_clear(swing, fx, fy, xn, yn, max(fz, zn) + step_limits[t, 2]):
+                # :func:`swing_clear` written out (samples at most a cell apart, off the grid blocked)
+                limit = max(fz, zn) + step_limits[t, 2]
+                sdx = xn - fx
+                sdy = yn - fy
+                ns = max(1, int(math.ceil(math.sqrt(sdx * sdx + sdy * sdy))))
+                clear = True
+                for q in range(ns + 1):
+                    u = q / ns
+                    sx = int(math.floor(fx + sdx * u))
+                    sy = int(math.floor(fy + sdy * u))
+                    if sx < 0 or sy < 0 or sx >= swing_nx or sy >= swing_ny or swing[sy, sx] > limit:
+                        clear = False
+                        break
+                if not clear:
                     continue
                 has_successor = True
                 # the midpoint (and so the heuristic) changes with the parent
