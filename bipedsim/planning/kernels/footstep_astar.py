@@ -10,8 +10,14 @@ the start's stance foot (the root; its successors come precomputed from its exac
 The search is made of four parts: successor generation (:func:`successor`: the lattice pose a transition
 leads to), foothold evaluation (:func:`place_foot`: the lazily filled foothold grids, the height limits and
 the swing check of :mod:`bipedsim.planning.kernels.foothold`), seeding with a previous plan (:func:`seed`) and
-the search loop (:func:`footstep_astar`, which expands nodes with :func:`expand` and ends with
-:func:`extract_path`).
+the search loop (:func:`footstep_astar`, which expands nodes and ends with :func:`extract_path`).
+
+The expansion is written out in the search loop, with the window's arrays read once before it, and applies
+the rules of :func:`successor`, :func:`place_foot` and :func:`bipedsim.planning.kernels.body.body_clear`
+inline: numba counts references of every array read from a tuple or passed to a function, and that
+bookkeeping cost about a fifth of the search's time when done for each of the ~19 transitions per expansion.
+The yaw bin varies fastest in the foothold grids and the node index: successors of a node share lattice
+points, and so cache lines.
 
 Data structures: node arrays grown by doubling, the shared binary min-heap
 (:mod:`bipedsim.planning.kernels.heap`) on ``f = g + h`` with lazy deletion, and a dense
@@ -203,8 +209,8 @@ def place_foot(w: WindowArrays, p: SearchParams, li: int, lj: int, b: int, stanc
     """Foothold evaluation: place a foot at lattice ``(li, lj, b)`` by transition ``t`` (its step limits).
 
     The stance foot stands at height ``stance_z``; the swing foot comes from ``(from_x, from_y, from_z)``
-    (swing check only when ``check_swing``). The foothold grids are filled on first use. (:func:`expand` applies
-    the same rules inline, with the swing check after the body check.)
+    (swing check only when ``check_swing``). The foothold grids are filled on first use. (The search loop of
+    :func:`footstep_astar` applies the same rules inline, with the swing check after the body check.)
 
     Returns:
         (ok, z_m, cost): cost is the location cost plus the height change's, without the transition's own.
