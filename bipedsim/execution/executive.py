@@ -30,7 +30,7 @@ from bipedsim.execution.intents import (
     Replan,
     RestartProgressWindow,
 )
-from bipedsim.execution.options import RunOptions, default_max_steps
+from bipedsim.execution.options import RunOptions, check_map_window, default_max_steps
 from bipedsim.execution.recorder import Recorder
 from bipedsim.execution.report import CycleRecord, RunReport
 from bipedsim.execution.stages import (
@@ -48,8 +48,8 @@ from bipedsim.planning.footsteps import FootstepPlan, FootstepPlanner
 from bipedsim.planning.route import NoRoute, Route, RoutePlanner, Subgoal
 from bipedsim.robot.biped import BipedPose, KinematicBiped
 from bipedsim.robot.spec import RobotSpec, load_robot
-from bipedsim.sensing.heightmap import HeightMap
 from bipedsim.sensing.raycast import RaycastSensor, SensorConfig
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 from bipedsim.world import World
 from bipedsim.world.scene import BuildingScene
 
@@ -111,13 +111,14 @@ class Executive:
         self.world = world
         self.options = options or RunOptions()
         o = self.options
+        check_map_window(o, world.size_xy)
         self.robot = robot or load_robot(o.robot)
         self.frames_per_step = max(1, frames_per_step)
         self.observers = list(observers or [])
         self.scene = BuildingScene.create(world, client, visuals=client is not None)
         self.client = self.scene.client
         self.rng = np.random.default_rng(o.seed)
-        self.map = HeightMap.empty(world.size_xy, o.map_cell_size_m)
+        self.map = TiledHeightMap.empty(world.size_xy, o.map_cell_size_m)
         self.biped = KinematicBiped(self.client, self.robot)
         self.sensor = RaycastSensor(self.client, robot_sensor_config(o.sensor, self.robot, self.biped))
         self.costtogo = CostToGoPlanner(self.robot, o.costtogo)

@@ -14,6 +14,7 @@ import numba
 import numpy as np
 
 from bipedsim.sensing.heightmap import UNKNOWN, HeightMap
+from bipedsim.sensing.tiled_heightmap import TiledHeightMap
 
 #: A ray must pass this far below a cell's stored height to carve it [m] (absorbs edge cells and noise).
 CARVE_MARGIN_M = 0.03
@@ -26,18 +27,19 @@ _BLOCK = 8
 
 
 @numba.njit(cache=True, nogil=True)
-def _block_ceiling(heights: np.ndarray, state: np.ndarray, gx0: int, gy0: int, gx1: int, gy1: int) -> np.ndarray:
-    """(nby, nbx) float64: the highest stored height among seen cells of each block of cells ``[gx0, gx1) x
-    [gy0, gy1)`` and its 8 neighbour blocks (-inf where none is seen)."""
-    nbx = (gx1 - gx0 + _BLOCK - 1) // _BLOCK
-    nby = (gy1 - gy0 + _BLOCK - 1) // _BLOCK
+def _block_ceiling(heights: np.ndarray, state: np.ndarray) -> np.ndarray:
+    """(nby, nbx) float64: the highest stored height among the seen cells of each block of cells of the arrays
+    and its 8 neighbour blocks (-inf where none is seen)."""
+    ny, nx = heights.shape
+    nbx = (nx + _BLOCK - 1) // _BLOCK
+    nby = (ny + _BLOCK - 1) // _BLOCK
     top = np.full((nby, nbx), -np.inf)
-    for iy in range(gy0, gy1):
-        by = (iy - gy0) // _BLOCK
-        for ix in range(gx0, gx1):
+    for iy in range(ny):
+        by = iy // _BLOCK
+        for ix in range(nx):
             if state[iy, ix] != 0:
                 h = float(heights[iy, ix])
-                bx = (ix - gx0) // _BLOCK
+                bx = ix // _BLOCK
                 if h > top[by, bx]:
                     top[by, bx] = h
     out = np.full((nby, nbx), -np.inf)
@@ -54,21 +56,13 @@ def _block_ceiling(heights: np.ndarray, state: np.ndarray, gx0: int, gy0: int, g
 
 @numba.njit(cache=True, nogil=True)
 def _carve(heights: np.ndarray, state: np.ndarray, variance: np.ndarray, x0: float, y0: float, cell: float,
-           origins: np.ndarray, points: np.ndarray, margin: float, sigmas: float) -> int:
+           ix_off: int, iy_off: int, origins: np.ndarray, points: np.ndarray, margin: float, sigmas: float) -> int:
+    # cells are found on the frame at (x0, y0); the arrays hold the cells from (ix_off, iy_off) on
     ny, nx = heights.shape
     step = 0.7 * cell
     carved = 0
-    # the cells the rays can reach, and the ceiling of the blocks around each (carving only lowers it)
-    lo_x, lo_y, hi_x, hi_y = np.inf, np.inf, -np.inf, -np.inf
-    for r in range(points.shape[0]):
-        for q in (origins[r], points[r]):
-            lo_x, hi_x = min(lo_x, q[0]), max(hi_x, q[0])
-            lo_y, hi_y = min(lo_y, q[1]), max(hi_y, q[1])
-    gx0 = min(max(int(np.floor((lo_x - x0) / cell)) - 1, 0), nx)
-    gy0 = min(max(int(np.floor((lo_y - y0) / cell)) - 1, 0), ny)
-    gx1 = max(min(int(np.floor((hi_x - x0) / cell)) + 2, nx), gx0)
-    gy1 = max(min(int(np.floor((hi_y - y0) / cell)) + 2, ny), gy0)
-    ceiling = _block_ceiling(heights, state, gx0, gy0, gx1, gy1)
+    # the ceiling of the blocks around each block of the arrays (carving only lowers it)
+    ceiling = _block_ceiling(heights, state)
     nby, nbx = ceiling.shape
     for r in range(points.shape[0]):
         ox, oy, oz = origins[r, 0], origins[r, 1], origins[r, 2]
@@ -88,19 +82,19 @@ def _carve(heights: np.ndarray, state: np.ndarray, variance: np.ndarray, x0: flo
             kb = min(n, ka + stretch)
             km = (ka + kb - 1) // 2
             t = (km + 0.5) * step / length
-            bx = (int(np.floor((ox + t * dx - x0) / cell)) - gx0) // _BLOCK
-            by = (int(np.floor((oy + t * dy - y0) / cell)) - gy0) // _BLOCK
-            if 0 <= bx < nbx and 0 <= by < nby:
+            mx = int(np.floor((ox + t * dx - x0) / cell)) - ix_off
+            my = int(np.floor((oy + t * dy - y0) / cell)) - iy_off
+            if 0 <= mx < nx and 0 <= my < ny:
                 # the ray's height plus margin at the stretch's ends, as the test below computes it (monotonic)
                 za = oz + ((ka + 0.5) * step / length) * dz + margin
                 zb = oz + ((kb - 1 + 0.5) * step / length) * dz + margin
-                if ceiling[by, bx] <= min(za, zb):
+                if ceiling[my // _BLOCK, mx // _BLOCK] <= min(za, zb):
                     ka = kb
                     continue
             for k in range(ka, kb):
                 t = (k + 0.5) * step / length
-                ix = int(np.floor((ox + t * dx - x0) / cell))
-                iy = int(np.floor((oy + t * dy - y0) / cell))
+                ix = int(np.floor((ox + t * dx - x0) / cell)) - ix_off
+                iy = int(np.floor((oy + t * dy - y0) / cell)) - iy_off
                 if ix < 0 or iy < 0 or ix >= nx or iy >= ny:
                     continue
                 if state[iy, ix] != 0 and heights[iy, ix] > oz + t * dz + margin + sigmas * np.sqrt(variance[iy, ix]):
@@ -112,12 +106,12 @@ def _carve(heights: np.ndarray, state: np.ndarray, variance: np.ndarray, x0: flo
     return carved
 
 
-def carve_free_space(heightmap: HeightMap, origins_xyz: np.ndarray, points_xyz: np.ndarray,
+def carve_free_space(heightmap: HeightMap | TiledHeightMap, origins_xyz: np.ndarray, points_xyz: np.ndarray,
                      margin_m: float = CARVE_MARGIN_M) -> int:
     """Clear cells whose stored height lies above a ray that flew through them.
 
     Args:
-        heightmap: the map to update in place.
+        heightmap: the map to update in place (dense, or tiled: carved on a dense copy of the rays' box).
         origins_xyz: (n, 3) or (3,) float ray origins [m].
         points_xyz: (n, 3) float hit points [m].
         margin_m: how far below the stored height a ray must pass.
@@ -130,9 +124,15 @@ def carve_free_space(heightmap: HeightMap, origins_xyz: np.ndarray, points_xyz: 
     if len(pts) == 0:
         return 0
     frame = heightmap.frame
-    carved = _carve(heightmap.heights_m, heightmap.state, heightmap.variance_m2, frame.origin_xy[0],
-                    frame.origin_xy[1], frame.cell_size_m, org, pts, margin_m, CARVE_SIGMAS)
-    assert UNKNOWN == 0
-    if carved:
-        heightmap.version += 1
+    # the rays' cells lie in the box of their ends (one cell of slack for the rounding of the samples)
+    ends = np.concatenate([org[:, :2], pts[:, :2]])
+    lo, hi = ends.min(axis=0), ends.max(axis=0)
+    (ix0, ix1), (iy0, iy1) = frame.cell_index(np.array([lo, hi]))
+    wx0, wy0 = max(0, int(ix0) - 1), max(0, int(iy0) - 1)
+    with heightmap.edit((wx0, wy0, int(ix1) + 2, int(iy1) + 2)) as w:
+        carved = _carve(w.heights_m, w.state, w.variance_m2, frame.origin_xy[0], frame.origin_xy[1],
+                        frame.cell_size_m, wx0, wy0, org, pts, margin_m, CARVE_SIGMAS)
+        assert UNKNOWN == 0
+        if carved:
+            w.version += 1
     return int(carved)
