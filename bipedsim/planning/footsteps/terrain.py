@@ -58,6 +58,7 @@ from bipedsim.errors import OptionsError
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.planning.footsteps.types import Foothold
 from bipedsim.planning.kernels.body import body_clear
+from bipedsim.planning.kernels.disc_max import strip_max_filter
 from bipedsim.planning.kernels.foothold import eval_foothold, foothold_terms, swing_clear
 from bipedsim.planning.kernels.footstep_astar import WindowArrays
 from bipedsim.robot.spec import RobotSpec
@@ -254,10 +255,9 @@ def swing_grid(heights_m: np.ndarray, state: np.ndarray, radius_m: float, cell_s
 def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> np.ndarray:
     """``ndimage.maximum_filter(values, footprint=disc_footprint(...), mode="nearest")``, computed fast.
 
-    The disc is a stack of row strips: the 1-D running maxima of the strip widths, narrowest first (each from
-    the one before by one maximum of two shifted copies, :func:`iter_running_maxima`), each folded into the
-    result at the row offsets of its strips as it comes (equal to the 2-D filter, tested; far cheaper for
-    large radii, and only two running maxima are held at a time).
+    The disc is a stack of row strips: a running maximum along the rows, widened one cell at a time, then the
+    maximum of the strips shifted by their row offsets (:mod:`bipedsim.planning.kernels.disc_max`; equal to the
+    2-D filter, tested; far cheaper).
 
     Args:
         values: (ny, nx) float array.
@@ -267,20 +267,10 @@ def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> 
         (ny, nx) array of the same dtype.
     """
     fp = disc_footprint(radius_m, cell_size_m)
-    r = fp.shape[0] // 2
-    if r == 0:
+    if fp.shape[0] == 1:
         return values.copy()
-    rows_of: dict[int, list[int]] = {}  # strip half-width -> row offsets
-    for dy in range(-r, r + 1):
-        rows_of.setdefault(int(fp[dy + r].sum()) // 2, []).append(dy)
-    out: np.ndarray | None = None
-    ny = values.shape[0]
-    for half, run in iter_running_maxima(np.pad(values, ((r, r), (0, 0)), mode="edge"), max(rows_of)):
-        for dy in rows_of.get(half, ()):
-            strip = run[r + dy:r + dy + ny]
-            out = strip.copy() if out is None else np.maximum(out, strip, out=out)
-    assert out is not None
-    return out
+    halves = (fp.sum(axis=1) // 2).astype(np.int64)
+    return strip_max_filter(np.ascontiguousarray(values), halves)
 
 
 def iter_running_maxima(values: np.ndarray, top: int) -> Iterator[tuple[int, np.ndarray]]:
@@ -383,9 +373,9 @@ class TerrainModel(FramedRaster):
         swing: (ny, nx) float32 swing grid.
         body: (body_bins, ny, nx) float32 body grid (:func:`body_grid`).
         fp_off, fp_n: sole offsets per yaw bin (:func:`footprint_offsets`).
-        fh_status: (yaw_bins, nly, nlx) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
-        fh_z: (yaw_bins, nly, nlx) float32 foothold heights [m].
-        fh_cost: (yaw_bins, nly, nlx) float32 location costs.
+        fh_status: (nly, nlx, yaw_bins) int8 lazily filled foothold state (FH_UNSEEN/FH_OK/FH_BAD).
+        fh_z: (nly, nlx, yaw_bins) float32 foothold heights [m].
+        fh_cost: (nly, nlx, yaw_bins) float32 location costs.
         key: what the model was built from (map identity, version, box); equal key -> reuse.
         support_tol_m: support tolerance of this window, widened for sensing noise [m].
     """
@@ -417,7 +407,7 @@ class TerrainModel(FramedRaster):
     @property
     def lattice_shape(self) -> tuple[int, int]:
         """(nly, nlx)."""
-        return (int(self.fh_status.shape[1]), int(self.fh_status.shape[2]))
+        return (int(self.fh_status.shape[0]), int(self.fh_status.shape[1]))
 
     @property
     def lattice_cell_m(self) -> float:
@@ -473,7 +463,7 @@ def build_terrain_model(hm: AnyHeightMap, box: tuple[int, int, int, int], robot:
     k = config.lattice_cells
     nlx = (ix1 - ix0 + k - 1) // k
     nly = (iy1 - iy0 + k - 1) // k
-    shape = (config.yaw_bins, nly, nlx)
+    shape = (nly, nlx, config.yaw_bins)
     return TerrainModel(
         box=clipped, frame=map_frame(hm).window(clipped), k=k,
         heights=heights, state=state, swing=swing, fp_off=fp_off, fp_n=fp_n,
