@@ -17,7 +17,7 @@ from bipedsim.planning.footsteps import (
     TerrainConfig,
     body_is_clear,
 )
-from bipedsim.planning.footsteps.terrain import disc_footprint, disc_max_filter, running_maxima
+from bipedsim.planning.footsteps.terrain import disc_footprint, disc_max_filter
 from bipedsim.planning.heuristic import EuclideanHeuristic
 from bipedsim.robot.spec import RobotSpec, load_robot
 from bipedsim.sensing.heightmap import SURFACE, HeightMap
@@ -128,15 +128,3 @@ def test_the_robot_file_may_give_a_body_box(tmp_path: object) -> None:
     (folder / "bad.yaml").write_text(text + "body_box: {length: -1, width: 0.5}\n")
     with pytest.raises(RobotSpecError, match="body_box.length"):
         load_robot(folder / "bad.yaml")
-
-
-@pytest.mark.parametrize("shape", [(5, 1), (9, 4), (30, 41)])
-def test_running_maxima_equal_the_1d_filter(shape: tuple[int, int]) -> None:
-    rng = np.random.default_rng(shape[1])
-    values = rng.uniform(-1, 1, shape).astype(np.float32)
-    halves = {0, 1, 2, 3, 5, 8, 13}
-    got = running_maxima(values, halves)
-    assert set(got) == halves
-    for h in halves:
-        want = ndimage.maximum_filter1d(values, 2 * h + 1, axis=1, mode="nearest")
-        assert got[h].dtype == values.dtype and np.array_equal(got[h], want), h

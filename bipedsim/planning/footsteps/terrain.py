@@ -49,7 +49,6 @@ version, the map object and the window are unchanged. The compiled rules are in
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -271,41 +270,6 @@ def disc_max_filter(values: np.ndarray, radius_m: float, cell_size_m: float) -> 
         return values.copy()
     halves = (fp.sum(axis=1) // 2).astype(np.int64)
     return strip_max_filter(np.ascontiguousarray(values), halves)
-
-
-def iter_running_maxima(values: np.ndarray, top: int) -> Iterator[tuple[int, np.ndarray]]:
-    """``(h, m)`` for ``h = 0 .. top``: ``m`` the running maximum along x over ``2 * h + 1`` cells centred on
-    each cell, edge cells repeated past the border (``ndimage.maximum_filter1d(values, 2 * h + 1, axis=1,
-    mode="nearest")``).
-
-    Args:
-        values: (ny, nx) array.
-        top: the widest half-width (>= 0).
-
-    Yields:
-        ``h`` and an (ny, nx) view of values' dtype, valid until the next one is asked for.
-    """
-    nx = values.shape[1]
-    yield 0, values
-    if top == 0:
-        return
-    padded = np.pad(values, ((0, 0), (top, top)), mode="edge")
-    # two buffers in turn (fresh memory is the costly part): after step h, run[:, j] is the maximum of
-    # padded[:, j .. j + 2h], over the first nx + 2 * (top - h) columns
-    bufs = (np.empty_like(padded), np.empty_like(padded))
-    w = padded.shape[1] - 2
-    run = np.maximum(padded[:, :w], padded[:, 1:w + 1], out=bufs[1][:, :w])
-    np.maximum(run, padded[:, 2:], out=run)
-    yield 1, run[:, top - 1:top - 1 + nx]
-    for h in range(2, top + 1):  # two windows of 2h - 1 cells, 2 apart, cover 2h + 1
-        w -= 2
-        run = np.maximum(run[:, :w], run[:, 2:w + 2], out=bufs[h % 2][:, :w])
-        yield h, run[:, top - h:top - h + nx]
-
-
-def running_maxima(values: np.ndarray, halves: set[int]) -> dict[int, np.ndarray]:
-    """:func:`iter_running_maxima` for every half-width in ``halves``: ``{h: (ny, nx) array}`` (copies)."""
-    return {h: m.copy() for h, m in iter_running_maxima(values, max(halves)) if h in halves}
 
 
 def box_footprint(length_m: float, width_m: float, yaw_rad: float, cell_size_m: float) -> np.ndarray:
