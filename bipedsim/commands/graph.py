@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import time
 
+from bipedsim import limits
 from bipedsim.commands.common import out_dir, positive_float
 
 NAME = "graph"
@@ -16,9 +17,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="output folder (default: runs/graph-<world>)")
     p.add_argument("--auto", action="store_true",
                    help="draw only the graph generated from the walls, even when the world has an explicit one")
-    p.add_argument("--cell-size", type=positive_float, default=0.05,
-                   help="raster cell size for graph generation [m] (coarser is faster on big maps; a floor of "
-                        "more than 4 M such cells is rasterised coarser, at 4 M cells)")
+    p.add_argument("--cell-size", type=positive_float, default=None,
+                   help="raster cell size for graph generation [m] (default: 0.05, coarser on a floor of more than "
+                        "4 M such cells, at 4 M cells; a size given here is used as given, up to the map cell "
+                        "limit)")
     p.add_argument("--linking", choices=("geodesic", "los", "nearest"), default="geodesic",
                    help="start/goal linking: k nearest along the floor, k nearest in line of sight, or the paper's "
                         "nearest vertex")
@@ -46,7 +48,9 @@ def main(args: argparse.Namespace) -> int:
     directory = out_dir(args.out, f"runs/graph-{world.name}")
     config = RouteConfig(linking=args.linking)
     t0 = time.perf_counter()
-    auto_config = AutoGraphConfig(cell_size_m=args.cell_size)
+    # a cell size given is used as given (the map cell limit refuses too many cells); the default one coarsens
+    auto_config = (AutoGraphConfig() if args.cell_size is None else
+                   AutoGraphConfig(cell_size_m=args.cell_size, max_cells=int(limits.MAP_CELLS.value)))
     auto = graph_from_world(world, auto_config)
     cell_m = auto_config.cell_for(world.size_xy)
     gen_s = time.perf_counter() - t0

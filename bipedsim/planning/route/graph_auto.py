@@ -77,13 +77,13 @@ class AutoGraphConfig:
         for name in ("cell_size_m", "min_clearance_m", "door_window_m", "max_edge_m", "max_cells"):
             if not getattr(self, name) > 0:
                 raise OptionsError(f"auto graph {name} must be > 0, got {getattr(self, name)}")
+        if not 0 < self.edge_clearance_ratio <= 1:
+            raise OptionsError(f"auto graph edge_clearance_ratio must be in (0, 1], got {self.edge_clearance_ratio}")
 
     def cell_for(self, size_xy: tuple[float, float]) -> float:
         """The raster cell for a floor of ``size_xy`` [m]: ``cell_size_m``, coarser when that would make more than
         ``max_cells`` cells [m]."""
         return max(self.cell_size_m, math.sqrt(size_xy[0] * size_xy[1] / self.max_cells))
-        if not 0 < self.edge_clearance_ratio <= 1:
-            raise OptionsError(f"auto graph edge_clearance_ratio must be in (0, 1], got {self.edge_clearance_ratio}")
 
 
 @dataclass(frozen=True, eq=False)
