@@ -25,7 +25,7 @@ import numpy as np
 from bipedsim import limits
 from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
-from bipedsim.grid import GridFrame
+from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.sensing.heightmap import SIDE, STATE_NAMES, SURFACE, UNKNOWN, HeightMap, read_npz, scan_cells
 from bipedsim.tiles import CellBox, TileStore
 
@@ -39,7 +39,7 @@ NPZ_TILED_VERSION = 2
 _CHANNELS = {"heights_m": np.float32, "state": np.uint8, "variance_m2": np.float32}
 
 
-class TiledHeightMap:
+class TiledHeightMap(FramedRaster):
     """A height map over ``frame`` whose cells live in tiles allocated on first write (rules in the module doc).
 
     Args:
@@ -53,6 +53,8 @@ class TiledHeightMap:
         changed_box: (ix0, iy0, ix1, iy1) half-open cell box the last fusion touched, or None.
     """
 
+    frame: GridFrame
+
     def __init__(self, frame: GridFrame, tile_cells: int = TILE_CELLS) -> None:
         self.frame = frame
         self.tiles = TileStore(frame.shape, tile_cells, _CHANNELS)
@@ -64,26 +66,6 @@ class TiledHeightMap:
               tile_cells: int = TILE_CELLS) -> TiledHeightMap:
         """An all-unknown map covering ``origin..origin+size`` that holds no tile yet."""
         return cls(GridFrame.covering(size_xy, cell_size_m, origin_xy, sparse=True), tile_cells)
-
-    @property
-    def origin_xy(self) -> tuple[float, float]:
-        """(2,) world position of the outer corner of cell (0, 0) [m]."""
-        return self.frame.origin_xy
-
-    @property
-    def cell_size_m(self) -> float:
-        """Edge length of a cell [m]."""
-        return self.frame.cell_size_m
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        """(ny, nx) cells of the whole map."""
-        return self.frame.shape
-
-    @property
-    def size_xy(self) -> tuple[float, float]:
-        """(2,) extent of the map [m]."""
-        return self.frame.size_xy
 
     # -- reading ----------------------------------------------------------------------------------------
     def window(self, box: CellBox) -> HeightMap:
