@@ -127,7 +127,7 @@ class Executive:
         self.footsteps = FootstepPlanner(self.robot, o.footsteps)
         self.stages = Stages(
             perception=PerceptionStage(self.sensor, self.robot),
-            subgoal=SubgoalStage(o.subgoal, o.sensor.range_m),
+            subgoal=SubgoalStage(o.subgoal, o.sensor.range_m, self.routes.visibility.visible),
             heuristic=HeuristicStage(self.costtogo, o.footsteps.heuristic, o.footsteps.window_m, world.size_xy),
             footstep_search=FootstepSearchStage(self.footsteps, o.footsteps),
             step=StepStage(self.biped, self.frames_per_step),

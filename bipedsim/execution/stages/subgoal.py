@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from bipedsim.planning.route import Route, Subgoal, SubgoalConfig, SubgoalSelector
+from bipedsim.planning.route import Route, SightTest, Subgoal, SubgoalConfig, SubgoalSelector
 
 
 class SubgoalStage:
@@ -13,13 +13,15 @@ class SubgoalStage:
     Args:
         config: the selection settings; a carrot without its own ``sensor_range_m`` uses ``sensor_range_m``.
         sensor_range_m: the sensor's range [m].
+        sees: line of sight on the floor plan (a ``vertex`` subgoal is left early only for one in sight);
+            None: none.
     """
 
-    def __init__(self, config: SubgoalConfig, sensor_range_m: float) -> None:
+    def __init__(self, config: SubgoalConfig, sensor_range_m: float, sees: SightTest | None = None) -> None:
         if config.method == "carrot" and config.sensor_range_m is None:
             config = replace(config, sensor_range_m=sensor_range_m)
         self.config = config
-        self.selector = SubgoalSelector(config)
+        self.selector = SubgoalSelector(config, sees)
 
     def reset(self, route: Route) -> None:
         """Follow ``route`` from its start."""

@@ -29,14 +29,14 @@ from bipedsim.planning.route.linking import (
 )
 from bipedsim.planning.route.planner import RoutePlanner
 from bipedsim.planning.route.route import NoRoute, Route, RouteProjection
-from bipedsim.planning.route.subgoal import Subgoal, SubgoalConfig, SubgoalSelector
+from bipedsim.planning.route.subgoal import SightTest, Subgoal, SubgoalConfig, SubgoalSelector
 from bipedsim.planning.route.visibility import WallVisibility, wall_polygon
 
 __all__ = [
     "GOAL", "LINKING_OPTIONS", "LINKING_RULES", "START", "AutoGraphConfig", "BlockedEdge", "EdgeBlocks", "EdgeRetry",
     "FloorGeodesics", "FloorPath", "FloorPathLinking", "LineOfSightLinking", "Link", "LinkingMethod",
     "LinkingStrategy", "NearestVertexLinking", "NoRoute", "OccupancyRaster", "Route", "RouteConfig", "RouteGraph",
-    "RoutePlanner", "RoutePlannerInterface", "RouteProjection", "Subgoal", "SubgoalConfig", "SubgoalSelector",
-    "WallVisibility", "edge_key", "generate_graph", "graph_from_world", "link_owner", "linking_strategy",
-    "wall_polygon",
+    "RoutePlanner", "RoutePlannerInterface", "RouteProjection", "SightTest", "Subgoal", "SubgoalConfig",
+    "SubgoalSelector", "WallVisibility", "edge_key", "generate_graph", "graph_from_world", "link_owner",
+    "linking_strategy", "wall_polygon",
 ]

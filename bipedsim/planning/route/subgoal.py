@@ -1,7 +1,11 @@
 """Subgoal selection along a route (paper section 3.2), two methods chosen by configuration.
 
 ``vertex``: the next route vertex is the subgoal; the selector switches to the following one when the robot
-comes within ``switch_radius_m`` of it (or has passed it along the route), well before reaching it.
+comes within ``switch_radius_m`` of it (or has passed it along the route), well before reaching it. Given the
+floor plan's line of sight, the early switch also waits until the robot sees the following vertex: a vertex
+in a door is otherwise left while the robot is still in front of the door, and the lower tiers, which take
+the walls they have not sensed yet for free floor, head for the next subgoal along the wrong side of the
+wall. Within ``reach_radius_m`` the vertex counts as reached, in sight of the next one or not.
 
 ``carrot``: a point ``lookahead_m`` ahead of the robot along the route polyline, pulled back when needed so
 that it stays within ``sensor_range_m`` of the robot (the lower tiers plan only on what was sensed).
@@ -13,7 +17,7 @@ until :meth:`SubgoalSelector.reset` is called with a new route.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -24,6 +28,9 @@ from bipedsim.planning.route.route import Route
 
 SubgoalMethod = Literal["vertex", "carrot"]
 
+#: Line of sight on the floor plan between two points (x, y) [m], e.g. ``WallVisibility.visible``.
+SightTest = Callable[[np.ndarray, np.ndarray], bool]
+
 
 @dataclass(frozen=True)
 class SubgoalConfig:
@@ -31,7 +38,11 @@ class SubgoalConfig:
 
     Attributes:
         method: ``vertex`` or ``carrot``.
-        switch_radius_m: ``vertex``: switch to the next vertex within this distance of the current one [m].
+        switch_radius_m: ``vertex``: switch to the next vertex within this distance of the current one [m]
+            (with a line-of-sight test: once the robot also sees the next one).
+        reach_radius_m: ``vertex``: within this distance of the current vertex switch to the next even out of
+            its sight [m]; keep it above the footstep search's ``local_goal_tolerance_m``, the nearest the
+            search brings the robot to a subgoal.
         lookahead_m: ``carrot``: distance of the subgoal ahead of the robot along the route [m].
         sensor_range_m: ``carrot``: the subgoal is kept within this straight-line distance of the robot [m];
             None: no limit.
@@ -39,6 +50,7 @@ class SubgoalConfig:
 
     method: SubgoalMethod = "vertex"
     switch_radius_m: float = 1.5
+    reach_radius_m: float = 0.5
     lookahead_m: float = 3.0
     sensor_range_m: float | None = None
 
@@ -47,6 +59,8 @@ class SubgoalConfig:
             raise OptionsError(f"subgoal method must be 'vertex' or 'carrot', got {self.method!r}")
         if not self.switch_radius_m >= 0:
             raise OptionsError(f"subgoal switch_radius_m must be >= 0, got {self.switch_radius_m}")
+        if not self.reach_radius_m >= 0:
+            raise OptionsError(f"subgoal reach_radius_m must be >= 0, got {self.reach_radius_m}")
         if not self.lookahead_m > 0:
             raise OptionsError(f"subgoal lookahead_m must be > 0, got {self.lookahead_m}")
         if self.sensor_range_m is not None and not self.sensor_range_m > 0:
@@ -78,10 +92,13 @@ class SubgoalSelector:
 
     Args:
         config: selection settings.
+        sees: line of sight on the floor plan; None: every point sees every other (``vertex`` switches on
+            distance alone).
     """
 
-    def __init__(self, config: SubgoalConfig | None = None) -> None:
+    def __init__(self, config: SubgoalConfig | None = None, sees: SightTest | None = None) -> None:
         self.config = config or SubgoalConfig()
+        self.sees = sees
         self._route: Route | None = None
         self._index = 1
         self._s_m = 0.0
@@ -120,12 +137,20 @@ class SubgoalSelector:
         last = len(route.vertices) - 1
         s = self._progress_m(route, p)
         cum = route.cumulative_m
-        r = self.config.switch_radius_m
-        while self._index < last and (float(np.linalg.norm(route.waypoints_xy[self._index] - p)) <= r
-                                      or s >= cum[self._index]):
+        while self._index < last and (s >= cum[self._index] or self._near_enough(route, p)):
             self._index += 1
         i = self._index
         return Subgoal(route.waypoints_xy[i].copy(), i, route.vertices[i], i == last, float(cum[i]))
+
+    def _near_enough(self, route: Route, p: np.ndarray) -> bool:
+        """Whether the robot at ``p`` may leave the current vertex for the next: within the reach radius, or
+        within the switch radius and in sight of the next vertex."""
+        d = float(np.linalg.norm(route.waypoints_xy[self._index] - p))
+        if d <= self.config.reach_radius_m:
+            return True
+        if d > self.config.switch_radius_m:
+            return False
+        return self.sees is None or bool(self.sees(p, route.waypoints_xy[self._index + 1]))
 
     def _carrot(self, route: Route, p: np.ndarray) -> Subgoal:
         s0 = self._progress_m(route, p)
