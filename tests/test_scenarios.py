@@ -243,3 +243,25 @@ def test_ray_scenarios_give_the_local_rows(files: tuple[Path, Path], tmp_path: P
     keys = ("line", "status", "reached_goal", "steps", "path_m", "ratio")
     local, ray = read_rows(tmp_path / "local"), read_rows(tmp_path / "ray")
     assert [[r[k] for k in keys if k in r] for r in local] == [[r[k] for k in keys if k in r] for r in ray]
+
+
+# 17 x 8 cells cropped from room-64-64-8 (columns 8-24, rows 56-63): two rooms, a one-cell door in column 8,
+# row 2; the goal at the bottom of the left room lies behind the wall below the door.
+DOOR_ROWS = ["@@@.@@@@@@@@@@@@@", "@.......@.......@", "................@", "@.......@........",
+             "@.......@.......@", "@.......@.......@", "@.......@.......@", "@.......@.......@"]
+
+
+def test_the_robot_goes_through_the_door_before_heading_for_the_goal_behind_the_wall(tmp_path: Path) -> None:
+    """The subgoal stays on the door until the goal is in sight: heading for the goal from in front of the door
+    took the robot down the wrong side of the (not yet sensed) wall, where no progress blocked the door."""
+    from bipedsim.execution.executive import run
+
+    path = tmp_path / "door.map"
+    path.write_text("type octile\nheight 8\nwidth 17\nmap\n" + "\n".join(DOOR_ROWS) + "\n")
+    smap = ScenarioMap(read_movingai_map(path))
+    scenario = Scenario(0, "door.map", (17, 8), (12, 2), (7, 7), 10.0, 2)
+    report = run(smap.world(scenario), RunOptions(seed=0).with_overrides({"footsteps.budget_expansions": 20000}))
+    assert report.reached_goal and report.blocked_edges == [] and report.replans == 0
+    assert report.path_length_m < 1.1 * scenario.optimal_length
+    # the wall below the door is column 8 (x 8-9 m, y < 5 m): no foothold east of it down there
+    assert not [f for f in report.footholds if f[0] > 9.0 and f[1] < 4.5]

@@ -82,3 +82,28 @@ def test_update_needs_a_route_and_config_is_validated() -> None:
         SubgoalConfig(method="bogus")  # type: ignore[arg-type]
     with pytest.raises(OptionsError):
         SubgoalConfig(lookahead_m=0.0)
+
+
+def test_vertex_in_a_door_is_left_early_only_for_a_next_vertex_in_sight() -> None:
+    """A door vertex at (10, 0) in a wall along x = 10; the goal lies behind the wall below the door."""
+    route = Route(("start", "door", "goal"), np.array([[0.0, 0.0], [10.0, 0.0], [12.0, -6.0]]), 16.3)
+
+    def sees(a: np.ndarray, b: np.ndarray) -> bool:  # the wall x = 10 except the door at |y| < 0.5
+        if (a[0] - 10.0) * (b[0] - 10.0) >= 0:
+            return True
+        y = a[1] + (b[1] - a[1]) * (10.0 - a[0]) / (b[0] - a[0])
+        return abs(y) < 0.5
+
+    blind = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=1.5))
+    blind.reset(route)
+    assert blind.update((8.7, 0.0)).vertex == "goal"  # within 1.5 m: the goal, behind the wall
+    sel = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=1.5), sees)
+    sel.reset(route)
+    assert sel.update((8.7, 0.0)).vertex == "door"  # the goal is out of sight from in front of the door
+    assert sel.update((9.6, 0.1)).vertex == "goal"  # within the reach radius (0.5 m): reached
+    late = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=1.5, reach_radius_m=0.0), sees)
+    late.reset(route)
+    assert late.update((9.6, 0.1)).vertex == "door"
+    assert late.update((10.6, -0.4)).vertex == "goal"  # through the door: the goal is in sight
+    with pytest.raises(OptionsError):
+        SubgoalConfig(reach_radius_m=-1.0)
