@@ -32,7 +32,7 @@ from bipedsim.tiles import CellBox, TileStore
 #: Edge of a tile [cells] (2.56 m at 0.02 m cells; a multiple of the cost-to-go layer's tile).
 TILE_CELLS = 128
 #: An explored box of more cells than this is pictured pooled (:meth:`TiledHeightMap.overview`) [cells].
-PICTURE_CELLS = 16_000_000
+PICTURE_CELLS = 4_000_000
 #: Format version of a tiled ``sensed.npz`` (a map whose explored box is too large to hold densely).
 NPZ_TILED_VERSION = 2
 
