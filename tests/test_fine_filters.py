@@ -7,7 +7,7 @@ import pytest
 from scipy import ndimage
 
 from bipedsim.planning.costtogo.classes import even_span_reference
-from bipedsim.planning.kernels.fine_filters import even_cells, floor_min, square_min
+from bipedsim.planning.kernels.fine_filters import even_cells, floor_min
 
 
 @pytest.mark.parametrize("shape", [(1, 1), (3, 7), (40, 33), (64, 64)])
@@ -35,12 +35,13 @@ def test_even_cells_on_flat_and_stepped_ground() -> None:
 
 @pytest.mark.parametrize(("shape", "size"), [((1, 1), 1), ((1, 1), 27), ((5, 3), 3), ((40, 33), 5), ((70, 130), 27),
                                              ((130, 70), 9)])
-def test_square_min_equals_the_filter(shape: tuple[int, int], size: int) -> None:
+def test_floor_min_of_all_surface_cells_equals_the_square_minimum_filter(shape: tuple[int, int], size: int) -> None:
     rng = np.random.default_rng(size)
     values = rng.uniform(-1, 3, shape).astype(np.float32)
     values[rng.random(shape) < 0.2] = np.inf  # no floor evidence
     want = ndimage.minimum_filter(values, size=size, mode="nearest")
-    got = square_min(values, size)
+    everywhere = np.ones(shape, np.uint8), np.zeros(shape, bool)  # every cell a surface cell, none a gap
+    got = floor_min(values, *everywhere, 1, size)
     assert got.dtype == np.float32 and np.array_equal(got, want)
 
 

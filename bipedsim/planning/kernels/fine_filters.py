@@ -57,37 +57,12 @@ def even_cells(heights: np.ndarray, walkable: np.ndarray, max_span_m: float, min
 
 
 @numba.njit(cache=True)
-def square_min(values: np.ndarray, size: int) -> np.ndarray:
-    """The minimum over the ``size`` x ``size`` cells centred on each cell (``size`` odd), edge cells repeated
-    past the border: ``scipy.ndimage.minimum_filter(values, size=size, mode="nearest")``.
-
-    One pass per axis of the van Herk / Gil-Werman running minimum (:func:`_min_along_rows`,
-    :func:`_min_down_columns`): about three comparisons per cell and axis whatever the size.
-
-    Args:
-        values: (ny, nx) float32, no NaN.
-        size: window side [cells], odd, >= 1.
-
-    Returns:
-        (ny, nx) float32.
-    """
-    ny, nx = values.shape
-    h = size // 2
-    across = np.empty((ny, nx), np.float32)
-    line = np.empty(nx + 2 * h, np.float32)
-    pre, suf = np.empty_like(line), np.empty_like(line)
-    for j in range(ny):
-        for i in range(nx):
-            line[h + i] = values[j, i]
-        _min_along_rows(line, across, j, size, pre, suf)
-    _min_down_columns(across, size)
-    return across
-
-
-@numba.njit(cache=True)
 def floor_min(heights: np.ndarray, state: np.ndarray, gap: np.ndarray, surface: int, size: int) -> np.ndarray:
-    """The local floor: :func:`square_min` of the heights of the surface cells that are not gap cells, the
-    other cells counting as ``inf`` (no floor evidence), without making that array first.
+    """The local floor: the minimum over the ``size`` x ``size`` cells centred on each cell (edge cells repeated
+    past the border, as ``scipy.ndimage.minimum_filter(..., mode="nearest")``) of the heights of the surface
+    cells that are not gap cells, the other cells counting as ``inf`` (no floor evidence), without making that
+    array first. One pass per axis of the van Herk / Gil-Werman running minimum (:func:`_min_along_rows`,
+    :func:`_min_down_columns`): about three comparisons per cell and axis whatever the size.
 
     Args:
         heights: (ny, nx) float32 heights [m], no NaN; state: (ny, nx) uint8 cell states; gap: (ny, nx) bool.
