@@ -103,7 +103,13 @@ def test_vertex_in_a_door_is_left_early_only_for_a_next_vertex_in_sight() -> Non
     assert sel.update((9.6, 0.1)).vertex == "goal"  # within the reach radius (0.5 m): reached
     late = SubgoalSelector(SubgoalConfig(method="vertex", switch_radius_m=1.5, reach_radius_m=0.0), sees)
     late.reset(route)
-    assert late.update((9.6, 0.1)).vertex == "door"
-    assert late.update((10.6, -0.4)).vertex == "goal"  # through the door: the goal is in sight
+    assert late.update((9.3, 0.3)).vertex == "door"  # neither the goal nor the route 1 m past the door in sight
+    assert late.update((9.6, 0.1)).vertex == "goal"  # the route 1 m past the door is in sight through it
+    strict = SubgoalSelector(SubgoalConfig(method="vertex", reach_radius_m=0.0, sight_ahead_m=0.0), sees)
+    strict.reset(route)
+    assert strict.update((9.6, 0.1)).vertex == "door"
+    assert strict.update((10.6, -0.4)).vertex == "goal"  # through the door: the goal is in sight
     with pytest.raises(OptionsError):
         SubgoalConfig(reach_radius_m=-1.0)
+    with pytest.raises(OptionsError):
+        SubgoalConfig(sight_ahead_m=-1.0)

@@ -2,10 +2,12 @@
 
 ``vertex``: the next route vertex is the subgoal; the selector switches to the following one when the robot
 comes within ``switch_radius_m`` of it (or has passed it along the route), well before reaching it. Given the
-floor plan's line of sight, the early switch also waits until the robot sees the following vertex: a vertex
-in a door is otherwise left while the robot is still in front of the door, and the lower tiers, which take
-the walls they have not sensed yet for free floor, head for the next subgoal along the wrong side of the
-wall. Within ``reach_radius_m`` the vertex counts as reached, in sight of the next one or not.
+floor plan's line of sight, the early switch also waits until the robot sees the way on: the following
+vertex, or the route ``sight_ahead_m`` past the current vertex. A vertex in a door is otherwise left while
+the robot is still in front of the door, and the lower tiers, which take the walls they have not sensed yet
+for free floor, head for the next subgoal along the wrong side of the wall. Sight of the route just past the
+vertex (not only of the next vertex) keeps the corner cutting at hall corners and at a door whose frame
+hides the next vertex. Within ``reach_radius_m`` the vertex counts as reached, in sight or not.
 
 ``carrot``: a point ``lookahead_m`` ahead of the robot along the route polyline, pulled back when needed so
 that it stays within ``sensor_range_m`` of the robot (the lower tiers plan only on what was sensed).
@@ -43,6 +45,9 @@ class SubgoalConfig:
         reach_radius_m: ``vertex``: within this distance of the current vertex switch to the next even out of
             its sight [m]; keep it above the footstep search's ``local_goal_tolerance_m``, the nearest the
             search brings the robot to a subgoal.
+        sight_ahead_m: ``vertex``: with a line-of-sight test, the early switch also happens once the robot
+            sees the route this far past the current vertex [m] (or the whole next leg, if shorter); 0: only sight of
+            the next vertex counts.
         lookahead_m: ``carrot``: distance of the subgoal ahead of the robot along the route [m].
         sensor_range_m: ``carrot``: the subgoal is kept within this straight-line distance of the robot [m];
             None: no limit.
@@ -51,6 +56,7 @@ class SubgoalConfig:
     method: SubgoalMethod = "vertex"
     switch_radius_m: float = 1.5
     reach_radius_m: float = 0.5
+    sight_ahead_m: float = 1.0
     lookahead_m: float = 3.0
     sensor_range_m: float | None = None
 
@@ -61,6 +67,8 @@ class SubgoalConfig:
             raise OptionsError(f"subgoal switch_radius_m must be >= 0, got {self.switch_radius_m}")
         if not self.reach_radius_m >= 0:
             raise OptionsError(f"subgoal reach_radius_m must be >= 0, got {self.reach_radius_m}")
+        if not self.sight_ahead_m >= 0:
+            raise OptionsError(f"subgoal sight_ahead_m must be >= 0, got {self.sight_ahead_m}")
         if not self.lookahead_m > 0:
             raise OptionsError(f"subgoal lookahead_m must be > 0, got {self.lookahead_m}")
         if self.sensor_range_m is not None and not self.sensor_range_m > 0:
@@ -144,13 +152,20 @@ class SubgoalSelector:
 
     def _near_enough(self, route: Route, p: np.ndarray) -> bool:
         """Whether the robot at ``p`` may leave the current vertex for the next: within the reach radius, or
-        within the switch radius and in sight of the next vertex."""
-        d = float(np.linalg.norm(route.waypoints_xy[self._index] - p))
+        within the switch radius and in sight of the next vertex or of the route just past the current one."""
+        here, there = route.waypoints_xy[self._index], route.waypoints_xy[self._index + 1]
+        d = float(np.linalg.norm(here - p))
         if d <= self.config.reach_radius_m:
             return True
         if d > self.config.switch_radius_m:
             return False
-        return self.sees is None or bool(self.sees(p, route.waypoints_xy[self._index + 1]))
+        if self.sees is None or self.sees(p, there):
+            return True
+        if self.config.sight_ahead_m <= 0:
+            return False
+        leg_m = float(np.linalg.norm(there - here))
+        ahead = here + (there - here) * min(1.0, self.config.sight_ahead_m / leg_m) if leg_m > 0 else there
+        return bool(self.sees(p, ahead))
 
     def _carrot(self, route: Route, p: np.ndarray) -> Subgoal:
         s0 = self._progress_m(route, p)
