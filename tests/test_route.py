@@ -120,6 +120,19 @@ def test_cost_to_go_and_edge_at_on_an_l_route() -> None:
     np.testing.assert_allclose(r.point_at(12.0), [10.0, 2.0])
 
 
+def test_cost_to_go_via_a_vertex_in_sight_counts_cutting_the_corner_as_progress() -> None:
+    """A robot heading straight from the start for the goal of an L route: along the route its lateral
+    distance cancels its gain (no progress), via the goal in sight every step counts."""
+    r = Route(("start", "a", "goal"), np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]), 20.0)
+    path = [np.array([t, t]) for t in (4.0, 4.5, 5.0)]
+    along = [r.cost_to_go_m(p) for p in path]
+    assert along[0] == pytest.approx(along[-1])  # lateral gain = arc-length gain at 45 degrees
+    via = [r.cost_to_go_m(p, lambda a, b: True, 12.0) for p in path]
+    assert via == pytest.approx([math.dist(p, (10.0, 10.0)) for p in path])
+    assert r.cost_to_go_m(path[0], lambda a, b: False, 12.0) == pytest.approx(along[0])  # goal out of sight
+    assert r.cost_to_go_m(path[0], lambda a, b: True, 5.0) == pytest.approx(along[0])  # goal out of range
+
+
 def test_blocking_replans_around_and_expiry_allows_a_retry() -> None:
     world = load_world("blocked_hallway")
     planner = RoutePlanner(world, RouteConfig(expiry_s=30.0))

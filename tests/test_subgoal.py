@@ -113,3 +113,26 @@ def test_vertex_in_a_door_is_left_early_only_for_a_next_vertex_in_sight() -> Non
         SubgoalConfig(reach_radius_m=-1.0)
     with pytest.raises(OptionsError):
         SubgoalConfig(sight_ahead_m=-1.0)
+
+
+def test_vertex_subgoal_skips_to_the_farthest_vertex_in_clear_sight_within_range() -> None:
+    """A zigzag route over open ground: the robot heads straight for the farthest vertex it sees with the body's
+    clearance within ``skip_range_m``, not for each vertex in turn."""
+    route = Route(("start", "a", "b", "goal"), np.array([[0.0, 0.0], [3.0, 3.0], [6.0, 0.0], [9.0, 3.0]]), 12.7)
+    config = SubgoalConfig(method="vertex", skip_range_m=8.0)
+    open_ground = SubgoalSelector(config, sees_clear=lambda a, b: True)
+    open_ground.reset(route)
+    assert open_ground.update((0.0, 0.0)).vertex == "b"  # the goal is 9.5 m away, beyond the range
+    assert open_ground.update((2.0, 0.5)).vertex == "goal"
+
+    def behind_wall(a: np.ndarray, b: np.ndarray) -> bool:  # a wall hides b from the start
+        return not (a[0] < 1.0 and b[0] == 6.0)
+
+    walled = SubgoalSelector(config, sees_clear=behind_wall)
+    walled.reset(route)
+    assert walled.update((0.0, 0.0)).vertex == "a"
+    never = SubgoalSelector(SubgoalConfig(method="vertex", skip_range_m=0.0), sees_clear=lambda a, b: True)
+    never.reset(route)
+    assert never.update((0.0, 0.0)).vertex == "a"
+    with pytest.raises(OptionsError):
+        SubgoalConfig(skip_range_m=-1.0)

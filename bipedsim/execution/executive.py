@@ -127,11 +127,13 @@ class Executive:
         self.footsteps = FootstepPlanner(self.robot, o.footsteps)
         self.stages = Stages(
             perception=PerceptionStage(self.sensor, self.robot),
-            subgoal=SubgoalStage(o.subgoal, o.sensor.range_m, self.routes.visibility.visible),
+            subgoal=SubgoalStage(o.subgoal, o.sensor.range_m, self.routes.visibility.visible,
+                                 self.routes.clear_visibility.visible),
             heuristic=HeuristicStage(self.costtogo, o.footsteps.heuristic, o.footsteps.window_m, world.size_xy),
             footstep_search=FootstepSearchStage(self.footsteps, o.footsteps),
             step=StepStage(self.biped, self.frames_per_step),
-            monitor=MonitorStage(o.monitor, o.footsteps.goal_tolerance_m))
+            monitor=MonitorStage(o.monitor, o.footsteps.goal_tolerance_m, self.routes.clear_visibility.visible,
+                                 o.subgoal.skip_range_m if o.subgoal.method == "vertex" else 0.0))
         self.goal_xy = (float(world.goal.position_xy[0]), float(world.goal.position_xy[1]))
         self.stance = initial_stance(self.client, world, self.robot)
         self.biped.set_stance(self.stance.left, self.stance.right)

@@ -7,7 +7,10 @@ the next blocks the route edge the robot stands on and replans the route.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+
+import numpy as np
 
 from bipedsim.execution.intents import BlockEdge, Escalate, GoalReached, Intent, LookAround, Replan
 from bipedsim.execution.monitor import Escalation, ProgressMonitor
@@ -35,11 +38,17 @@ class MonitorStage:
     Args:
         options: progress window, threshold and longer-search factor.
         goal_tolerance_m: the goal is reached when the feet's midpoint is this close to it [m].
+        sees: line of sight for progress measured via route vertices ahead (see ``Route.cost_to_go_m``), the
+            one the subgoal skips ahead with; None: progress along the route alone.
+        sight_range_m: how far ahead of the robot such a vertex may be [m].
     """
 
-    def __init__(self, options: MonitorOptions, goal_tolerance_m: float) -> None:
+    def __init__(self, options: MonitorOptions, goal_tolerance_m: float,
+                 sees: Callable[[np.ndarray, np.ndarray], bool] | None = None, sight_range_m: float = 0.0) -> None:
         self.options = options
         self.goal_tolerance_m = goal_tolerance_m
+        self.sees = sees
+        self.sight_range_m = sight_range_m
         self.progress = ProgressMonitor(options)
 
     @property
@@ -66,7 +75,7 @@ class MonitorStage:
         state = "looking around" if looked_around else "longer search" if self.progress.level >= 1 else "walking"
         if math.dist(midpoint_xy, goal_xy) <= self.goal_tolerance_m:
             return MonitorResult("goal reached", (GoalReached(),))
-        escalation = self.progress.record(route.cost_to_go_m(midpoint_xy))
+        escalation = self.progress.record(route.cost_to_go_m(midpoint_xy, self.sees, self.sight_range_m))
         if escalation == Escalation.LONGER_SEARCH:
             factor = self.options.longer_search_factor
             return MonitorResult("longer search", (Escalate("longer_search", {"budget_factor": factor}), LookAround()))

@@ -15,13 +15,16 @@ class SubgoalStage:
         sensor_range_m: the sensor's range [m].
         sees: line of sight on the floor plan (a ``vertex`` subgoal is left early only for one in sight);
             None: none.
+        sees_clear: line of sight with the body's clearance from the walls (a ``vertex`` subgoal skips to
+            vertices seen so); None: no skipping.
     """
 
-    def __init__(self, config: SubgoalConfig, sensor_range_m: float, sees: SightTest | None = None) -> None:
+    def __init__(self, config: SubgoalConfig, sensor_range_m: float, sees: SightTest | None = None,
+                 sees_clear: SightTest | None = None) -> None:
         if config.method == "carrot" and config.sensor_range_m is None:
             config = replace(config, sensor_range_m=sensor_range_m)
         self.config = config
-        self.selector = SubgoalSelector(config, sees)
+        self.selector = SubgoalSelector(config, sees, sees_clear)
 
     def reset(self, route: Route) -> None:
         """Follow ``route`` from its start."""

@@ -4,8 +4,9 @@ The rules for linking start and goal: the paper's nearest vertex, the k nearest 
 the k nearest by path over the floor plan (the default).
 
 The paper's rule is run as the paper describes its planner: the single nearest vertex (walls ignored), no direct
-start-goal link, and a blockage removes only the graph edge (``route.block_stretch_m`` at its minimum) rather
-than also the stretch of floor ahead of the robot. What still differs from the paper: the terrain is sensed
+start-goal link, a blockage removes only the graph edge (``route.block_stretch_m`` at its minimum) rather
+than also the stretch of floor ahead of the robot, and the subgoal visits every route vertex (no skipping ahead
+to vertices in clear sight, ``subgoal.skip_range_m`` 0). What still differs from the paper: the terrain is sensed
 (4 m range) and the cost-to-go grid covers what has been seen, and the progress monitor is this project's.
 """
 
@@ -59,7 +60,8 @@ QUICK_PAIR = ("NE1 -> hall, cropped", (25.75, 9.0), (31.0, 16.0), (28.1, 14.0), 
 METHODS = {"nearest": "nearest-vertex (paper)", "los": "line-of-sight", "geodesic": "floor-path"}
 #: Option overrides of every rule.
 OVERRIDES: dict[str, dict[str, Any]] = {
-    "nearest": {"route.linking": "nearest", "route.direct_link": False, "route.block_stretch_m": 0.01},
+    "nearest": {"route.linking": "nearest", "route.direct_link": False, "route.block_stretch_m": 0.01,
+                "subgoal.skip_range_m": 0.0},
     "los": {"route.linking": "los"},
     "geodesic": {},  # the default linking
 }
@@ -178,7 +180,8 @@ def section(out: Path, runs: PaperRuns, reps: Reports, truth: FullKnowledge
     lines = [f"Paper: {PAPER_CLAIM}. `office` north-east corner: no vertex inside the rooms, hall vertices "
              f"5-10 m apart; {len(pairs)} room pairs x {len(runs.seeds)} seeds. Three linking rules for start and "
              "goal: the paper's nearest vertex (walls ignored, no direct start-goal link, a blockage removes only "
-             "the edge, as the paper's planner), the k nearest vertices in line of sight (nearest vertex when none "
+             "the edge, every route vertex visited in turn, as the paper's planner), the k nearest vertices in line "
+             "of sight (nearest vertex when none "
              "is in sight), and the k nearest by path over the floor plan (the default). Unlike the paper's runs, "
              "the terrain is sensed (4 m range) and the progress monitor is this project's. Ratios are executed "
              "length / the optimal plan's (admissible search, its expansions and time in the third column).", ""]

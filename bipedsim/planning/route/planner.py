@@ -69,6 +69,8 @@ class RoutePlanner:
             graph, self.narrow_edges = self._without_narrow_edges(graph)
         self.graph = graph
         self.visibility = WallVisibility.from_world(world)
+        #: sight that keeps the body's clearance: walls grown by the body radius
+        self.clear_visibility = WallVisibility.from_world(world, self.body_radius_m)
         self.linking: LinkingStrategy = linking_strategy(
             self.config.linking, world, self.graph, self.visibility, self.config.k_link, self.body_radius_m,
             self._body_passes if self.body_radius_m > 0 else None)

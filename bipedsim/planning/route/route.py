@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -106,14 +106,32 @@ class Route:
         i = int(np.searchsorted(self.cumulative_m, s_m, side="right")) - 1
         return min(max(i, 0), n_seg - 1)
 
-    def cost_to_go_m(self, xy: Sequence[float] | np.ndarray) -> float:
+    def cost_to_go_m(self, xy: Sequence[float] | np.ndarray,
+                     sees: Callable[[np.ndarray, np.ndarray], bool] | None = None, within_m: float = 0.0) -> float:
         """Distance from ``xy`` to the goal along the route [m].
 
         The position is projected onto the nearest point of the polyline; the result is the distance to
-        that point plus the route length remaining from it (so at the start it is :attr:`length_m`).
+        that point plus the route length remaining from it (so at the start it is :attr:`length_m`). Given
+        ``sees`` (a line-of-sight test), it is also the least, over the route vertices ahead within
+        ``within_m`` of ``xy`` that it sees, of the straight distance to the vertex plus the route remaining
+        from it: a robot heading straight for a vertex ahead then progresses by the length of each step,
+        where its lateral distance from the route would cancel its gain along it.
         """
-        pr = self.project(xy)
-        return pr.lateral_m + (self.length_m - pr.s_m)
+        p = np.asarray(xy, dtype=float)[:2]
+        pr = self.project(p)
+        best = pr.lateral_m + (self.length_m - pr.s_m)
+        if sees is None or within_m <= 0:
+            return best
+        ahead = self.waypoints_xy[pr.segment + 1:]
+        d = np.linalg.norm(ahead - p, axis=1)
+        via = d + (self.length_m - self.cumulative_m[pr.segment + 1:])
+        for j in np.argsort(via, kind="stable"):
+            if via[j] >= best:
+                break
+            if d[j] <= within_m and sees(p, ahead[j]):
+                best = float(via[j])
+                break
+        return best
 
     def edge_at(self, xy: Sequence[float] | np.ndarray) -> tuple[str, str]:
         """The route edge the robot at ``xy`` is on or heading along (pseudo-vertex edges included).

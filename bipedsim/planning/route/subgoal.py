@@ -7,7 +7,11 @@ vertex, or the route ``sight_ahead_m`` past the current vertex. A vertex in a do
 the robot is still in front of the door, and the lower tiers, which take the walls they have not sensed yet
 for free floor, head for the next subgoal along the wrong side of the wall. Sight of the route just past the
 vertex (not only of the next vertex) keeps the corner cutting at hall corners and at a door whose frame
-hides the next vertex. Within ``reach_radius_m`` the vertex counts as reached, in sight or not.
+hides the next vertex. Within ``reach_radius_m`` the vertex counts as reached, in sight or not. Given a
+line of sight that keeps the body's clearance from the walls, the subgoal also skips ahead to the farthest
+route vertex within ``skip_range_m`` that the robot sees with that clearance: a route over a generated
+graph follows the medial axis of open ground, and walking it vertex by vertex is longer than the straight
+line the robot can take.
 
 ``carrot``: a point ``lookahead_m`` ahead of the robot along the route polyline, pulled back when needed so
 that it stays within ``sensor_range_m`` of the robot (the lower tiers plan only on what was sensed).
@@ -48,6 +52,8 @@ class SubgoalConfig:
         sight_ahead_m: ``vertex``: with a line-of-sight test, the early switch also happens once the robot
             sees the route this far past the current vertex [m] (or the whole next leg, if shorter); 0: only sight of
             the next vertex counts.
+        skip_range_m: ``vertex``: with a clear-sight test, skip to route vertices up to this far from the robot
+            that it sees with the body's clearance [m]; 0: never skip.
         lookahead_m: ``carrot``: distance of the subgoal ahead of the robot along the route [m].
         sensor_range_m: ``carrot``: the subgoal is kept within this straight-line distance of the robot [m];
             None: no limit.
@@ -57,6 +63,7 @@ class SubgoalConfig:
     switch_radius_m: float = 1.5
     reach_radius_m: float = 0.5
     sight_ahead_m: float = 1.0
+    skip_range_m: float = 8.0
     lookahead_m: float = 3.0
     sensor_range_m: float | None = None
 
@@ -69,6 +76,8 @@ class SubgoalConfig:
             raise OptionsError(f"subgoal reach_radius_m must be >= 0, got {self.reach_radius_m}")
         if not self.sight_ahead_m >= 0:
             raise OptionsError(f"subgoal sight_ahead_m must be >= 0, got {self.sight_ahead_m}")
+        if not self.skip_range_m >= 0:
+            raise OptionsError(f"subgoal skip_range_m must be >= 0, got {self.skip_range_m}")
         if not self.lookahead_m > 0:
             raise OptionsError(f"subgoal lookahead_m must be > 0, got {self.lookahead_m}")
         if self.sensor_range_m is not None and not self.sensor_range_m > 0:
@@ -102,11 +111,15 @@ class SubgoalSelector:
         config: selection settings.
         sees: line of sight on the floor plan; None: every point sees every other (``vertex`` switches on
             distance alone).
+        sees_clear: line of sight that keeps the body's clearance from the walls (e.g. a ``WallVisibility``
+            with walls grown by the body radius); None: ``vertex`` never skips vertices.
     """
 
-    def __init__(self, config: SubgoalConfig | None = None, sees: SightTest | None = None) -> None:
+    def __init__(self, config: SubgoalConfig | None = None, sees: SightTest | None = None,
+                 sees_clear: SightTest | None = None) -> None:
         self.config = config or SubgoalConfig()
         self.sees = sees
+        self.sees_clear = sees_clear
         self._route: Route | None = None
         self._index = 1
         self._s_m = 0.0
@@ -147,6 +160,8 @@ class SubgoalSelector:
         cum = route.cumulative_m
         while self._index < last and (s >= cum[self._index] or self._near_enough(route, p)):
             self._index += 1
+        while self._index < last and self._skippable(route, p):
+            self._index += 1
         i = self._index
         return Subgoal(route.waypoints_xy[i].copy(), i, route.vertices[i], i == last, float(cum[i]))
 
@@ -166,6 +181,16 @@ class SubgoalSelector:
         leg_m = float(np.linalg.norm(there - here))
         ahead = here + (there - here) * min(1.0, self.config.sight_ahead_m / leg_m) if leg_m > 0 else there
         return bool(self.sees(p, ahead))
+
+    def _skippable(self, route: Route, p: np.ndarray) -> bool:
+        """Whether the robot at ``p`` sees the vertex after the current one with the body's clearance, within
+        the skip range."""
+        if self.sees_clear is None or self.config.skip_range_m <= 0:
+            return False
+        there = route.waypoints_xy[self._index + 1]
+        if float(np.linalg.norm(there - p)) > self.config.skip_range_m:
+            return False
+        return bool(self.sees_clear(p, there))
 
     def _carrot(self, route: Route, p: np.ndarray) -> Subgoal:
         s0 = self._progress_m(route, p)
