@@ -9,7 +9,7 @@ written since a version it saw.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 
 import numpy as np
 
@@ -89,17 +89,19 @@ class TileStore:
         return (int(a[:, 0].min()), int(a[:, 1].min()), int(a[:, 2].max()), int(a[:, 3].max()))
 
     # -- reading and writing ----------------------------------------------------------------------------
-    def read(self, box: CellBox) -> dict[str, np.ndarray]:
-        """Dense copies of every channel over ``box`` (clipped to the frame): name -> (iy1-iy0, ix1-ix0)."""
+    def read(self, box: CellBox, names: Iterable[str] | None = None) -> dict[str, np.ndarray]:
+        """Dense copies of the channels ``names`` (None: every channel) over ``box`` (clipped to the frame):
+        name -> (iy1-iy0, ix1-ix0)."""
         ix0, iy0, ix1, iy1 = self.clip(box)
         h, w = max(0, iy1 - iy0), max(0, ix1 - ix0)
-        out = {name: np.zeros((h, w), dt) for name, dt in self.channels.items()}
+        wanted = list(self.channels) if names is None else list(names)
+        out = {name: np.zeros((h, w), self.channels[name]) for name in wanted}
         for key in self.tiles_over((ix0, iy0, ix1, iy1)):
             tile = self.tiles.get(key)
             if tile is None:
                 continue
             src, dst = self._overlap(key, (ix0, iy0, ix1, iy1))
-            for name in self.channels:
+            for name in wanted:
                 out[name][dst] = tile[name][src]
         return out
 

@@ -56,6 +56,22 @@ def test_a_runs_report_reads_back_the_same(run_report: RunReport, tmp_path: Path
     assert [f.as_list() for f in executed if f is not None] == run_report.footholds
 
 
+def test_the_written_report_is_the_text_of_its_dict(run_report: RunReport, tmp_path: Path) -> None:
+    """``write`` streams cycle by cycle, yet writes exactly ``json.dumps(to_dict(), indent=1)``."""
+    with_video = copy.deepcopy(run_report)
+    with_video.video = {"status": "failed", "frames": 3, "expected_frames": 9, "error": "encoder died:\n\"x\" é"}
+    with_video.failure = "line one\nline two"
+    with_video.cycles[0].epsilon = 1.5
+    no_cycles = copy.deepcopy(run_report)
+    no_cycles.cycles = []
+    for i, report in enumerate((run_report, with_video, no_cycles)):
+        report.write(tmp_path / f"r{i}.json")
+        text = (tmp_path / f"r{i}.json").read_text(encoding="utf-8")
+        assert text == json.dumps(report.to_dict(), indent=1) + "\n"
+        assert RunReport.load(tmp_path / f"r{i}.json").to_dict() == report.to_dict()
+    assert '"epsilon": 1.5' in (tmp_path / "r1.json").read_text() and len(run_report.cycles) > 1
+
+
 def test_a_report_of_bipedsim_0_1_0_loads_and_renders_a_topdown(tmp_path: Path) -> None:
     from bipedsim.render.topdown import save_topdown_png
     from bipedsim.world import load_world

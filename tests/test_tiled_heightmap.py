@@ -219,3 +219,48 @@ def test_a_malformed_tiled_archive_names_its_array(tmp_path) -> None:
     np.savez(tmp_path / "part.npz", tile_heights_m=np.zeros((1, 4, 4), np.float32))
     with pytest.raises(ReportError, match="tile_classes"):
         TiledHeightMap.load_npz(tmp_path / "part.npz")
+
+
+def test_saved_archives_hold_what_a_dense_copy_would(tmp_path, monkeypatch) -> None:
+    """Both formats, streamed from the tiles, equal member for member the archives written from whole arrays."""
+    import zipfile
+
+    def members(path) -> list[tuple[str, bytes]]:
+        with zipfile.ZipFile(path) as z:
+            return [(info.filename, z.read(info)) for info in z.infolist()]
+
+    hm = TiledHeightMap.empty((40.0, 30.0), CELL_M)  # 2000 x 1500 cells: the last tile row and column are cut
+    with hm.edit((1850, 1400, 2000, 1500)) as w:  # a patch in the cut corner tiles
+        w.state[...], w.heights_m[...], w.variance_m2[...] = SURFACE, 0.25, 1e-5
+        w.version += 1
+    rng = np.random.default_rng(5)
+    with hm.edit((300, 200, 500, 333)) as w:
+        w.state[...] = rng.choice([UNKNOWN, SURFACE, SIDE], w.shape)
+        w.heights_m[...] = rng.uniform(0, 1, w.shape).astype(np.float32)
+        w.variance_m2[...] = rng.uniform(0, 1e-4, w.shape).astype(np.float32)
+        w.version += 1
+    hm.save_npz(tmp_path / "dense.npz")
+    full = hm.explored()
+    assert full is not None
+    np.savez_compressed(tmp_path / "ref_dense.npz", heights_m=full.heights_m, classes=full.state,
+                        class_names=np.array(["unknown", "surface", "side"]), variance_m2=full.variance_m2,
+                        cell_size_m=np.float64(CELL_M), origin_xy=np.asarray(full.origin_xy, np.float64),
+                        version=np.int64(1))
+    assert members(tmp_path / "dense.npz") == members(tmp_path / "ref_dense.npz")
+
+    box = hm.explored_box()
+    assert box is not None
+    monkeypatch.setenv("BIPEDSIM_MAX_MAP_CELLS", str((box[2] - box[0]) * (box[3] - box[1]) - 1))
+    hm.save_npz(tmp_path / "tiled.npz")
+    keys = sorted(hm.tiles.tiles)
+
+    def stack(name: str) -> np.ndarray:
+        return np.stack([np.pad(t := hm.tiles.tiles[k][name], ((0, 128 - t.shape[0]), (0, 128 - t.shape[1])))
+                         for k in keys])
+
+    np.savez_compressed(tmp_path / "ref_tiled.npz", tile_heights_m=stack("heights_m"), tile_classes=stack("state"),
+                        tile_variance_m2=stack("variance_m2"), tile_yx=np.array(keys, np.int64),
+                        tile_cells=np.int64(128), shape=np.array(hm.shape, np.int64),
+                        class_names=np.array(["unknown", "surface", "side"]), cell_size_m=np.float64(CELL_M),
+                        origin_xy=np.zeros(2), version=np.int64(2))
+    assert members(tmp_path / "tiled.npz") == members(tmp_path / "ref_tiled.npz")

@@ -16,16 +16,17 @@ midpoints, the route polylines, the route graph, escalations and world events as
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from bipedsim.atomic import write_json_atomic
+from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.planning.footsteps import Foothold
 
@@ -228,6 +229,13 @@ class CycleRecord:
     look_around_scans: int = 0
     epsilon: float | None = None
 
+    def to_dict(self) -> dict[str, Any]:
+        """The cycle's JSON form (as in :meth:`RunReport.to_dict`: no ``epsilon`` key when it is None)."""
+        d = asdict(self)
+        if d.get("epsilon") is None:
+            d.pop("epsilon", None)
+        return d
+
     def plan_footholds(self) -> tuple[Foothold, ...]:
         """The plan shown this cycle, as foothold records."""
         return tuple(foothold_of(f) for f in self.plan)
@@ -307,10 +315,8 @@ class RunReport:
     def to_dict(self) -> dict[str, Any]:
         """The report's JSON form; a cycle without a suboptimality bound has no ``epsilon`` key (as before it
         was recorded)."""
-        d = asdict(self)
-        for c in d["cycles"]:
-            if c.get("epsilon") is None:
-                c.pop("epsilon", None)
+        d = asdict(dataclasses.replace(self, cycles=[]))
+        d["cycles"] = [c.to_dict() for c in self.cycles]
         if d["video"] is None:  # only runs with a video say how it went
             del d["video"]
         return d
@@ -323,8 +329,28 @@ class RunReport:
         return d
 
     def write(self, path: str | Path) -> None:
-        """Write the report as JSON, atomically."""
-        write_json_atomic(path, self.to_dict())
+        """Write the report as JSON, atomically: the text of ``json.dumps(self.to_dict(), indent=1)`` and a
+        newline, encoded cycle by cycle (no dict of the whole report, nor its whole text, is held at once)."""
+        with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8") as f:
+            for chunk in self.json_chunks():
+                f.write(chunk)
+
+    def json_chunks(self) -> Iterator[str]:
+        """Pieces of the report's JSON text (:meth:`write`); joined, they are ``json.dumps(self.to_dict(),
+        indent=1) + "\\n"``."""
+        head = dataclasses.replace(self, cycles=[]).to_dict()  # everything but the cycles: small
+        yield "{"
+        for i, (key, value) in enumerate(head.items()):
+            yield ("," if i else "") + "\n " + json.dumps(key) + ": "
+            if key != "cycles":
+                yield _indented_json(value, 1)
+            elif self.cycles:
+                for j, cycle in enumerate(self.cycles):
+                    yield ("[" if j == 0 else ",") + "\n  " + _indented_json(cycle.to_dict(), 2)
+                yield "\n ]"
+            else:
+                yield "[]"
+        yield "\n}\n"
 
     @property
     def exit_status(self) -> int:
@@ -606,6 +632,12 @@ def _video_outcome(r: _Reader, value: Any) -> dict[str, Any] | None:
     return {"status": status, "frames": r.integer(obj["frames"], "video.frames"),
             "expected_frames": r.integer(obj["expected_frames"], "video.expected_frames"),
             "error": None if error is None else r.string(error, "video.error")}
+
+
+def _indented_json(value: Any, level: int) -> str:
+    """``value`` as ``json.dumps(..., indent=1)`` writes it nested ``level`` deep in a larger document (JSON
+    text holds no raw newline inside a string, so each line break just gains ``level`` spaces)."""
+    return json.dumps(value, indent=1).replace("\n", "\n" + " " * level)
 
 
 def _short(value: Any) -> str:

@@ -24,7 +24,7 @@ With an exact sensor every variance is zero and this is "highest hit, latest sca
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,11 +32,11 @@ from typing import Protocol
 
 import numpy as np
 
-from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
 from bipedsim.sensing.fuse_kernel import fuse_hits
 from bipedsim.sensing.hole_fill_kernel import fill_holes_in_box
+from bipedsim.sensing.npz_stream import npz_stream
 
 UNKNOWN = np.uint8(0)
 SURFACE = np.uint8(1)
@@ -161,11 +161,8 @@ class HeightMap(FramedRaster):
         [m], and ``version`` () int64. Cell ``[iy, ix]`` covers ``origin + (ix, iy) * cell_size`` to one cell
         further. Read it back with :meth:`load_npz`, or with plain ``numpy.load``.
         """
-        with atomic_path(path) as tmp, open(tmp, "wb") as f:
-            np.savez_compressed(f, heights_m=self.heights_m.astype(np.float32), classes=self.state.astype(np.uint8),
-                                class_names=np.array(STATE_NAMES), variance_m2=self.variance_m2.astype(np.float32),
-                                cell_size_m=np.float64(self.cell_size_m),
-                                origin_xy=np.asarray(self.origin_xy, np.float64), version=np.int64(NPZ_VERSION))
+        channels = {"heights_m": self.heights_m, "state": self.state, "variance_m2": self.variance_m2}
+        save_dense_npz(path, self.shape, self.cell_size_m, self.origin_xy, lambda name: [channels[name]])
 
     @classmethod
     def load_npz(cls, path: str | Path) -> HeightMap:
@@ -290,6 +287,28 @@ class EditableMap(Protocol):
     def explored_box(self) -> tuple[int, int, int, int] | None: ...
 
     def edit(self, box: tuple[int, int, int, int]) -> AbstractContextManager[HeightMap]: ...
+
+
+def save_dense_npz(path: str | Path, shape: tuple[int, int], cell_size_m: float, origin_xy: tuple[float, float],
+                   rows: Callable[[str], Iterable[np.ndarray]]) -> None:
+    """Write a dense ``sensed.npz`` (format 1, :meth:`HeightMap.save_npz`), atomically, channel by channel.
+
+    Args:
+        path: the archive.
+        shape: (ny, nx) cells.
+        cell_size_m: cell edge [m].
+        origin_xy: world position of the outer corner of cell ``[0, 0]`` [m].
+        rows: channel name (``heights_m``, ``state``, ``variance_m2``) -> its cells in row order, in pieces of
+            whole rows (e.g. bands of rows, or the whole (ny, nx) array), so no piece need hold the whole map.
+    """
+    with npz_stream(path) as z:
+        z.chunks("heights_m", shape, np.float32, rows("heights_m"))
+        z.chunks("classes", shape, np.uint8, rows("state"))
+        z.array("class_names", np.array(STATE_NAMES))
+        z.chunks("variance_m2", shape, np.float32, rows("variance_m2"))
+        z.array("cell_size_m", np.float64(cell_size_m))
+        z.array("origin_xy", np.asarray(origin_xy, np.float64))
+        z.array("version", np.int64(NPZ_VERSION))
 
 
 def read_npz(path: Path) -> dict[str, np.ndarray]:

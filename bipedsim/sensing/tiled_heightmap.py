@@ -23,10 +23,19 @@ from pathlib import Path
 import numpy as np
 
 from bipedsim import limits
-from bipedsim.atomic import atomic_path
 from bipedsim.errors import ReportError
 from bipedsim.grid import FramedRaster, GridFrame
-from bipedsim.sensing.heightmap import SIDE, STATE_NAMES, SURFACE, UNKNOWN, HeightMap, read_npz, scan_cells
+from bipedsim.sensing.heightmap import (
+    SIDE,
+    STATE_NAMES,
+    SURFACE,
+    UNKNOWN,
+    HeightMap,
+    read_npz,
+    save_dense_npz,
+    scan_cells,
+)
+from bipedsim.sensing.npz_stream import npz_stream
 from bipedsim.tiles import CellBox, TileStore
 
 #: Edge of a tile [cells] (2.56 m at 0.02 m cells; a multiple of the cost-to-go layer's tile).
@@ -221,25 +230,49 @@ class TiledHeightMap(FramedRaster):
         (n, t, t) (tiles cut at the map's edge padded with unknown cells), ``tile_yx`` (n, 2) int64 tile
         rows and columns, ``tile_cells`` () int64, ``shape`` (2,) int64 cells of the whole map, ``origin_xy``
         (2,) float64 the world corner of cell ``[0, 0]``, ``cell_size_m``, ``class_names`` and ``version``
-        (2). :meth:`load_npz` reads both.
+        (2). :meth:`load_npz` reads both. Either is written straight from the tiles (a band of tile rows, or
+        one tile, at a time), never from a dense copy of the box.
         """
         box = self.explored_box()
-        if box is None or limits.MAP_CELLS.exceeded(float(box[2] - box[0]) * float(box[3] - box[1])) is None:
-            hm = self.explored() or self.window((0, 0, 0, 0))
-            hm.save_npz(path)
-            return
-        keys = sorted(self.tiles.tiles)
+        if box is None:
+            self.window((0, 0, 0, 0)).save_npz(path)
+        elif limits.MAP_CELLS.exceeded(float(box[2] - box[0]) * float(box[3] - box[1])) is None:
+            self._save_dense_npz(path, box)
+        else:
+            self._save_tiled_npz(path)
+
+    def _save_dense_npz(self, path: str | Path, box: CellBox) -> None:
+        """The explored ``box`` as a dense archive, read from the tiles one band of tile rows at a time."""
+        ix0, iy0, ix1, iy1 = box
         t = self.tiles.tile_cells
 
-        def stack(name: str) -> np.ndarray:
-            return np.stack([_pad_to(self.tiles.tiles[key][name], t, t) for key in keys])
+        def rows(name: str) -> Iterator[np.ndarray]:
+            for r0 in range(iy0, iy1, t):
+                yield self.tiles.read((ix0, r0, ix1, min(iy1, r0 + t)), (name,))[name]
 
-        with atomic_path(path) as tmp, open(tmp, "wb") as f:
-            np.savez_compressed(f, tile_heights_m=stack("heights_m"), tile_classes=stack("state"),
-                                tile_variance_m2=stack("variance_m2"), tile_yx=np.array(keys, np.int64),
-                                tile_cells=np.int64(t), shape=np.array(self.shape, np.int64),
-                                class_names=np.array(STATE_NAMES), cell_size_m=np.float64(self.cell_size_m),
-                                origin_xy=np.asarray(self.origin_xy, np.float64), version=np.int64(NPZ_TILED_VERSION))
+        frame = self.frame.window(box)
+        save_dense_npz(path, frame.shape, frame.cell_size_m, frame.origin_xy, rows)
+
+    def _save_tiled_npz(self, path: str | Path) -> None:
+        """Every allocated tile (format 2), one tile at a time."""
+        keys = sorted(self.tiles.tiles)
+        t = self.tiles.tile_cells
+        shape = (len(keys), t, t)
+
+        def tiles(name: str) -> Iterator[np.ndarray]:
+            return (_pad_to(self.tiles.tiles[key][name], t, t) for key in keys)
+
+        with npz_stream(path) as z:
+            z.chunks("tile_heights_m", shape, np.float32, tiles("heights_m"))
+            z.chunks("tile_classes", shape, np.uint8, tiles("state"))
+            z.chunks("tile_variance_m2", shape, np.float32, tiles("variance_m2"))
+            z.array("tile_yx", np.array(keys, np.int64).reshape(-1, 2))
+            z.array("tile_cells", np.int64(t))
+            z.array("shape", np.array(self.shape, np.int64))
+            z.array("class_names", np.array(STATE_NAMES))
+            z.array("cell_size_m", np.float64(self.cell_size_m))
+            z.array("origin_xy", np.asarray(self.origin_xy, np.float64))
+            z.array("version", np.int64(NPZ_TILED_VERSION))
 
     @classmethod
     def load_npz(cls, path: str | Path) -> TiledHeightMap:
