@@ -122,6 +122,7 @@ def wall_time_line(total_s: float, run_s: float, video: Any, finish_video_s: flo
 def main(args: argparse.Namespace) -> int:
     from bipedsim.execution.executive import Executive
     from bipedsim.execution.footholds_csv import write_footholds_csv
+    from bipedsim.heap import return_freed_memory
     from bipedsim.render.progress import Progress
     from bipedsim.render.renderer import disconnect
     from bipedsim.render.topdown import save_topdown_png
@@ -188,12 +189,14 @@ def main(args: argparse.Namespace) -> int:
             report.video = video.outcome(interrupted=interrupt.stop_requested())
         report.write(directory / "report.json")
         write_footholds_csv(report, directory / "footholds.csv")
-        if ex.map is not None:
-            ex.map.save_npz(directory / "sensed.npz")
-        save_topdown_png(report.to_dict(), world, ex.map.overview(), directory / "topdown.png", ex.robot.foot_length_m,
-                         ex.robot.foot_width_m)
+        ex.map.save_npz(directory / "sensed.npz")
+        overview = ex.map.overview()
         if rerun_log is not None:
             rerun_log.close()
+        ex.release()  # the picture needs only the report and the overview: free the walk's memory before it
+        return_freed_memory()
+        save_topdown_png(report, world, overview, directory / "topdown.png", ex.robot.foot_length_m,
+                         ex.robot.foot_width_m)
     finally:
         progress.close()
         if rerun_log is not None:

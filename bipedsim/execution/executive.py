@@ -352,8 +352,26 @@ class Executive:
             self.report.failure = self.report.failure or "interrupted"
         return self.finish()
 
+    def release(self) -> None:
+        """Free the walk's working memory once the run's outputs have taken what they need from it.
+
+        PyBullet is disconnected and the working state is deleted (reading it then raises AttributeError): the
+        planners and their caches (the cost-to-go layer of a long walk holds hundreds of MB), the stages, the
+        event player, the sensor, the biped, the sensed map and the current route, subgoal and plan. Kept: the
+        world, options, robot, report, recorder, goal, stance and counters. The executive cannot cycle again;
+        :meth:`close` may still be called.
+        """
+        self.scene.close()
+        for name in RELEASED_STATE:
+            self.__dict__.pop(name, None)
+
     def close(self) -> None:
         self.scene.close()
+
+
+#: What :meth:`Executive.release` deletes: the state only the walk itself needs.
+RELEASED_STATE = ("costtogo", "footsteps", "routes", "stages", "dynamic", "sensor", "biped", "map", "route",
+                  "subgoal", "plan")
 
 
 def run(world: World, options: RunOptions | None = None, robot: RobotSpec | None = None,
