@@ -155,3 +155,24 @@ def test_run_command_writes_report_and_exit_status(tmp_path: Path) -> None:
     bad = subprocess.run([sys.executable, "-m", "bipedsim", "run", "trap", "--set", "sensor.range_m=-1"],
                          capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "range_m" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_release_frees_the_walks_state_and_keeps_the_report() -> None:
+    import pybullet as p
+
+    from bipedsim.execution.executive import RELEASED_STATE
+    from bipedsim.heap import return_freed_memory
+
+    report, ex = run_world("trap", max_steps=3)
+    try:
+        client, before = ex.client, report.to_dict()
+        assert ex.map.allocated_cells > 0 and p.isConnected(client)
+        ex.release()
+        assert not p.isConnected(client)
+        for name in RELEASED_STATE:
+            assert not hasattr(ex, name), name
+        assert ex.report is report and report.to_dict() == before and ex.step == 3
+        ex.release()  # idempotent, as is close afterwards
+        assert return_freed_memory() == sys.platform.startswith("linux")
+    finally:
+        ex.close()
