@@ -56,11 +56,14 @@ class FloorGeodesics:
         pull_margin_m: string pulling keeps straight segments this far from the walls [m].
         body_radius_m: paths keep to floor where a body of this radius passes
             (:mod:`bipedsim.planning.route.clearance`), except near their two ends [m]; 0: any free cell.
+        tight: rasterise the walls without the half-cell growth (:meth:`OccupancyRaster.from_walls`), so a
+            coarse raster keeps the cells of a door.
     """
 
     def __init__(self, world: World, cell_size_m: float = 0.1, clearance_m: float = 0.35,
-                 wall_penalty: float = 3.0, pull_margin_m: float = 0.15, body_radius_m: float = 0.0) -> None:
-        self.raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cell_size_m)
+                 wall_penalty: float = 3.0, pull_margin_m: float = 0.15, body_radius_m: float = 0.0,
+                 tight: bool = False) -> None:
+        self.raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cell_size_m, tight=tight)
         free = ~self.raster.occupied
         wall_dist_m = ndimage.distance_transform_edt(free) * cell_size_m
         self.body_radius_m = body_radius_m

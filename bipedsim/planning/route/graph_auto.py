@@ -103,22 +103,29 @@ class OccupancyRaster(FramedRaster):
             raise ValueError(f"occupancy raster of shape {self.occupied.shape} in a frame of shape {self.frame.shape}")
 
     @classmethod
-    def from_walls(cls, walls: Sequence[Wall], size_xy: tuple[float, float], cell_size_m: float
-                   ) -> OccupancyRaster:
+    def from_walls(cls, walls: Sequence[Wall], size_xy: tuple[float, float], cell_size_m: float,
+                   tight: bool = False) -> OccupancyRaster:
         """Rasterise wall rectangles over ``(0, 0)..size_xy``; the border ring of cells is occupied.
 
-        A cell is occupied when its centre lies in a wall rectangle grown by half a cell.
+        A cell is occupied when its centre lies in a wall rectangle grown by half a cell. With ``tight``, the
+        rectangle is only widened (and lengthened) where it is thinner (shorter) than one cell, to a cell
+        measured along the raster's axes (``cell * (|cos| + |sin|)`` of its direction, so a slanted wall still
+        makes a 4-connected line of cells): a gap between walls thicker than a cell then loses no cells, where
+        the half-cell growth closes up to a cell of it (a 1 m door is 3 free 0.256 m cells, not 2).
         """
         nx_, ny_ = int(math.ceil(size_xy[0] / cell_size_m)), int(math.ceil(size_xy[1] / cell_size_m))
         frame = GridFrame((0.0, 0.0), cell_size_m, (ny_, nx_))
         occ = np.zeros(frame.shape, dtype=bool)
-        grow = 0.5 * cell_size_m
+        grow = 0.0 if tight else 0.5 * cell_size_m
         for w in walls:
             (ax, ay), (bx, by) = w.start_xy, w.end_xy
             length = math.hypot(bx - ax, by - ay)
             ux, uy = (bx - ax) / length, (by - ay) / length
             ext = (w.thickness_m / 2 if getattr(w, "extend_ends", True) else 0.0) + grow
             half_l, half_t = length / 2 + ext, w.thickness_m / 2 + grow
+            if tight:
+                least = 0.5 * cell_size_m * (abs(ux) + abs(uy))
+                half_l, half_t = max(half_l, least), max(half_t, least)
             cx, cy = (ax + bx) / 2, (ay + by) / 2
             rx = abs(ux) * half_l + abs(uy) * half_t
             ry = abs(uy) * half_l + abs(ux) * half_t
@@ -168,7 +175,7 @@ def graph_from_world(world: World, config: AutoGraphConfig | None = None) -> Aut
     if cell != cfg.cell_size_m:
         log.info("auto graph of a %g x %g m floor: %.3f m cells (at most %d)", *world.size_xy, cell, cfg.max_cells)
         cfg = dataclasses.replace(cfg, cell_size_m=cell)
-    raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cfg.cell_size_m)
+    raster = OccupancyRaster.from_walls(world.walls, world.size_xy, cfg.cell_size_m, tight=True)
     return generate_graph(raster, cfg)
 
 

@@ -43,6 +43,9 @@ BodyPasses = Callable[[tuple[float, float], tuple[float, float]], bool]
 #: Upper bound on the cells of the floor raster geodesic links are searched on.
 MAX_LINK_CELLS = 1_000_000
 
+#: The floor raster's cell on floors of up to :data:`MAX_LINK_CELLS` such cells [m].
+FLOOR_CELL_M = 0.1
+
 
 @dataclass(frozen=True, eq=False)
 class Link:
@@ -60,14 +63,19 @@ class Link:
 
 
 def floor_cell_size_m(world: World) -> float:
-    """The floor raster's cell: 0.1 m, coarser on big floors (about a million cells)."""
+    """The floor raster's cell: :data:`FLOOR_CELL_M`, coarser on big floors (about a million cells)."""
     sx, sy = world.size_xy
-    return max(0.1, math.sqrt(sx * sy / MAX_LINK_CELLS))
+    return max(FLOOR_CELL_M, math.sqrt(sx * sy / MAX_LINK_CELLS))
 
 
 def floor_geodesics(world: World, body_radius_m: float = 0.0) -> FloorGeodesics:
-    """Paths along the free floor of ``world`` (:func:`floor_cell_size_m`) where a body of ``body_radius_m`` passes."""
-    return FloorGeodesics(world, cell_size_m=floor_cell_size_m(world), body_radius_m=body_radius_m)
+    """Paths along the free floor of ``world`` (:func:`floor_cell_size_m`) where a body of ``body_radius_m`` passes.
+
+    A raster coarser than :data:`FLOOR_CELL_M` is tight (:meth:`OccupancyRaster.from_walls`): walls grown by half
+    of a 0.5 m cell would shut most 1 m doors, and the door vertices in them with the doors.
+    """
+    cell = floor_cell_size_m(world)
+    return FloorGeodesics(world, cell_size_m=cell, body_radius_m=body_radius_m, tight=cell > FLOOR_CELL_M)
 
 
 class LinkingStrategy(ABC):
