@@ -265,3 +265,16 @@ def test_the_robot_goes_through_the_door_before_heading_for_the_goal_behind_the_
     assert report.path_length_m < 1.1 * scenario.optimal_length
     # the wall below the door is column 8 (x 8-9 m, y < 5 m): no foothold east of it down there
     assert not [f for f in report.footholds if f[0] > 9.0 and f[1] < 4.5]
+
+
+def test_the_route_on_8room_line_54_goes_through_the_doors_not_round() -> None:
+    """A 512 x 512 m map: the generated graph (0.256 m cells) and the floor paths (0.512 m) keep its 1 m doors."""
+    from bipedsim.planning.route import Route, RoutePlanner
+
+    d = _data_dir() / "movingai"
+    smap = ScenarioMap(read_movingai_map(d / "8room_000.map"))
+    sc = next(s for s in read_scenarios(d / "8room_000.map.scen") if s.line == 54)
+    world = smap.world(sc)
+    route = RoutePlanner(world, body_radius_m=0.25).plan(world.start.position_xy, world.goal.position_xy)
+    assert isinstance(route, Route)
+    assert route.length_m < 1.2 * sc.optimal_length  # the doors of the optimal path (90 m round them)

@@ -2,9 +2,10 @@
 
 Steps, all on a raster of the floor plan (so an imported occupancy map works the same way):
 
-1. Rasterise the walls (:meth:`OccupancyRaster.from_walls`, conservatively grown by half a cell), at
-   ``cell_size_m`` or, on a floor that would need more than ``max_cells`` cells, at the cell that keeps
-   ``max_cells`` (:meth:`AutoGraphConfig.cell_for`).
+1. Rasterise the walls tightly (:meth:`OccupancyRaster.from_walls`: a wall thinner than a cell widened to one,
+   no wall grown, so a coarse raster keeps the cells of a 1 m door), at ``cell_size_m`` or, on a floor that
+   would need more than ``max_cells`` cells, at the cell that keeps ``max_cells``
+   (:meth:`AutoGraphConfig.cell_for`).
 2. Euclidean distance transform of the free space with its feature transform (scipy). A free cell whose
    nearest wall cell differs a lot from that of a neighbour lies on the medial axis (ridge); only cells with
    at least ``min_clearance_m`` are kept. The ridge is thinned to one cell (Zhang-Suen, vectorised).
@@ -124,7 +125,7 @@ class OccupancyRaster(FramedRaster):
             ext = (w.thickness_m / 2 if getattr(w, "extend_ends", True) else 0.0) + grow
             half_l, half_t = length / 2 + ext, w.thickness_m / 2 + grow
             if tight:
-                least = 0.5 * cell_size_m * (abs(ux) + abs(uy))
+                least = 0.5 * cell_size_m * (abs(ux) + abs(uy)) * (1.0 + 1e-6)  # centres on the edge count
                 half_l, half_t = max(half_l, least), max(half_t, least)
             cx, cy = (ax + bx) / 2, (ay + by) / 2
             rx = abs(ux) * half_l + abs(uy) * half_t
