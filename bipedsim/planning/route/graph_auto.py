@@ -112,7 +112,7 @@ class OccupancyRaster(FramedRaster):
         rectangle is only widened (and lengthened) where it is thinner (shorter) than one cell, to a cell
         measured along the raster's axes (``cell * (|cos| + |sin|)`` of its direction, so a slanted wall still
         makes a 4-connected line of cells): a gap between walls thicker than a cell then loses no cells, where
-        the half-cell growth closes up to a cell of it (a 1 m door is 3 free 0.256 m cells, not 2).
+        the half-cell growth closes up to a cell of it (a 1 m door keeps 3 or 4 free 0.256 m cells, not 2 or 3).
         """
         nx_, ny_ = int(math.ceil(size_xy[0] / cell_size_m)), int(math.ceil(size_xy[1] / cell_size_m))
         frame = GridFrame((0.0, 0.0), cell_size_m, (ny_, nx_))

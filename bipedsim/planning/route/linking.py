@@ -72,7 +72,7 @@ def floor_geodesics(world: World, body_radius_m: float = 0.0) -> FloorGeodesics:
     """Paths along the free floor of ``world`` (:func:`floor_cell_size_m`) where a body of ``body_radius_m`` passes.
 
     A raster coarser than :data:`FLOOR_CELL_M` is tight (:meth:`OccupancyRaster.from_walls`): walls grown by half
-    of a 0.5 m cell would shut most 1 m doors, and the door vertices in them with the doors.
+    of a 0.5 m cell leave a 1 m door one free cell or none, and a door vertex off its middle in a wall cell.
     """
     cell = floor_cell_size_m(world)
     return FloorGeodesics(world, cell_size_m=cell, body_radius_m=body_radius_m, tight=cell > FLOOR_CELL_M)
