@@ -152,7 +152,7 @@ def test_receding_horizon_distances_are_options() -> None:
 class StillRoute:
     """A route whose cost-to-go never drops, on edge a-b."""
 
-    def cost_to_go_m(self, xy: Any) -> float:
+    def cost_to_go_m(self, xy: Any, sees: Any = None, within_m: float = 0.0) -> float:
         return 5.0
 
     def edge_at(self, xy: Any) -> tuple[str, str]:
