@@ -2,7 +2,7 @@
 
 Usage: ``python scripts/bench_cycle.py [WORLD ...] [--linking los] [--budget 1.0] [--no-ratio] [--json FILE]``
 
-For each world (default: every bundled world plus ``office`` repeated twice along x, ``office_x2``) one
+For each world (default: every bundled world but the campus, plus ``office`` repeated twice along x, ``office_x2``) one
 headless run with the run options given (the ``bipedsim run`` flags ``--linking``, ``--budget``, ``--set``...)
 and, unless ``--no-ratio``, the full-knowledge plan (the cost-to-go heuristic at weight 1 on the ground-truth
 map, :mod:`bipedsim.planning.full_knowledge`) whose length the executed path is compared to. Printed per world:
@@ -26,14 +26,15 @@ from typing import Any
 from bipedsim.commands.run import add_run_options, options_from_args
 from bipedsim.execution.executive import Executive
 from bipedsim.planning.full_knowledge import plan_with_full_knowledge
+from bipedsim.resources import bundled_worlds
 from bipedsim.sensing.ground_truth import ground_truth_heightmap
 from bipedsim.world import World, load_world
 from bipedsim.world.scene import BuildingScene
 from bipedsim.world.tiling import repeat_along_x
 
 STAGES = ("sense", "costtogo", "footstep", "step", "monitor", "cycle")
-BUNDLED = ("blocked_hallway", "cluttered", "double_blocked", "moving_goal", "office", "sealed_room",
-           "temporary_blockage", "terrain", "trap")
+#: Every bundled world but the campus (a 3,000-step walk; ``scripts/walk_campus.py`` measures it).
+BUNDLED = tuple(w for w in bundled_worlds() if w != "campus")
 
 
 def _world(name: str) -> World:
