@@ -264,3 +264,30 @@ def test_foot_midpoints_and_path_length() -> None:
     assert mids.dtype == np.float64
     assert polyline_length_m(mids) == pytest.approx(0.45)
     assert math.isclose(polyline_length_m(mids[:1]), 0.0)
+
+
+def test_local_and_far_searches_are_capped_in_expansions_times_the_budget_factor(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """A local goal the lattice cannot reach would otherwise empty the whole window; the subgoal itself needs
+    no cap (the budget ends it)."""
+    from bipedsim.execution.stages.footstep_search import SearchGoal
+
+    caps: list[int | None] = []
+
+    class Planner:
+        robot = load_robot("biped")
+
+        def plan(self, *args: Any, max_expansions: int | None = None, **kwargs: Any) -> Any:
+            caps.append(max_expansions)
+            return None
+
+    stage = FootstepSearchStage(Planner(), FootstepConfig(local_max_expansions=7000, far_max_expansions=300))  # type: ignore[arg-type]
+    goals = [SearchGoal((1.0, 0.0), 0.4, 1.0, local=True), SearchGoal((9.0, 0.0), 0.4, 1.5, far=True),
+             SearchGoal((1.0, 0.0), 0.4, 1.0)]
+    for goal in goals:
+        monkeypatch.setattr(stage, "search_goal", lambda *a, g=goal: g)
+        stance: Any = type("AtOrigin", (), {"midpoint_xy": (0.0, 0.0)})()
+        stage(None, stance, (1.0, 0.0), False, None, None, 2.0, None)  # type: ignore[arg-type]
+    assert caps == [14000, 600, None]
+    with pytest.raises(OptionsError):
+        FootstepConfig(local_max_expansions=0)

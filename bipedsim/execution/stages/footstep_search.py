@@ -104,7 +104,8 @@ class FootstepSearchStage:
         goal = self.search_goal(stance.midpoint_xy, subgoal_xy, subgoal_is_goal, costtogo, heightmap)
         budget = self.budget(budget_factor)
         seed = previous.remainder() if previous is not None else None
-        cap = max(1, int(self.config.far_max_expansions * budget_factor)) if goal.far else None
+        cap = (max(1, int(self.config.far_max_expansions * budget_factor)) if goal.far
+               else max(1, int(self.config.local_max_expansions * budget_factor)) if goal.local else None)
         plan = self.planner.plan(heightmap, stance, goal.target_xy, heuristic, budget=budget,
                                  goal_tolerance_m=goal.goal_tolerance_m, heuristic_weight=goal.heuristic_weight,
                                  seed=seed, max_expansions=cap)

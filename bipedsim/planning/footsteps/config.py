@@ -87,6 +87,10 @@ class FootstepConfig:
         anytime_weight_step: the weight's decrease per round of the anytime search.
         far_max_expansions: expansion cap of such a far search (it can only end partial; the cap keeps its
             cycle in milliseconds rather than the whole budget).
+        local_max_expansions: expansion cap of a search for a receding-horizon (local) goal, times the cycle's
+            budget factor: a local goal that the lattice cannot reach from here (on stairs seen only in part,
+            the search empties the whole window after 160 k expansions, about 270 ms) ends with the best
+            partial plan instead. Complete local plans take a few thousand expansions.
         local_goal_tolerance_m: goal tolerance of a receding-horizon (local) goal and of a subgoal that is not
             the final goal [m].
         min_local_goal_distance_m: a local goal nearer than this to the robot is no goal: the search then aims
@@ -109,6 +113,7 @@ class FootstepConfig:
     heuristic_weight: float = 1.0
     far_heuristic_weight: float = 1.5
     far_max_expansions: int = 2500
+    local_max_expansions: int = 20000
     anytime_weight: float | None = None
     anytime_weight_step: float = 0.5
     local_goal_tolerance_m: float = 0.4
@@ -133,7 +138,7 @@ class FootstepConfig:
                 raise OptionsError(f"footsteps.{name} must be >= 0, got {getattr(self, name)}")
         if self.budget_expansions is not None and self.budget_expansions < 1:
             raise OptionsError(f"footsteps.budget_expansions must be at least 1, got {self.budget_expansions}")
-        for name in ("check_every", "max_expansions", "far_max_expansions"):
+        for name in ("check_every", "max_expansions", "far_max_expansions", "local_max_expansions"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"footsteps.{name} must be at least 1, got {getattr(self, name)}")
         for name in ("budget_expansions", "max_expansions"):
