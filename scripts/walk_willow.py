@@ -83,20 +83,19 @@ def walk(world_ref: str, overrides: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--data", default=None, help="the shared data folder (default: ../shared/data)")
-    ap.add_argument("--budget-expansions", type=int, default=20000, help="footstep expansions per cycle")
-    ap.add_argument("--seed", type=int, default=0)
-    args = ap.parse_args()
-    overrides = {"seed": args.seed, "footsteps.budget_expansions": args.budget_expansions}
-    with tempfile.TemporaryDirectory() as tmp:
-        worlds = ["office", str(_willow_world(_data_dir(args.data), Path(tmp)))]
-        rows = []
-        for ref in worlds:  # one fresh process per world, one after the other
-            with cf.ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
-                rows.append(pool.submit(walk, ref, overrides).result())
-    print(f"footstep budget {args.budget_expansions} expansions per cycle, seed {args.seed}")
+def walk_each(refs: list[str], overrides: dict[str, Any]) -> list[dict[str, Any]]:
+    """:func:`walk` every world in ``refs``, each in a fresh process, one after the other (so peak resident
+    memory is that run's own)."""
+    rows = []
+    for ref in refs:
+        with cf.ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+            rows.append(pool.submit(walk, ref, overrides).result())
+    return rows
+
+
+def print_table(rows: list[dict[str, Any]], budget_expansions: int, seed: int) -> None:
+    """The walks of :func:`walk_each` as one table."""
+    print(f"footstep budget {budget_expansions} expansions per cycle, seed {seed}")
     print(f"{'world':8s} {'size m':>11s} {'walls':>5s} {'reached':>7s} {'steps':>5s} {'route m':>7s} {'path m':>6s} "
           f"{'setup s':>7s} {'sense':>6s} {'c-t-go':>6s} {'footstp':>7s} {'fs p95':>6s} {'cycle':>6s} "
           f"{'1st 1/4':>7s} {'last 1/4':>8s} {'cells':>10s} {'alloc':>10s} {'RSS MB':>7s}")
@@ -111,6 +110,17 @@ def main() -> None:
     print("timings in ms (medians per cycle; 1st/last 1/4: cycle-to-cycle wall time over the first and the last "
           "quarter of the walk); cells: the world's height map cells; alloc: cells of its allocated tiles")
 
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--data", default=None, help="the shared data folder (default: ../shared/data)")
+    ap.add_argument("--budget-expansions", type=int, default=20000, help="footstep expansions per cycle")
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    overrides = {"seed": args.seed, "footsteps.budget_expansions": args.budget_expansions}
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = walk_each(["office", str(_willow_world(_data_dir(args.data), Path(tmp)))], overrides)
+    print_table(rows, args.budget_expansions, args.seed)
 
 if __name__ == "__main__":
     main()

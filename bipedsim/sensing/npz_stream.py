@@ -67,7 +67,6 @@ def npz_stream(path: str | Path) -> Iterator[NpzStream]:
         yield NpzStream(archive)
 
 
-
 def _write_buffer(member: Any, a: np.ndarray) -> None:
     """Write a C-contiguous array's bytes in pieces of at most :data:`_WRITE_BYTES`, without copying it."""
     flat = a.reshape(-1)

@@ -125,12 +125,10 @@ class Route:
         ahead = self.waypoints_xy[pr.segment + 1:]
         d = np.linalg.norm(ahead - p, axis=1)
         via = d + (self.length_m - self.cumulative_m[pr.segment + 1:])
-        for j in np.argsort(via, kind="stable"):
-            if via[j] >= best:
-                break
-            if d[j] <= within_m and sees(p, ahead[j]):
-                best = float(via[j])
-                break
+        candidates = np.flatnonzero((d <= within_m) & (via < best))
+        for j in candidates[np.argsort(via[candidates], kind="stable")]:
+            if sees(p, ahead[j]):
+                return float(via[j])
         return best
 
     def edge_at(self, xy: Sequence[float] | np.ndarray) -> tuple[str, str]:
